@@ -1,0 +1,7 @@
+add_library(graspsim_objects
+  primitive.cpp
+)
+target_include_directories(graspsim_objects PUBLIC ${GRASPSIM_INCLUDE_ROOT})
+target_link_libraries(graspsim_objects
+  PUBLIC Eigen3::Eigen
+  PRIVATE graspsim_warnings assimp::assimp embree yaml-cpp)

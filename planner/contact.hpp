@@ -1,0 +1,55 @@
+#pragma once
+// Contacts, friction cones and primitive wrenches.
+//
+// Conventions (a contract: tests outside the project rely on them):
+// - normal n points INTO the object (the direction the finger pushes) and is unit length;
+// - tangent t1 = normalize(e x n), e the coordinate axis least aligned with n (ties: lowest index); t2 = n x t1;
+// - cone edge j = 0..m-1: f_j = n + mu (cos(2 pi j / m) t1 + sin(2 pi j / m) t2);
+// - the wrench of force f at p is [f, (p - center) x f / torque_scale].
+// Positions are in the object frame [m]; forces are dimensionless (unit normal force per edge).
+#include <Eigen/Core>
+#include <span>
+#include <string>
+#include <string_view>
+#include <optional>
+#include <vector>
+
+namespace graspsim {
+
+enum class ContactModel { frictionless, point, soft };
+
+std::string_view to_string(ContactModel model);
+std::optional<ContactModel> contact_model_from_string(std::string_view name);
+
+struct Contact {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // p_OC, object frame [m]
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();   // unit, pointing into the object, object frame
+  double friction = 0.5;                               // Coulomb mu >= 0
+  ContactModel model = ContactModel::point;
+  double torsional_friction = 0.0;  // soft finger: max torque about n per unit normal force [m]
+  std::string part;                 // hand part making the contact ("thumb", "F1", "F2", "palm", ...), may be empty
+};
+
+// Wrench settings shared by every contact of a grasp.
+struct WrenchSettings {
+  int cone_edges = 8;                                 // m, edges of the polyhedral friction cone (>= 3)
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();   // torque reference point, object frame [m]
+  double torque_scale = 1.0;                          // divides torques, makes wrench coordinates commensurate [m]
+};
+
+using Wrench = Eigen::Matrix<double, 6, 1>;
+
+// Tangent basis (t1, t2) of a unit normal, per the conventions above.
+void tangent_basis(const Eigen::Vector3d& normal, Eigen::Vector3d& t1, Eigen::Vector3d& t2);
+
+// Primitive wrenches of all contacts, as columns of a 6 x N matrix: per contact, frictionless gives 1 column
+// (the normal), point gives m cone edges, soft gives m cone edges plus 2 pure torsion wrenches
+// [0, +-torsional_friction n / torque_scale] (the torsional friction added about the normal).
+Eigen::Matrix<double, 6, Eigen::Dynamic> primitive_wrenches(std::span<const Contact> contacts,
+                                                            const WrenchSettings& settings);
+
+// Grasp map G (6 x 3k for point contacts with friction; frictionless contributes 1 column, soft 4):
+// contact force coordinates in each contact's frame (n, t1, t2) to object wrench.
+Eigen::Matrix<double, 6, Eigen::Dynamic> grasp_map(std::span<const Contact> contacts, const WrenchSettings& settings);
+
+}  // namespace graspsim

@@ -1,0 +1,8 @@
+# Bullet is PRIVATE: sim's public headers never include Bullet, so no other target sees its precision macro.
+add_library(graspsim_sim
+  physics_settings.cpp
+)
+target_include_directories(graspsim_sim PUBLIC ${GRASPSIM_INCLUDE_ROOT})
+target_link_libraries(graspsim_sim
+  PUBLIC graspsim_objects graspsim_robots Eigen3::Eigen
+  PRIVATE graspsim_warnings PkgConfig::BULLET ${BULLET_HACD_LIBRARY} Threads::Threads)

@@ -1,0 +1,1 @@
+graspsim_add_test(test_primitive SOURCES test_primitive.cpp LIBS graspsim_objects)

@@ -1,0 +1,1 @@
+# tests for planner are added here

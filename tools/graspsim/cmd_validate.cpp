@@ -1,0 +1,13 @@
+// PLACEHOLDER until the 'validate' sub-command lands: registers it and reports that it is unavailable.
+#include "cli_common.hpp"
+#include "objects/error.hpp"
+
+namespace graspsim::cli {
+
+void add_validate_command(CLI::App& app, CommandRunner& runner) {
+  CLI::App* cmd = app.add_subcommand("validate", "(not available yet)");
+  cmd->allow_extras();
+  cmd->callback([&runner] { runner = [] () -> int { throw InputError("", "the 'validate' command is not available yet"); }; });
+}
+
+}  // namespace graspsim::cli

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs graspsim's build and test dependencies on Debian 12 (idempotent; run as root or with sudo).
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev libassimp-dev libembree-dev libtbb-dev libqhull-dev
+  liburdfdom-dev libtinyxml-dev
+  libbullet-dev libbullet-extras-dev
+  libosmesa6-dev libpng-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  python3 python3-numpy python3-scipy
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
