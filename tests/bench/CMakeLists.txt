@@ -1,1 +1,6 @@
-# tests for bench are added here
+# Each folder's benchmarks live in their own sub-folder.
+foreach(part objects planner robots sim)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()

@@ -1,0 +1,53 @@
+#pragma once
+// An object to grasp: its real surface (a primitive or a mesh), the virtual primitive that encloses it, and its
+// physical properties. Immutable once loaded; shared read-only between planner threads and simulated trials.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "objects/fit.hpp"
+#include "objects/mesh.hpp"
+#include "objects/primitive.hpp"
+#include "objects/ray_caster.hpp"
+
+namespace graspsim {
+
+struct ObjectModel {
+  std::string name;
+  std::string source;                    // the object or mesh file it was loaded from
+  // The real surface: exactly one of these is set.
+  std::optional<Primitive> primitive;    // analytic object
+  std::shared_ptr<const TriangleMesh> mesh;      // mesh object, in the object frame
+  std::shared_ptr<const MeshRayCaster> ray_caster;  // built with the mesh
+  // Virtual primitive enclosing the object (paper step 1): the primitive itself, or the best fit of the mesh.
+  PrimitiveFit virtual_primitive;
+  std::optional<PrimitiveKind> forced_kind;  // object file asked for this virtual-primitive kind
+  std::optional<double> mass_kg;
+  std::optional<double> friction;        // Coulomb mu of the object's surface
+  std::optional<double> density_kg_m3;
+};
+
+// Loads an object file (YAML) or a mesh file (by extension: .obj .stl .ply .dae .off ...).
+// Object YAML:
+//   name: mug                    # optional, default: file stem
+//   primitive: {type: cylinder, radius: 0.04, height: 0.1}   # or box {half_extents: [x,y,z]}, sphere {radius},
+//                                                            # cone {radius, height}; optional pose {xyz, rpy}
+//   mesh: {path: mug.stl, scale: 0.001}   # instead of primitive; path relative to the YAML file; scale scalar
+//                                         # or [sx, sy, sz]; optional virtual_primitive: cylinder
+//   mass: 0.3                    # kg, optional;  density: 500 (kg/m^3), optional
+//   friction: 0.5                # optional
+// Throws InputError naming the file (and line) on any problem.
+ObjectModel load_object(const std::string& path);
+
+// An object made from a primitive (tests, the command line).
+ObjectModel make_primitive_object(const Primitive& primitive, std::string name = "primitive");
+// An object made from a mesh: builds the ray caster and fits the virtual primitive.
+ObjectModel make_mesh_object(std::shared_ptr<const TriangleMesh> mesh, std::string name = "mesh");
+
+// First hit of a ray on the object's real surface, object frame, outward normal.
+std::optional<RayHit> cast_ray(const ObjectModel& object, const Ray& ray);
+
+// Volume of the real object [m^3].
+double object_volume(const ObjectModel& object);
+
+}  // namespace graspsim

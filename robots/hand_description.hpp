@@ -1,0 +1,62 @@
+#pragma once
+// What a user writes for a robot (one YAML file per robot): how its URDF is an arm carrying a three-finger hand.
+// Loading it checks it against the URDF and says exactly what does not match.
+//
+// YAML schema (paths relative to the YAML file):
+//   name: graspsim_arm_hand
+//   urdf: graspsim_arm_hand.urdf
+//   arm: {base_link: base_link, tool_link: palm_link}     # the chain the arm IK drives; tool_link = the palm
+//   palm: {link: palm_link, normal: [0,0,1], approach_offset: 0.0,  # palm normal (pointing out of the palm
+//          patch: {center: [0,0,0.01], half_size: [0.04, 0.04]}}   # toward the object), patch in the palm link
+//   fingers:                                               # exactly three, one of them role thumb
+//     - name: F1
+//       role: finger           # finger | thumb
+//       joints: [f1_spread, f1_proximal, f1_distal]      # base to tip
+//       closing: [0, 1, 1]      # per joint: +1 / -1 the sign that closes the finger, 0 for spread (no closing)
+//       tip_link: f1_distal_link
+//       pad: {offset: [0.03, 0, 0.008], normal: [0, 0, 1]}   # pad point and outward pad normal in tip_link
+//   preshapes:                  # spread joint angles per grasp type (rad); joints not named stay at 0
+//     pinch: {f1_spread: 0.0, f2_spread: 0.0}
+//   effort_overrides: {/j01: 1.5}   # optional: N m limits replacing the URDF's (e.g. URDFs declaring 0)
+//   package_paths: [..]              # optional extra package:// roots
+#include <Eigen/Geometry>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "robots/robot_model.hpp"
+
+namespace graspsim {
+
+enum class FingerRole { finger, thumb };
+
+struct FingerDescription {
+  std::string name;
+  FingerRole role = FingerRole::finger;
+  std::vector<int> joints;       // indices into RobotModel::joints, base to tip
+  std::vector<int> closing_sign; // +1 / -1 per joint: the direction that closes; 0 for spread joints
+  int tip_link = -1;
+  Eigen::Vector3d pad_offset = Eigen::Vector3d::Zero();  // pad point in the tip link frame [m]
+  Eigen::Vector3d pad_normal = Eigen::Vector3d::UnitZ(); // unit outward pad normal in the tip link frame
+};
+
+struct PalmDescription {
+  int link = -1;
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();       // unit, out of the palm toward the object, palm frame
+  Eigen::Vector3d patch_center = Eigen::Vector3d::Zero();  // palm link frame [m]
+  Eigen::Vector2d patch_half_size = Eigen::Vector2d::Zero();
+};
+
+struct RobotDescription {
+  std::string name;
+  std::string file;          // the YAML it was loaded from
+  RobotModel model;
+  int arm_base_link = -1;
+  int arm_tool_link = -1;
+  std::vector<int> arm_joints;  // moving joints from base to tool, in order
+  PalmDescription palm;
+  std::vector<FingerDescription> fingers;  // three, exactly one with role thumb
+  std::map<std::string, std::map<int, double>> preshapes;  // grasp type -> joint index -> angle
+};
+
+}  // namespace graspsim
