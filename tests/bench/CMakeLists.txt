@@ -1,5 +1,5 @@
 # Each folder's benchmarks live in their own sub-folder.
-foreach(part objects planner robots sim)
+foreach(part objects quality planning robots sim)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -1,1 +1,4 @@
-# tests for planner are added here
+file(GLOB fragments ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(fragment ${fragments})
+  include(${fragment})
+endforeach()

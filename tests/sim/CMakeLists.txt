@@ -1,1 +1,1 @@
-# tests for sim are added here
+# sim tests are added here

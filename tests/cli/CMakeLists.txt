@@ -1,1 +1,0 @@
-# tests for cli are added here
