@@ -19,12 +19,17 @@
 //     pinch: {f1_spread: 0.0, f2_spread: 0.0}
 //   effort_overrides: {/j01: 1.5}   # optional: N m limits replacing the URDF's (e.g. URDFs declaring 0)
 //   package_paths: [..]              # optional extra package:// roots
+//
+// Grasp type names (preshape keys): pinch, spherical, thumb_supported_pinch, palm_supported_pinch.
+// A finger's joints may include mimic joints (the BarrettHand distal joints and its second spread joint).
+// A finger's DOF is the number of its joints that are not mimic followers.
 #include <Eigen/Geometry>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "robots/robot_model.hpp"
+#include "robots/urdf_loader.hpp"
 
 namespace graspsim {
 
@@ -44,7 +49,8 @@ struct PalmDescription {
   int link = -1;
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();       // unit, out of the palm toward the object, palm frame
   Eigen::Vector3d patch_center = Eigen::Vector3d::Zero();  // palm link frame [m]
-  Eigen::Vector2d patch_half_size = Eigen::Vector2d::Zero();
+  Eigen::Vector2d patch_half_size = Eigen::Vector2d::Zero();  // half extents in the patch plane [m]
+  double approach_offset = 0.0;  // [m] stand-off of the palm surface along normal (YAML palm.approach_offset)
 };
 
 struct RobotDescription {
@@ -57,6 +63,30 @@ struct RobotDescription {
   PalmDescription palm;
   std::vector<FingerDescription> fingers;  // three, exactly one with role thumb
   std::map<std::string, std::map<int, double>> preshapes;  // grasp type -> joint index -> angle
+
+  int thumb() const;                                  // index into fingers of the role-thumb finger
+  int finger_index(const std::string& finger_name) const;  // -1 if absent
+  std::vector<int> arm_q_indices() const;             // q entries of arm_joints, in order
+  std::vector<int> hand_q_indices() const;            // q entries of all finger joints (mimic ones included)
+  // q (size nq) with the preshape of grasp_type applied on top of `q` (unnamed joints keep their value),
+  // mimic followers derived. std::invalid_argument for an unknown grasp type.
+  Eigen::VectorXd apply_preshape(const std::string& grasp_type, const Eigen::VectorXd& q) const;
 };
+
+// The grasp type names a description may give preshapes for.
+const std::vector<std::string>& grasp_type_names();
+
+// Loads a robot description YAML and its URDF (urdf: relative to the YAML file). package_paths (e.g. the
+// --package-path flags) are searched before the description's own package_paths and GRASPSIM_PACKAGE_PATH.
+// effort_overrides replace model.joints[i].effort. Validation against the URDF: every link and joint named
+// exists, the arm base is an ancestor of the tool link and the chain has moving joints, the palm link is the
+// tool link or below it, exactly three fingers with unique names and exactly one thumb, each finger has joints
+// that form a connected chain below the palm ending at tip_link, sizes of closing match joints, closing signs
+// are -1/0/+1, normals are non-zero (normalised on load), preshape keys are known grasp types naming joints.
+// Throws InputError(yaml file, what, line) naming the key and the offending value; URDF errors come as
+// InputError naming the URDF.
+RobotDescription load_robot_description(const std::string& path,
+                                        const std::vector<std::string>& package_paths = {},
+                                        const UrdfLoadOptions& urdf_options = {});
 
 }  // namespace graspsim
