@@ -1,7 +1,11 @@
 add_library(graspsim_objects
   primitive.cpp
+  mesh.cpp
+  ray_caster.cpp
+  fit.cpp
+  object_model.cpp
 )
 target_include_directories(graspsim_objects PUBLIC ${GRASPSIM_INCLUDE_ROOT})
 target_link_libraries(graspsim_objects
   PUBLIC Eigen3::Eigen
-  PRIVATE graspsim_warnings assimp::assimp embree yaml-cpp)
+  PRIVATE graspsim_warnings assimp::assimp embree Qhull::qhull_r yaml-cpp)

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "objects/primitive.hpp"
+
 namespace graspsim {
 
 struct TriangleMesh {
@@ -14,6 +16,15 @@ struct TriangleMesh {
 
 // Loads every mesh of the file, with node transforms applied, merged into one triangle mesh and multiplied by
 // scale (per axis). Throws InputError naming the file when it is missing, unreadable or holds no triangles.
+// Node transforms include assimp's format conversions: a COLLADA file's <unit> and its Y_UP axis (turned into
+// Z-up), as ROS tools read them. Vertices are welded by exact position (STL repeats every corner), triangles
+// that collapse are dropped, and a mesh whose enclosed volume comes out negative (inside-out file, mirroring
+// scale) has every triangle flipped so that windings give outward normals.
 TriangleMesh load_mesh(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
+
+// A closed triangle mesh of the primitive's surface, in the object frame (the primitive's pose applied), outward
+// winding. segments: facets around the axis (sphere: also segments/2 rings). Vertices lie exactly on the surface,
+// so the mesh is inscribed in the primitive. For tests, benchmarks and simulation shapes.
+TriangleMesh primitive_mesh(const Primitive& primitive, int segments = 32);
 
 }  // namespace graspsim

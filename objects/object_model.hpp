@@ -35,14 +35,17 @@ struct ObjectModel {
 //   mesh: {path: mug.stl, scale: 0.001}   # instead of primitive; path relative to the YAML file; scale scalar
 //                                         # or [sx, sy, sz]; optional virtual_primitive: cylinder
 //   mass: 0.3                    # kg, optional;  density: 500 (kg/m^3), optional
-//   friction: 0.5                # optional
-// Throws InputError naming the file (and line) on any problem.
+//   friction: 0.5                # optional, >= 0
+// Unknown keys are errors (they are usually typos). Throws InputError naming the file (and line) on any problem:
+// missing file or mesh, malformed YAML, a missing or non-positive dimension, an unknown primitive type.
 ObjectModel load_object(const std::string& path);
 
 // An object made from a primitive (tests, the command line).
 ObjectModel make_primitive_object(const Primitive& primitive, std::string name = "primitive");
-// An object made from a mesh: builds the ray caster and fits the virtual primitive.
-ObjectModel make_mesh_object(std::shared_ptr<const TriangleMesh> mesh, std::string name = "mesh");
+// An object made from a mesh: builds the ray caster and fits the virtual primitive (the best-scoring kind, or
+// virtual_kind when given).
+ObjectModel make_mesh_object(std::shared_ptr<const TriangleMesh> mesh, std::string name = "mesh",
+                             std::optional<PrimitiveKind> virtual_kind = std::nullopt);
 
 // First hit of a ray on the object's real surface, object frame, outward normal.
 std::optional<RayHit> cast_ray(const ObjectModel& object, const Ray& ray);

@@ -1,0 +1,201 @@
+#include "objects/mesh.hpp"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <array>
+#include <assimp/Importer.hpp>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <numbers>
+#include <unordered_map>
+
+#include "objects/error.hpp"
+
+namespace graspsim {
+namespace {
+
+using Eigen::Vector3d;
+using Eigen::Vector3i;
+
+// Exact-position key: STL stores every triangle's corners separately and assimp only joins vertices whose normals
+// also agree, so we weld by position ourselves (bit-exact, which keeps it deterministic and topology-preserving).
+struct PositionKey {
+  std::array<double, 3> xyz;
+  bool operator==(const PositionKey& other) const { return xyz == other.xyz; }
+};
+struct PositionHash {
+  size_t operator()(const PositionKey& key) const {
+    size_t h = 1469598103934665603ull;
+    for (double value : key.xyz) {
+      if (value == 0.0) value = 0.0;  // -0.0 and 0.0 weld together
+      uint64_t bits;
+      std::memcpy(&bits, &value, sizeof bits);
+      h = (h ^ bits) * 1099511628211ull;
+      h ^= h >> 29;
+    }
+    return h;
+  }
+};
+
+class MeshBuilder {
+ public:
+  int add_vertex(const Vector3d& p) {
+    PositionKey key{{p.x() == 0.0 ? 0.0 : p.x(), p.y() == 0.0 ? 0.0 : p.y(), p.z() == 0.0 ? 0.0 : p.z()}};
+    auto [it, inserted] = index_.try_emplace(key, static_cast<int>(mesh_.vertices.size()));
+    if (inserted) mesh_.vertices.push_back(p);
+    return it->second;
+  }
+  void add_triangle(int a, int b, int c) {
+    if (a == b || b == c || a == c) return;  // collapsed by welding: no area, no normal
+    mesh_.triangles.emplace_back(a, b, c);
+  }
+  TriangleMesh take() { return std::move(mesh_); }
+
+ private:
+  TriangleMesh mesh_;
+  std::unordered_map<PositionKey, int, PositionHash> index_;
+};
+
+void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, const Vector3d& scale,
+             MeshBuilder& builder) {
+  const aiMatrix4x4 transform = parent * node.mTransformation;
+  for (unsigned m = 0; m < node.mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
+    std::vector<int> index(mesh.mNumVertices);
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      const aiVector3D p = transform * mesh.mVertices[v];
+      index[v] = builder.add_vertex(Vector3d(p.x, p.y, p.z).cwiseProduct(scale));
+    }
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines carry no surface
+      builder.add_triangle(index[face.mIndices[0]], index[face.mIndices[1]], index[face.mIndices[2]]);
+    }
+  }
+  for (unsigned c = 0; c < node.mNumChildren; ++c) collect(scene, *node.mChildren[c], transform, scale, builder);
+}
+
+double signed_volume(const TriangleMesh& mesh) {
+  double six_v = 0.0;
+  for (const Vector3i& t : mesh.triangles)
+    six_v += mesh.vertices[t[0]].dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]]));
+  return six_v / 6.0;
+}
+
+}  // namespace
+
+TriangleMesh load_mesh(const std::string& path, const Eigen::Vector3d& scale) {
+  if (!scale.allFinite() || (scale.array() == 0.0).any())
+    throw InputError(path, "mesh scale must be finite and non-zero on every axis");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "mesh file not found");
+
+  Assimp::Importer importer;
+  // Only positions matter: drop everything that costs time or splits vertices.
+  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
+                                                          aiComponent_COLORS | aiComponent_TEXCOORDS |
+                                                          aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
+                                                          aiComponent_TEXTURES | aiComponent_LIGHTS |
+                                                          aiComponent_CAMERAS | aiComponent_MATERIALS);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_RemoveComponent | aiProcess_JoinIdenticalVertices);
+  if (scene == nullptr || scene->mRootNode == nullptr)
+    throw InputError(path, std::string("cannot read mesh: ") + importer.GetErrorString());
+
+  MeshBuilder builder;
+  // Node transforms include the format's own conversions (COLLADA <unit> and Y_UP -> Z_UP), as ROS tools apply them.
+  collect(*scene, *scene->mRootNode, aiMatrix4x4(), scale, builder);
+  TriangleMesh mesh = builder.take();
+  mesh.source = path;
+  if (mesh.triangles.empty()) throw InputError(path, "mesh holds no triangles");
+  for (const Vector3d& v : mesh.vertices)
+    if (!v.allFinite()) throw InputError(path, "mesh has a vertex that is not a finite number");
+  // A mirrored scale or an inside-out file gives a negative enclosed volume: flip so normals point outward.
+  if (signed_volume(mesh) < 0.0)
+    for (Vector3i& t : mesh.triangles) std::swap(t[1], t[2]);
+  return mesh;
+}
+
+TriangleMesh primitive_mesh(const Primitive& primitive, int segments) {
+  if (segments < 3) segments = 3;
+  TriangleMesh mesh;
+  mesh.source = std::string(to_string(primitive.kind)) + " (tessellated)";
+  auto& V = mesh.vertices;
+  auto& T = mesh.triangles;
+  auto add = [&](const Vector3d& p) {
+    V.push_back(p);
+    return static_cast<int>(V.size()) - 1;
+  };
+  constexpr double two_pi = 2.0 * std::numbers::pi;
+  switch (primitive.kind) {
+    case PrimitiveKind::box: {
+      const Vector3d& h = primitive.half_extents;
+      for (int i = 0; i < 8; ++i)
+        add(Vector3d((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z()));
+      // Two triangles per face, counter-clockwise from outside.
+      const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+      for (const auto& f : faces) {
+        T.emplace_back(f[0], f[1], f[2]);
+        T.emplace_back(f[0], f[2], f[3]);
+      }
+      break;
+    }
+    case PrimitiveKind::sphere: {
+      const double r = primitive.radius;
+      const int rings = std::max(2, segments / 2);
+      const int south = add(Vector3d(0, 0, -r));
+      for (int i = 1; i < rings; ++i) {
+        const double theta = std::numbers::pi * i / rings;  // from the south pole
+        for (int j = 0; j < segments; ++j) {
+          const double phi = two_pi * j / segments;
+          add(r * Vector3d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), -std::cos(theta)));
+        }
+      }
+      const int north = add(Vector3d(0, 0, r));
+      auto ring = [&](int i, int j) { return 1 + (i - 1) * segments + (j % segments); };
+      for (int j = 0; j < segments; ++j) T.emplace_back(south, ring(1, j + 1), ring(1, j));
+      for (int i = 1; i + 1 < rings; ++i)
+        for (int j = 0; j < segments; ++j) {
+          T.emplace_back(ring(i, j), ring(i, j + 1), ring(i + 1, j + 1));
+          T.emplace_back(ring(i, j), ring(i + 1, j + 1), ring(i + 1, j));
+        }
+      for (int j = 0; j < segments; ++j) T.emplace_back(north, ring(rings - 1, j), ring(rings - 1, j + 1));
+      break;
+    }
+    case PrimitiveKind::cylinder:
+    case PrimitiveKind::cone: {
+      const bool cone = primitive.kind == PrimitiveKind::cone;
+      const double r = primitive.radius, half = primitive.height / 2;
+      const int bottom_centre = add(Vector3d(0, 0, -half));
+      const int top_centre = add(Vector3d(0, 0, half));  // the cone's apex
+      auto bottom = [&](int j) { return 2 + (j % segments); };
+      auto top = [&](int j) { return 2 + segments + (j % segments); };
+      for (int j = 0; j < segments; ++j) {
+        const double phi = two_pi * j / segments;
+        add(Vector3d(r * std::cos(phi), r * std::sin(phi), -half));
+      }
+      if (!cone)
+        for (int j = 0; j < segments; ++j) {
+          const double phi = two_pi * j / segments;
+          add(Vector3d(r * std::cos(phi), r * std::sin(phi), half));
+        }
+      for (int j = 0; j < segments; ++j) {
+        T.emplace_back(bottom_centre, bottom(j + 1), bottom(j));
+        if (cone) {
+          T.emplace_back(bottom(j), bottom(j + 1), top_centre);
+        } else {
+          T.emplace_back(top_centre, top(j), top(j + 1));
+          T.emplace_back(bottom(j), bottom(j + 1), top(j + 1));
+          T.emplace_back(bottom(j), top(j + 1), top(j));
+        }
+      }
+      break;
+    }
+  }
+  for (Vector3d& v : V) v = primitive.pose * v;
+  return mesh;
+}
+
+}  // namespace graspsim
