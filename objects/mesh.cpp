@@ -99,13 +99,17 @@ TriangleMesh load_mesh(const std::string& path, const Eigen::Vector3d& scale) {
                                                           aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
                                                           aiComponent_TEXTURES | aiComponent_LIGHTS |
                                                           aiComponent_CAMERAS | aiComponent_MATERIALS);
+  // COLLADA: keep the <unit> scale but not the <up_axis> rotation. Assimp would turn every file into its own Y-up
+  // convention; ROS tools (rviz, Gazebo) read the coordinates as written, and real robot files rely on that (the
+  // Barrett WAM's visuals say Y_UP yet their coordinates match its Z-up collision STLs).
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene =
       importer.ReadFile(path, aiProcess_Triangulate | aiProcess_RemoveComponent | aiProcess_JoinIdenticalVertices);
   if (scene == nullptr || scene->mRootNode == nullptr)
     throw InputError(path, std::string("cannot read mesh: ") + importer.GetErrorString());
 
   MeshBuilder builder;
-  // Node transforms include the format's own conversions (COLLADA <unit> and Y_UP -> Z_UP), as ROS tools apply them.
+  // Node transforms apply (a COLLADA file's <unit> is one: assimp folds it into the root node).
   collect(*scene, *scene->mRootNode, aiMatrix4x4(), scale, builder);
   TriangleMesh mesh = builder.take();
   mesh.source = path;

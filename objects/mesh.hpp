@@ -16,8 +16,8 @@ struct TriangleMesh {
 
 // Loads every mesh of the file, with node transforms applied, merged into one triangle mesh and multiplied by
 // scale (per axis). Throws InputError naming the file when it is missing, unreadable or holds no triangles.
-// Node transforms include assimp's format conversions: a COLLADA file's <unit> and its Y_UP axis (turned into
-// Z-up), as ROS tools read them. Vertices are welded by exact position (STL repeats every corner), triangles
+// Node transforms apply, and a COLLADA file's <unit>; its <up_axis> is ignored (coordinates are taken as written,
+// as ROS tools do: robot files declare Y_UP on Z-up data). Vertices are welded by exact position (STL repeats every corner), triangles
 // that collapse are dropped, and a mesh whose enclosed volume comes out negative (inside-out file, mirroring
 // scale) has every triangle flipped so that windings give outward normals.
 TriangleMesh load_mesh(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());

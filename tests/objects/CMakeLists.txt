@@ -1,1 +1,5 @@
 graspsim_add_test(test_primitive SOURCES test_primitive.cpp LIBS graspsim_objects)
+graspsim_add_test(test_mesh SOURCES test_mesh.cpp LIBS graspsim_objects)
+graspsim_add_test(test_ray_caster SOURCES test_ray_caster.cpp LIBS graspsim_objects)
+graspsim_add_test(test_fit SOURCES test_fit.cpp LIBS graspsim_objects)
+graspsim_add_test(test_object_model SOURCES test_object_model.cpp LIBS graspsim_objects)

@@ -1,0 +1,272 @@
+#include "objects/mesh.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
+#include <numbers>
+
+#include "objects/error.hpp"
+#include "objects/fit.hpp"
+
+namespace graspsim {
+namespace {
+
+namespace fs = std::filesystem;
+using Eigen::Vector3d;
+
+fs::path scratch_dir() {
+  const fs::path dir = fs::path(testing::TempDir()) / "graspsim_test_mesh";
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string write_file(const std::string& name, const std::string& content) {
+  const fs::path path = scratch_dir() / name;
+  std::ofstream(path) << content;
+  return path.string();
+}
+
+double signed_volume(const TriangleMesh& mesh) {
+  double v = 0;
+  for (const auto& t : mesh.triangles)
+    v += mesh.vertices[t[0]].dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]])) / 6;
+  return v;
+}
+
+Vector3d bbox_size(const TriangleMesh& mesh) {
+  Vector3d lo = mesh.vertices[0], hi = mesh.vertices[0];
+  for (const Vector3d& v : mesh.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  return hi - lo;
+}
+
+// A unit cube as quads (OBJ triangulates them), corners at 0 and 1.
+const char* kCubeObj = R"(v 0 0 0
+v 1 0 0
+v 1 1 0
+v 0 1 0
+v 0 0 1
+v 1 0 1
+v 1 1 1
+v 0 1 1
+f 1 4 3 2
+f 5 6 7 8
+f 1 2 6 5
+f 2 3 7 6
+f 3 4 8 7
+f 4 1 5 8
+)";
+
+TEST(Mesh, PrimitiveMeshesAreClosedOutwardAndInscribed) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translate(Vector3d(0.1, -0.2, 0.3));
+  pose.rotate(Eigen::AngleAxisd(0.7, Vector3d(1, 2, 3).normalized()));
+  for (const Primitive& p : {Primitive::box(Vector3d(0.02, 0.03, 0.05), pose), Primitive::sphere(0.04, pose),
+                             Primitive::cylinder(0.03, 0.1, pose), Primitive::cone(0.05, 0.12, pose)}) {
+    const TriangleMesh mesh = primitive_mesh(p, 128);
+    SCOPED_TRACE(mesh.source);
+    // Outward winding gives a positive enclosed volume that converges to the primitive's from below.
+    const double v = signed_volume(mesh);
+    EXPECT_GT(v, 0.99 * volume(p));
+    EXPECT_LE(v, volume(p) * (1 + 1e-12));
+    // Every edge is shared by exactly two triangles in opposite directions: the surface is closed and oriented.
+    std::map<std::pair<int, int>, int> edges;
+    for (const auto& t : mesh.triangles)
+      for (int k = 0; k < 3; ++k) ++edges[{t[k], t[(k + 1) % 3]}];
+    for (const auto& [edge, count] : edges) {
+      EXPECT_EQ(count, 1);
+      EXPECT_EQ(edges.count({edge.second, edge.first}), 1u);
+    }
+    for (const Vector3d& vertex : mesh.vertices) EXPECT_TRUE(contains(p, vertex, 1e-12));
+  }
+}
+
+TEST(Mesh, LoadsObjWithScaleAndWeldsVertices) {
+  const std::string path = write_file("cube.obj", kCubeObj);
+  const TriangleMesh mesh = load_mesh(path, Vector3d(0.1, 0.2, 0.3));
+  EXPECT_EQ(mesh.source, path);
+  EXPECT_EQ(mesh.vertices.size(), 8u);
+  EXPECT_EQ(mesh.triangles.size(), 12u);
+  EXPECT_TRUE(bbox_size(mesh).isApprox(Vector3d(0.1, 0.2, 0.3), 1e-12));
+  EXPECT_NEAR(signed_volume(mesh), 0.1 * 0.2 * 0.3, 1e-12);
+}
+
+TEST(Mesh, InsideOutFileAndMirroringScaleAreFlippedOutward) {
+  std::string flipped = kCubeObj;
+  // Reverse every face: f a b c d -> f d c b a.
+  std::string out;
+  std::istringstream in(flipped);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("f ", 0) == 0) {
+      std::istringstream f(line.substr(2));
+      std::vector<std::string> idx{std::istream_iterator<std::string>(f), {}};
+      line = "f";
+      for (auto it = idx.rbegin(); it != idx.rend(); ++it) line.append(" ").append(*it);
+    }
+    out.append(line).append("\n");
+  }
+  const TriangleMesh inside_out = load_mesh(write_file("cube_flipped.obj", out));
+  EXPECT_NEAR(signed_volume(inside_out), 1.0, 1e-12);
+  const TriangleMesh mirrored = load_mesh(write_file("cube_mirror.obj", kCubeObj), Vector3d(-1, 1, 1));
+  EXPECT_NEAR(signed_volume(mirrored), 1.0, 1e-12);
+}
+
+TEST(Mesh, LoadsAsciiStlAndWeldsRepeatedCorners) {
+  // A tetrahedron: STL repeats every corner, 12 corners weld into 4 vertices.
+  const std::string stl = R"(solid tet
+facet normal 0 0 -1
+ outer loop
+  vertex 0 0 0
+  vertex 0 1 0
+  vertex 1 0 0
+ endloop
+endfacet
+facet normal 0 -1 0
+ outer loop
+  vertex 0 0 0
+  vertex 1 0 0
+  vertex 0 0 1
+ endloop
+endfacet
+facet normal -1 0 0
+ outer loop
+  vertex 0 0 0
+  vertex 0 0 1
+  vertex 0 1 0
+ endloop
+endfacet
+facet normal 1 1 1
+ outer loop
+  vertex 1 0 0
+  vertex 0 1 0
+  vertex 0 0 1
+ endloop
+endfacet
+endsolid tet
+)";
+  const TriangleMesh mesh = load_mesh(write_file("tet.stl", stl), Vector3d::Constant(0.01));
+  EXPECT_EQ(mesh.vertices.size(), 4u);
+  EXPECT_EQ(mesh.triangles.size(), 4u);
+  EXPECT_NEAR(signed_volume(mesh), 1e-6 / 6, 1e-15);
+}
+
+TEST(Mesh, LoadsAsciiPly) {
+  const std::string ply = R"(ply
+format ascii 1.0
+element vertex 4
+property float x
+property float y
+property float z
+element face 4
+property list uchar int vertex_indices
+end_header
+0 0 0
+2 0 0
+0 2 0
+0 0 2
+3 0 2 1
+3 0 1 3
+3 0 3 2
+3 1 2 3
+)";
+  const TriangleMesh mesh = load_mesh(write_file("tet.ply", ply));
+  EXPECT_EQ(mesh.triangles.size(), 4u);
+  EXPECT_NEAR(signed_volume(mesh), 8.0 / 6, 1e-12);
+}
+
+std::string collada_triangle(const std::string& unit_metres, const std::string& up_axis) {
+  return R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="unit" meter=")" + unit_metres + R"("/><up_axis>)" + up_axis + R"(</up_axis></asset>
+  <library_geometries>
+    <geometry id="tri" name="tri">
+      <mesh>
+        <source id="tri-pos">
+          <float_array id="tri-pos-array" count="9">0 0 0  100 0 0  0 100 0</float_array>
+          <technique_common>
+            <accessor source="#tri-pos-array" count="3" stride="3">
+              <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+            </accessor>
+          </technique_common>
+        </source>
+        <vertices id="tri-vtx"><input semantic="POSITION" source="#tri-pos"/></vertices>
+        <triangles count="1"><input semantic="VERTEX" source="#tri-vtx" offset="0"/><p>0 1 2</p></triangles>
+      </mesh>
+    </geometry>
+  </library_geometries>
+  <library_visual_scenes>
+    <visual_scene id="scene">
+      <node id="node"><instance_geometry url="#tri"/></node>
+    </visual_scene>
+  </library_visual_scenes>
+  <scene><instance_visual_scene url="#scene"/></scene>
+</COLLADA>
+)";
+}
+
+TEST(Mesh, ColladaUnitIsAppliedAndUpAxisIgnoredAsInRos) {
+  // (0, 100, 0) in centimetres is (0, 1, 0) m whatever the file's up_axis says.
+  for (const char* up : {"Y_UP", "Z_UP", "X_UP"}) {
+    SCOPED_TRACE(up);
+    const TriangleMesh mesh = load_mesh(write_file(std::string("tri_") + up + ".dae", collada_triangle("0.01", up)));
+    ASSERT_EQ(mesh.vertices.size(), 3u);
+    int found = 0;
+    for (const Vector3d& v : mesh.vertices)
+      for (const Vector3d& expected : {Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0, 1, 0)})
+        if (v.isApprox(expected, 1e-9) || (v.norm() < 1e-12 && expected.norm() == 0)) ++found;
+    EXPECT_EQ(found, 3);
+  }
+}
+
+TEST(Mesh, WamColladaVisualMatchesItsCollisionStl) {
+  // The real case the up-axis rule is for: Y_UP is declared, the coordinates are Z-up like the collision mesh.
+  const fs::path dir = fs::path(GRASPSIM_TESTDATA_DIR) / "robots/barrett_wam_bh282/meshes/wam";
+  if (!fs::exists(dir / "wam1.dae")) GTEST_SKIP() << "third-party test data not found at " << dir;
+  const Vector3d visual = bbox_size(load_mesh((dir / "wam1.dae").string()));
+  const Vector3d collision = bbox_size(load_mesh((dir / "wam1_collision.STL").string()));
+  EXPECT_LT((visual - collision).cwiseAbs().maxCoeff(), 0.02) << visual.transpose() << " vs "
+                                                               << collision.transpose();
+}
+
+TEST(Mesh, BadInputNamesTheFile) {
+  const std::string missing = (scratch_dir() / "nope.stl").string();
+  try {
+    load_mesh(missing);
+    FAIL() << "no error for a missing file";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), missing);
+    EXPECT_NE(e.detail().find("not found"), std::string::npos);
+  }
+  const std::string garbage = write_file("garbage.stl", "this is not a mesh\n\x01\x02");
+  EXPECT_THROW(load_mesh(garbage), InputError);
+  const std::string no_faces = write_file("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
+  try {
+    load_mesh(no_faces);
+    FAIL() << "no error for a mesh without triangles";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), no_faces);
+  }
+  EXPECT_THROW(load_mesh(write_file("cube2.obj", kCubeObj), Vector3d(1, 0, 1)), InputError);
+}
+
+TEST(Mesh, LoadsYcbObjInMetres) {
+  const fs::path obj = fs::path(GRASPSIM_TESTDATA_DIR) / "objects/ycb/005_tomato_soup_can/google_16k/textured.obj";
+  if (!fs::exists(obj)) GTEST_SKIP() << "third-party test data not found at " << obj;
+  const TriangleMesh mesh = load_mesh(obj.string());
+  // INDEX.csv: 16,384 triangles; welding drops the few that collapse to a point or a line.
+  EXPECT_LE(mesh.triangles.size(), 16384u);
+  EXPECT_GE(mesh.triangles.size(), 16300u);
+  const Vector3d size = bbox_size(mesh);
+  EXPECT_NEAR(size.z(), 0.102, 0.003);  // INDEX.csv: 0.068 x 0.068 x 0.102 m
+  EXPECT_NEAR(size.x(), 0.068, 0.003);
+  EXPECT_GT(signed_volume(mesh), 0.0);
+}
+
+}  // namespace
+}  // namespace graspsim
