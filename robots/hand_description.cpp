@@ -1,0 +1,335 @@
+#include "robots/hand_description.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+
+#include "objects/error.hpp"
+#include "robots/kinematics.hpp"
+
+namespace graspsim {
+
+const std::vector<std::string>& grasp_type_names() {
+  static const std::vector<std::string> names{"pinch", "spherical", "thumb_supported_pinch", "palm_supported_pinch"};
+  return names;
+}
+
+int RobotDescription::thumb() const {
+  for (int i = 0; i < static_cast<int>(fingers.size()); ++i)
+    if (fingers[i].role == FingerRole::thumb) return i;
+  return -1;
+}
+
+int RobotDescription::finger_index(const std::string& finger_name) const {
+  for (int i = 0; i < static_cast<int>(fingers.size()); ++i)
+    if (fingers[i].name == finger_name) return i;
+  return -1;
+}
+
+std::vector<int> RobotDescription::arm_q_indices() const {
+  std::vector<int> out;
+  for (int j : arm_joints) out.push_back(model.joints[j].q_index);
+  return out;
+}
+
+std::vector<int> RobotDescription::hand_q_indices() const {
+  std::vector<int> out;
+  for (const auto& finger : fingers)
+    for (int j : finger.joints)
+      if (model.joints[j].q_index >= 0 &&
+          std::find(out.begin(), out.end(), model.joints[j].q_index) == out.end())
+        out.push_back(model.joints[j].q_index);
+  return out;
+}
+
+Eigen::VectorXd RobotDescription::apply_preshape(const std::string& grasp_type, const Eigen::VectorXd& q) const {
+  const auto it = preshapes.find(grasp_type);
+  if (it == preshapes.end() &&
+      std::find(grasp_type_names().begin(), grasp_type_names().end(), grasp_type) == grasp_type_names().end())
+    throw std::invalid_argument("unknown grasp type '" + grasp_type + "'");
+  Eigen::VectorXd out = q;
+  if (it != preshapes.end())
+    for (const auto& [joint, angle] : it->second) out[model.joints[joint].q_index] = angle;
+  return expand_mimic(model, out);
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& what) const {
+    throw InputError(file_, what, node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0);
+  }
+
+  YAML::Node require(const YAML::Node& parent, const std::string& key, const std::string& path) const {
+    if (!parent.IsMap()) fail(parent, "'" + path + "' must be a mapping");
+    const YAML::Node node = parent[key];
+    if (!node) fail(parent, "missing key '" + (path.empty() ? key : path + "." + key) + "'");
+    return node;
+  }
+
+  std::string string(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar()) fail(node, "'" + key + "' must be a string");
+    return node.as<std::string>();
+  }
+
+  double number(const YAML::Node& node, const std::string& key) const {
+    try {
+      if (!node.IsScalar()) fail(node, "'" + key + "' must be a number");
+      const double value = node.as<double>();
+      if (!std::isfinite(value)) fail(node, "'" + key + "' must be finite");
+      return value;
+    } catch (const YAML::Exception&) {
+      fail(node, "'" + key + "' must be a number, got '" + node.Scalar() + "'");
+    }
+  }
+
+  template <int N>
+  Eigen::Matrix<double, N, 1> vector(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsSequence() || static_cast<int>(node.size()) != N)
+      fail(node, "'" + key + "' must be a list of " + std::to_string(N) + " numbers");
+    Eigen::Matrix<double, N, 1> v;
+    for (int i = 0; i < N; ++i) v[i] = number(node[i], key);
+    return v;
+  }
+
+  Eigen::Vector3d unit(const YAML::Node& node, const std::string& key) const {
+    const Eigen::Vector3d v = vector<3>(node, key);
+    if (!(v.norm() > 1e-9)) fail(node, "'" + key + "' must be a non-zero vector");
+    return v.normalized();
+  }
+
+  int link(const RobotModel& model, const YAML::Node& node, const std::string& key) const {
+    const std::string name = string(node, key);
+    const int index = model.link_index(name);
+    if (index < 0) fail(node, "'" + key + "' names link '" + name + "', which the URDF " + model.urdf_path + " lacks");
+    return index;
+  }
+
+  int joint(const RobotModel& model, const YAML::Node& node, const std::string& key) const {
+    const std::string name = string(node, key);
+    const int index = model.joint_index(name);
+    if (index < 0)
+      fail(node, "'" + key + "' names joint '" + name + "', which the URDF " + model.urdf_path + " lacks");
+    return index;
+  }
+
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
+bool is_ancestor(const RobotModel& model, int ancestor, int link) {
+  for (int l = link;; l = model.joints[model.links[l].parent_joint].parent_link) {
+    if (l == ancestor) return true;
+    if (model.links[l].parent_joint < 0) return false;
+  }
+}
+
+}  // namespace
+
+RobotDescription load_robot_description(const std::string& path, const std::vector<std::string>& package_paths,
+                                        const UrdfLoadOptions& urdf_options) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError(path, "cannot open robot description");
+  } catch (const YAML::ParserException& e) {
+    throw InputError(path, "malformed YAML: " + e.msg, e.mark.line >= 0 ? e.mark.line + 1 : 0);
+  }
+  const Reader r(path);
+  if (!root.IsMap()) throw InputError(path, "a robot description must be a YAML mapping");
+  static const std::set<std::string> known_keys{"name", "urdf", "arm", "palm", "fingers", "preshapes",
+                                                "effort_overrides", "package_paths"};
+  for (const auto& entry : root)
+    if (!known_keys.count(entry.first.as<std::string>()))
+      r.fail(entry.first, "unknown key '" + entry.first.as<std::string>() + "'");
+
+  const fs::path yaml_dir = fs::absolute(fs::path(path)).parent_path();
+  RobotDescription desc;
+  desc.file = path;
+  desc.name = root["name"] ? r.string(root["name"], "name") : fs::path(path).stem().string();
+
+  // Package roots: the caller's first, then the description's own (relative to the YAML; "NAME=DIR" too).
+  UrdfLoadOptions options = urdf_options;
+  options.package_paths.insert(options.package_paths.begin(), package_paths.begin(), package_paths.end());
+  if (const YAML::Node paths = root["package_paths"]) {
+    if (!paths.IsSequence()) r.fail(paths, "'package_paths' must be a list of folders");
+    for (const auto& p : paths) {
+      std::string entry = r.string(p, "package_paths");
+      const auto eq = entry.find('=');
+      const std::string dir = eq == std::string::npos ? entry : entry.substr(eq + 1);
+      fs::path d(dir);
+      if (d.is_relative()) d = yaml_dir / d;
+      options.package_paths.push_back((eq == std::string::npos ? "" : entry.substr(0, eq + 1)) +
+                                      d.lexically_normal().string());
+    }
+  }
+  const YAML::Node urdf_node = r.require(root, "urdf", "");
+  fs::path urdf_path(r.string(urdf_node, "urdf"));
+  if (urdf_path.is_relative()) urdf_path = yaml_dir / urdf_path;
+  urdf_path = urdf_path.lexically_normal();
+  {
+    std::error_code ec;
+    if (!fs::is_regular_file(urdf_path, ec))
+      r.fail(urdf_node, "'urdf' names '" + urdf_path.string() + "', which does not exist");
+  }
+  desc.model = load_urdf(urdf_path.string(), options);
+  RobotModel& model = desc.model;
+
+  // effort_overrides: joint name -> effort limit.
+  if (const YAML::Node overrides = root["effort_overrides"]) {
+    if (!overrides.IsMap()) r.fail(overrides, "'effort_overrides' must map joint names to effort limits");
+    for (const auto& entry : overrides) {
+      const int j = r.joint(model, entry.first, "effort_overrides");
+      const double effort = r.number(entry.second, "effort_overrides." + entry.first.as<std::string>());
+      if (!(effort > 0)) r.fail(entry.second, "'effort_overrides." + model.joints[j].name + "' must be positive");
+      model.joints[j].effort = effort;
+    }
+  }
+
+  // arm
+  const YAML::Node arm = r.require(root, "arm", "");
+  desc.arm_base_link = r.link(model, r.require(arm, "base_link", "arm"), "arm.base_link");
+  desc.arm_tool_link = r.link(model, r.require(arm, "tool_link", "arm"), "arm.tool_link");
+  if (!is_ancestor(model, desc.arm_base_link, desc.arm_tool_link))
+    r.fail(arm, "arm chain is not connected: 'arm.base_link' " + model.links[desc.arm_base_link].name +
+                    " is not an ancestor of 'arm.tool_link' " + model.links[desc.arm_tool_link].name);
+  for (int j : joint_path(model, desc.arm_base_link, desc.arm_tool_link)) {
+    if (model.joints[j].type == JointType::fixed) continue;
+    if (model.joints[j].mimic)
+      r.fail(arm, "arm chain joint '" + model.joints[j].name + "' is a mimic joint, which arm IK does not support");
+    desc.arm_joints.push_back(j);
+  }
+  if (desc.arm_joints.empty()) r.fail(arm, "the arm chain from 'arm.base_link' to 'arm.tool_link' has no moving joint");
+
+  // palm
+  const YAML::Node palm = r.require(root, "palm", "");
+  desc.palm.link = r.link(model, r.require(palm, "link", "palm"), "palm.link");
+  if (!is_ancestor(model, desc.arm_tool_link, desc.palm.link))
+    r.fail(palm["link"], "'palm.link' " + model.links[desc.palm.link].name + " is not the arm's tool link or below it");
+  desc.palm.normal = r.unit(r.require(palm, "normal", "palm"), "palm.normal");
+  if (palm["approach_offset"]) desc.palm.approach_offset = r.number(palm["approach_offset"], "palm.approach_offset");
+  if (const YAML::Node patch = palm["patch"]) {
+    desc.palm.patch_center = r.vector<3>(r.require(patch, "center", "palm.patch"), "palm.patch.center");
+    desc.palm.patch_half_size = r.vector<2>(r.require(patch, "half_size", "palm.patch"), "palm.patch.half_size");
+    if (!(desc.palm.patch_half_size.minCoeff() >= 0))
+      r.fail(patch["half_size"], "'palm.patch.half_size' must not be negative");
+  }
+
+  // fingers
+  const YAML::Node fingers = r.require(root, "fingers", "");
+  if (!fingers.IsSequence() || fingers.size() != 3)
+    r.fail(fingers, "'fingers' must be a list of exactly three fingers");
+  std::set<int> used_joints;
+  for (std::size_t f = 0; f < fingers.size(); ++f) {
+    const YAML::Node node = fingers[f];
+    const std::string key = "fingers[" + std::to_string(f) + "]";
+    FingerDescription finger;
+    finger.name = r.string(r.require(node, "name", key), key + ".name");
+    const std::string fkey = "finger '" + finger.name + "'";
+    if (desc.finger_index(finger.name) >= 0) r.fail(node["name"], "two fingers are named '" + finger.name + "'");
+    if (const YAML::Node role = node["role"]) {
+      const std::string value = r.string(role, key + ".role");
+      if (value == "thumb")
+        finger.role = FingerRole::thumb;
+      else if (value != "finger")
+        r.fail(role, fkey + ": 'role' must be 'finger' or 'thumb', got '" + value + "'");
+    }
+    const YAML::Node joints = r.require(node, "joints", key);
+    if (!joints.IsSequence() || joints.size() == 0)
+      r.fail(joints, fkey + " has no joints: 'joints' must list its joints from base to tip");
+    for (const auto& j : joints) {
+      const int index = r.joint(model, j, fkey + " joints");
+      if (model.joints[index].type == JointType::fixed)
+        r.fail(j, fkey + ": joint '" + model.joints[index].name + "' is fixed; list only moving joints");
+      if (!used_joints.insert(index).second)
+        r.fail(j, fkey + ": joint '" + model.joints[index].name + "' is listed twice (in this or another finger)");
+      if (std::find(desc.arm_joints.begin(), desc.arm_joints.end(), index) != desc.arm_joints.end())
+        r.fail(j, fkey + ": joint '" + model.joints[index].name + "' belongs to the arm chain");
+      finger.joints.push_back(index);
+    }
+    const YAML::Node closing = r.require(node, "closing", key);
+    if (!closing.IsSequence() || closing.size() != joints.size())
+      r.fail(closing, fkey + ": 'closing' must list one sign (-1, 0, +1) per joint (" +
+                          std::to_string(joints.size()) + ")");
+    for (const auto& c : closing) {
+      const double sign = r.number(c, fkey + " closing");
+      if (sign != -1 && sign != 0 && sign != 1) r.fail(c, fkey + ": closing signs must be -1, 0 or 1");
+      finger.closing_sign.push_back(static_cast<int>(sign));
+    }
+    finger.tip_link = r.link(model, r.require(node, "tip_link", key), fkey + " tip_link");
+    const YAML::Node pad = r.require(node, "pad", key);
+    finger.pad_offset = r.vector<3>(r.require(pad, "offset", key + ".pad"), fkey + " pad.offset");
+    finger.pad_normal = r.unit(r.require(pad, "normal", key + ".pad"), fkey + " pad.normal");
+
+    // The joints must form one chain: each joint's child is an ancestor of the next joint, the first joint
+    // hangs below the palm (or the arm tool link), and the last joint's child link leads to the tip link.
+    for (std::size_t k = 0; k + 1 < finger.joints.size(); ++k) {
+      const Joint& a = model.joints[finger.joints[k]];
+      const Joint& b = model.joints[finger.joints[k + 1]];
+      if (!is_ancestor(model, a.child_link, b.parent_link))
+        r.fail(joints[k + 1], fkey + ": joints do not form a chain: '" + b.name + "' does not follow '" + a.name +
+                                  "' (list them base to tip)");
+      for (int j : joint_path(model, a.child_link, b.parent_link))
+        if (model.joints[j].type != JointType::fixed)
+          r.fail(joints[k + 1], fkey + ": moving joint '" + model.joints[j].name + "' between '" + a.name +
+                                    "' and '" + b.name + "' is not listed");
+    }
+    const Joint& first = model.joints[finger.joints.front()];
+    const Joint& last = model.joints[finger.joints.back()];
+    if (!is_ancestor(model, desc.arm_tool_link, first.parent_link))
+      r.fail(joints[0], fkey + ": first joint '" + first.name + "' is not below the arm's tool link");
+    if (!is_ancestor(model, last.child_link, finger.tip_link))
+      r.fail(node["tip_link"], fkey + ": 'tip_link' " + model.links[finger.tip_link].name +
+                                   " is not at the end of its joints (after '" + last.name + "')");
+    for (int j : joint_path(model, last.child_link, finger.tip_link))
+      if (model.joints[j].type != JointType::fixed)
+        r.fail(node["tip_link"], fkey + ": moving joint '" + model.joints[j].name + "' before 'tip_link' is not listed");
+    desc.fingers.push_back(std::move(finger));
+  }
+  int thumbs = 0;
+  for (const auto& finger : desc.fingers) thumbs += finger.role == FingerRole::thumb;
+  if (thumbs != 1) r.fail(fingers, "exactly one finger must have role thumb, found " + std::to_string(thumbs));
+
+  // preshapes
+  if (const YAML::Node preshapes = root["preshapes"]) {
+    if (!preshapes.IsMap()) r.fail(preshapes, "'preshapes' must map grasp types to {joint: angle}");
+    for (const auto& entry : preshapes) {
+      const std::string type = entry.first.as<std::string>();
+      if (std::find(grasp_type_names().begin(), grasp_type_names().end(), type) == grasp_type_names().end())
+        r.fail(entry.first, "unknown grasp type '" + type +
+                                "' in 'preshapes' (known: pinch, spherical, thumb_supported_pinch, palm_supported_pinch)");
+      auto& angles = desc.preshapes[type];
+      if (entry.second.IsNull()) continue;
+      if (!entry.second.IsMap()) r.fail(entry.second, "'preshapes." + type + "' must map joint names to angles");
+      for (const auto& a : entry.second) {
+        const int j = r.joint(model, a.first, "preshapes." + type);
+        if (!used_joints.count(j))
+          r.fail(a.first, "'preshapes." + type + "' names joint '" + model.joints[j].name + "', which is in no finger");
+        if (model.joints[j].mimic)
+          r.fail(a.first, "'preshapes." + type + "' names mimic joint '" + model.joints[j].name +
+                              "'; give its leader instead");
+        const double angle = r.number(a.second, "preshapes." + type + "." + model.joints[j].name);
+        if (angle < model.joints[j].lower - 1e-9 || angle > model.joints[j].upper + 1e-9)
+          r.fail(a.second, "'preshapes." + type + "." + model.joints[j].name + "' = " + std::to_string(angle) +
+                               " is outside the joint limits [" + std::to_string(model.joints[j].lower) + ", " +
+                               std::to_string(model.joints[j].upper) + "]");
+        angles[j] = angle;
+      }
+    }
+  }
+  return desc;
+}
+
+}  // namespace graspsim
