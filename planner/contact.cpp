@@ -1,5 +1,6 @@
 #include "planner/contact.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 
@@ -34,7 +35,7 @@ int columns_of(const Contact& contact, int cone_edges) {
   switch (contact.model) {
     case ContactModel::frictionless: return 1;
     case ContactModel::point: return cone_edges;
-    case ContactModel::soft: return cone_edges + 2;
+    case ContactModel::soft: return 2 * cone_edges;
   }
   return 0;
 }
@@ -67,14 +68,18 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> primitive_wrenches(std::span<const Cont
     for (int j = 0; j < m; ++j) {
       const double angle = 2.0 * std::numbers::pi * j / m;
       const Eigen::Vector3d f = n + c.friction * (std::cos(angle) * t1 + std::sin(angle) * t2);
-      W.col(col++) = wrench_of(f, arm, settings.torque_scale);
-    }
-    if (c.model == ContactModel::soft) {
-      for (double sign : {1.0, -1.0}) {
-        Wrench w = Wrench::Zero();
-        w.tail<3>() = sign * c.torsional_friction * n / settings.torque_scale;
+      const Wrench w = wrench_of(f, arm, settings.torque_scale);
+      if (c.model == ContactModel::point) {
         W.col(col++) = w;
+        continue;
       }
+      // Soft finger: the torsion about n is bounded by torsional_friction per unit normal force, so each cone
+      // edge comes with the largest torsion either way (the extreme rays of the soft-finger friction cone).
+      const Eigen::Vector3d torsion = c.torsional_friction * n / settings.torque_scale;
+      W.col(col) = w;
+      W.col(col++).tail<3>() += torsion;
+      W.col(col) = w;
+      W.col(col++).tail<3>() -= torsion;
     }
   }
   return W;

@@ -26,7 +26,7 @@ struct Contact {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();   // unit, pointing into the object, object frame
   double friction = 0.5;                               // Coulomb mu >= 0
   ContactModel model = ContactModel::point;
-  double torsional_friction = 0.0;  // soft finger: max torque about n per unit normal force [m]
+  double torsional_friction = 0.0;  // soft finger: max torque about n per unit normal force [m] (>= 0)
   std::string part;                 // hand part making the contact ("thumb", "F1", "F2", "palm", ...), may be empty
 };
 
@@ -42,9 +42,11 @@ using Wrench = Eigen::Matrix<double, 6, 1>;
 // Tangent basis (t1, t2) of a unit normal, per the conventions above.
 void tangent_basis(const Eigen::Vector3d& normal, Eigen::Vector3d& t1, Eigen::Vector3d& t2);
 
-// Primitive wrenches of all contacts, as columns of a 6 x N matrix: per contact, frictionless gives 1 column
-// (the normal), point gives m cone edges, soft gives m cone edges plus 2 pure torsion wrenches
-// [0, +-torsional_friction n / torque_scale] (the torsional friction added about the normal).
+// Primitive wrenches of all contacts, as columns of a 6 x N matrix, contact by contact in order: frictionless
+// gives 1 column (the normal), point gives the m cone edges j = 0..m-1, soft gives 2m columns, each cone edge
+// j with the torsion +torsional_friction n / torque_scale added to its torque and then with it subtracted
+// (columns 2j, 2j+1: the extreme rays of the soft-finger cone |f_t| <= mu f_n, |tau_n| <= torsional_friction f_n;
+// a pure torsion without normal force would not be physical).
 Eigen::Matrix<double, 6, Eigen::Dynamic> primitive_wrenches(std::span<const Contact> contacts,
                                                             const WrenchSettings& settings);
 

@@ -1,0 +1,28 @@
+#pragma once
+// Facets of the convex hull of points in R^6 through Qhull's reentrant C API (one qhT per call: thread-safe).
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+
+namespace graspsim {
+
+struct HullFacets {
+  Eigen::Matrix<double, 6, Eigen::Dynamic> normals;  // unit outward normal a_f of each facet (columns)
+  Eigen::VectorXd offsets;                           // facet f is { x : a_f . x = offsets[f] }; hull: a_f . x <= b_f
+};
+
+// Default Qhull options: triangulated output ("Qt"), which is what the hull's facet hyperplanes need.
+inline constexpr const char* kDefaultHullOptions = "Qt";
+
+// Hull facets of the columns of `points`; nullopt when Qhull fails (fewer than 7 points, a flat or otherwise
+// degenerate input). `options` are Qhull options after "qhull " (e.g. "Qt", "QJ", "Qx").
+std::optional<HullFacets> hull_facets(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& points,
+                                      const std::string& options = kDefaultHullOptions);
+
+// Smallest signed distance from `x` to the facet hyperplanes, min_f (b_f - a_f . x): positive iff x is strictly
+// inside. Computed during the hull's construction without copying the facets. nullopt when Qhull fails.
+std::optional<double> hull_min_facet_distance(
+    const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& points, const Eigen::Matrix<double, 6, 1>& x,
+    const std::string& options = kDefaultHullOptions);
+
+}  // namespace graspsim

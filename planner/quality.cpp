@@ -1,0 +1,90 @@
+#include "planner/quality.hpp"
+
+#include <Eigen/QR>
+#include <Eigen/SVD>
+#include <cmath>
+#include <tuple>
+
+#include "planner/hull.hpp"
+#include "planner/ray_shooting.hpp"
+
+namespace graspsim {
+
+using Matrix6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+
+int wrench_rank(const Eigen::Ref<const Matrix6X>& wrenches, double rel_tolerance) {
+  const Eigen::Index n = wrenches.cols();
+  if (n == 0) return 0;
+  // Singular values of W = those of the 6 x 6 triangular factor R of W^T = Q R (cheap for N >> 6).
+  Eigen::Matrix<double, 6, 6> R = Eigen::Matrix<double, 6, 6>::Zero();
+  if (n >= 6) {
+    Eigen::HouseholderQR<Eigen::Matrix<double, Eigen::Dynamic, 6>> qr(wrenches.transpose());
+    R = qr.matrixQR().topRows<6>().triangularView<Eigen::Upper>();
+  } else {
+    R.leftCols(n) = wrenches;
+  }
+  const Eigen::Matrix<double, 6, 1> sigma = Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>>(R).singularValues();
+  if (!(sigma[0] > 0.0)) return 0;
+  int rank = 0;
+  for (int i = 0; i < 6; ++i)
+    if (sigma[i] > rel_tolerance * sigma[0]) ++rank;
+  return rank;
+}
+
+Quality evaluate_wrenches(const Eigen::Ref<const Matrix6X>& W, const QualityOptions& options) {
+  Quality q;
+  q.wrench_count = static_cast<int>(W.cols());
+  if (W.cols() == 0) return q;
+  const double scale = W.colwise().norm().maxCoeff();
+  if (!(scale > 0.0) || !std::isfinite(scale)) return q;
+  q.rank = wrench_rank(W, options.rank_tolerance);
+  const Wrench P = W.rowwise().mean();
+  q.PO = P.norm();
+  const Matrix6X centred = W.colwise() - P;
+  if (wrench_rank(centred, options.rank_tolerance) < 6) return q;  // flat hull: no PQ, not force closure
+  const double tolerance = options.closure_tolerance * scale;
+
+  if (q.PO <= tolerance) {
+    // P == O: no ray direction. O is the centroid of a full-dimensional hull, hence interior; confirm with the
+    // distance to the nearest facet, which is also the shortest |PQ| over all directions.
+    const std::optional<double> nearest = hull_min_facet_distance(W, Wrench::Zero());
+    if (!nearest) return q;
+    q.PQ = *nearest;
+    q.force_closure = q.rank == 6 && *nearest > tolerance;
+    if (q.force_closure) {
+      q.J_unbounded = true;
+      if (options.compute_epsilon) q.epsilon = *nearest;
+    }
+    return q;
+  }
+
+  const std::optional<RayShot> shot = ray_exit_distance(W, P, -P);
+  if (!shot) return q;  // cannot happen for a full-dimensional hull; leave PQ absent rather than guess
+  q.PQ = shot->distance;
+  q.force_closure = q.rank == 6 && shot->distance > q.PO + tolerance;
+  if (!q.force_closure) return q;
+  q.J = (shot->distance - q.PO) / q.PO;
+  if (options.compute_epsilon) {
+    const std::optional<double> nearest = hull_min_facet_distance(W, Wrench::Zero());
+    if (nearest) q.epsilon = *nearest;
+  }
+  return q;
+}
+
+Quality evaluate_quality(std::span<const Contact> contacts, const WrenchSettings& settings,
+                         const QualityOptions& options) {
+  return evaluate_wrenches(primitive_wrenches(contacts, settings), options);
+}
+
+bool better_quality(const Quality& a, const Quality& b) {
+  // Larger key is better: (class, primary, secondary). Classes: 3 unbounded FC, 2 FC, 1 not FC with a hull, 0 none.
+  auto key = [](const Quality& q) {
+    if (q.force_closure && q.J_unbounded) return std::tuple(3, q.epsilon.value_or(0.0), 0.0);
+    if (q.force_closure) return std::tuple(2, q.J.value_or(0.0), q.epsilon.value_or(0.0));
+    if (q.PQ && q.PO > 0.0) return std::tuple(1, *q.PQ / q.PO, 0.0);
+    return std::tuple(0, 0.0, 0.0);
+  };
+  return key(a) > key(b);
+}
+
+}  // namespace graspsim
