@@ -50,15 +50,28 @@ bool for_each_facet(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynam
   return ok;
 }
 
+bool for_each_facet_with_fallback(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& points,
+                                  const std::string& options,
+                                  const std::function<void(const double* normal, double offset)>& visit,
+                                  const std::function<void()>& reset) {
+  if (for_each_facet(points, options, visit)) return true;
+  if (options != kDefaultHullOptions) return false;
+  reset();
+  return for_each_facet(points, kFallbackHullOptions, visit);
+}
+
 }  // namespace
 
 std::optional<HullFacets> hull_facets(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& points,
                                       const std::string& options) {
   std::vector<double> normals, offsets;
-  const bool ok = for_each_facet(points, options, [&](const double* normal, double offset) {
-    normals.insert(normals.end(), normal, normal + 6);
-    offsets.push_back(offset);
-  });
+  const bool ok = for_each_facet_with_fallback(
+      points, options,
+      [&](const double* normal, double offset) {
+        normals.insert(normals.end(), normal, normal + 6);
+        offsets.push_back(offset);
+      },
+      [&] { normals.clear(), offsets.clear(); });
   if (!ok) return std::nullopt;
   HullFacets facets;
   const auto count = static_cast<Eigen::Index>(offsets.size());
@@ -71,11 +84,14 @@ std::optional<double> hull_min_facet_distance(
     const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& points, const Eigen::Matrix<double, 6, 1>& x,
     const std::string& options) {
   double best = std::numeric_limits<double>::infinity();
-  const bool ok = for_each_facet(points, options, [&](const double* normal, double offset) {
-    double ax = 0.0;
-    for (int i = 0; i < 6; ++i) ax += normal[i] * x[i];
-    best = std::min(best, offset - ax);
-  });
+  const bool ok = for_each_facet_with_fallback(
+      points, options,
+      [&](const double* normal, double offset) {
+        double ax = 0.0;
+        for (int i = 0; i < 6; ++i) ax += normal[i] * x[i];
+        best = std::min(best, offset - ax);
+      },
+      [&] { best = std::numeric_limits<double>::infinity(); });
   if (!ok) return std::nullopt;
   return best;
 }

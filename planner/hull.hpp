@@ -11,8 +11,11 @@ struct HullFacets {
   Eigen::VectorXd offsets;                           // facet f is { x : a_f . x = offsets[f] }; hull: a_f . x <= b_f
 };
 
-// Default Qhull options: triangulated output ("Qt"), which is what the hull's facet hyperplanes need.
-inline constexpr const char* kDefaultHullOptions = "Qt";
+// Default Qhull options: no pre-merging, triangulated output ("Q0 Qt"): 2-3x faster than Qhull's merging
+// defaults in 6-D, and facet hyperplanes are all we need (coplanar facets simply repeat a hyperplane). If Qhull
+// reports a precision error with them, the call is retried with merged facets ("Qt").
+inline constexpr const char* kDefaultHullOptions = "Q0 Qt";
+inline constexpr const char* kFallbackHullOptions = "Qt";
 
 // Hull facets of the columns of `points`; nullopt when Qhull fails (fewer than 7 points, a flat or otherwise
 // degenerate input). `options` are Qhull options after "qhull " (e.g. "Qt", "QJ", "Qx").

@@ -3,10 +3,10 @@
 // L1 epsilon.
 //
 // Definitions (W = the primitive wrenches, columns; O = the origin of wrench space):
-// - rank: rank of W, from its singular values: sigma_i > rank_tolerance * sigma_max.
+// - rank: rank of W by rank-revealing (column-pivoted) QR: pivots |R_ii| > rank_tolerance * |R_00|.
 // - P is the mean of the primitive wrenches, PO = |P|.
-// - The hull exists when conv(W) is full-dimensional (the centred wrenches W - P have rank 6); P, their mean,
-//   is then interior. Q is where the ray from P through O leaves the hull; PQ = |PQ| (a small LP, see
+// - The hull exists when conv(W) is full-dimensional (rank 6 and the ray LP's polar bounded, i.e. the centred
+//   wrenches W - P span R^6); P, their mean, is then interior. Q is where the ray from P through O leaves the hull; PQ = |PQ| (a small LP, see
 //   planner/ray_shooting.hpp).
 // - Force closure iff rank == 6 and O lies strictly inside the hull: PQ > PO + closure_tolerance * s, with s the
 //   largest |w_i|.
@@ -42,7 +42,7 @@ struct Quality {
                                   // nearest hull facet
 };
 
-// Rank of a 6 x N matrix: singular values above rel_tolerance * the largest.
+// Rank of a 6 x N matrix: column-pivoted QR pivots above rel_tolerance * the largest.
 int wrench_rank(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& wrenches, double rel_tolerance);
 
 // Quality of a set of primitive wrenches (columns). Thread-safe, deterministic.

@@ -1,0 +1,1 @@
+graspsim_add_benchmark(bench_quality SOURCES bench_quality.cpp LIBS graspsim_planner)
