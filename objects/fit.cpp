@@ -42,7 +42,11 @@ struct HullFace {
 struct ConvexHull {
   std::vector<Vector3d> vertices;
   std::vector<HullFace> faces;  // merged coplanar facets
+  // At most kSearchPoints of the vertices, evenly strided: orientation searches run on these (a finely tessellated
+  // round object has tens of thousands of hull vertices), final fits on all vertices, so fits always enclose.
+  std::vector<Vector3d> search;
 };
+constexpr size_t kSearchPoints = 2000;
 
 // Convex hull through reentrant Qhull. Falls back to all vertices (and no faces) for flat or degenerate input.
 ConvexHull convex_hull(const std::vector<Vector3d>& points) {
@@ -56,7 +60,9 @@ ConvexHull convex_hull(const std::vector<Vector3d>& points) {
     static FILE* sink = std::fopen("/dev/null", "w");  // Qhull prints precision warnings; we fall back instead
     QHULL_LIB_CHECK
     qh_zero(qh, sink);
-    char flags[] = "qhull";
+    // QJ (joggled input, simplicial output) instead of merging coplanar facets: merging is quadratic on the
+  // thousands of coplanar points of a finely tessellated cap; we cluster facet normals ourselves anyway.
+  char flags[] = "qhull QJ";
     const int exitcode = qh_new_qhull(qh, 3, static_cast<int>(points.size()), coords.data(), False, flags,
                                       nullptr, sink);
     if (exitcode == 0) {
@@ -76,11 +82,13 @@ ConvexHull convex_hull(const std::vector<Vector3d>& points) {
     qh_memfreeshort(qh, &curlong, &totlong);
     if (exitcode != 0) hull = ConvexHull{};
   }
-  if (hull.vertices.size() < 4) hull = ConvexHull{points, {}};
+  if (hull.vertices.size() < 4) hull = ConvexHull{points, {}, {}};
   // Qhull's vertex list order depends only on the input, but sort anyway so that fits never depend on it.
   std::sort(hull.vertices.begin(), hull.vertices.end(), [](const Vector3d& a, const Vector3d& b) {
     return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
   });
+  const size_t stride = (hull.vertices.size() + kSearchPoints - 1) / kSearchPoints;
+  for (size_t i = 0; i < hull.vertices.size(); i += stride) hull.search.push_back(hull.vertices[i]);
   return hull;
 }
 
@@ -415,8 +423,8 @@ std::vector<Vector3d> candidate_axes(const TriangleMesh& mesh, const ConvexHull&
 template <class Objective>
 Matrix3d refine_rotation(Matrix3d R, const Objective& objective, std::initializer_list<int> axes) {
   double best = objective(R);
-  double step = 4.0 * std::numbers::pi / 180;
-  for (int iteration = 0; iteration < 400 && step > 0.002 * std::numbers::pi / 180; ++iteration) {
+  double step = 2.0 * std::numbers::pi / 180;
+  for (int iteration = 0; iteration < 100 && step > 0.01 * std::numbers::pi / 180; ++iteration) {
     bool improved = false;
     for (int k : axes)
       for (double sign : {1.0, -1.0}) {
@@ -497,26 +505,27 @@ Primitive make_axial(PrimitiveKind kind, const AxisFit& fit) {
 }
 
 Primitive fit_box(const TriangleMesh& mesh, const ConvexHull& hull, const std::vector<Vector3d>& axes) {
-  const auto& pts = hull.vertices;
+  const auto& pts = hull.search;
   std::vector<BoxFit> candidates;
   candidates.push_back(box_for_frame(pts, Matrix3d::Identity()));
   candidates.push_back(box_for_frame(pts, surface_principal_axes(mesh)));
   for (const Vector3d& a : axes) candidates.push_back(box_for_axis(pts, a));
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const BoxFit& x, const BoxFit& y) { return x.volume < y.volume; });
-  BoxFit best = candidates.front();
-  for (size_t i = 0; i < candidates.size() && i < 3; ++i) {
+  BoxFit best = box_for_frame(hull.vertices, candidates.front().R);
+  for (size_t i = 0; i < candidates.size() && i < 2; ++i) {
     const Matrix3d R = refine_rotation(
         candidates[i].R, [&](const Matrix3d& trial) { return box_for_frame(pts, trial).volume; }, {0, 1, 2});
-    const BoxFit refined = box_for_frame(pts, R);
+    const BoxFit refined = box_for_frame(hull.vertices, R);
     if (refined.volume < best.volume) best = refined;
   }
   return make_box(best);
 }
 
 template <class AxisFitter>
-AxisFit fit_axial(const std::vector<Vector3d>& pts, const std::vector<Vector3d>& axes, bool signed_axis,
+AxisFit fit_axial(const ConvexHull& hull, const std::vector<Vector3d>& axes, bool signed_axis,
                   const AxisFitter& fitter) {
+  const auto& pts = hull.search;
   std::vector<AxisFit> candidates;
   for (const Vector3d& a : axes) {
     candidates.push_back(fitter(pts, a));
@@ -524,12 +533,12 @@ AxisFit fit_axial(const std::vector<Vector3d>& pts, const std::vector<Vector3d>&
   }
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const AxisFit& x, const AxisFit& y) { return x.volume < y.volume; });
-  AxisFit best = candidates.front();
-  for (size_t i = 0; i < candidates.size() && i < 3; ++i) {
+  AxisFit best = fitter(hull.vertices, candidates.front().axis);
+  for (size_t i = 0; i < candidates.size() && i < 2; ++i) {
     const Matrix3d R = refine_rotation(
         frame_with_z(candidates[i].axis),
         [&](const Matrix3d& trial) { return fitter(pts, Vector3d(trial.col(2))).volume; }, {0, 1});
-    const AxisFit refined = fitter(pts, R.col(2));
+    const AxisFit refined = fitter(hull.vertices, R.col(2));
     if (refined.volume < best.volume) best = refined;
   }
   return best;
@@ -552,9 +561,9 @@ PrimitiveFit fit_with_hull(const TriangleMesh& mesh, const ConvexHull& hull, con
       return score(mesh, Primitive::sphere(std::max(ball.radius, kMinDimension), pose));
     }
     case PrimitiveKind::cylinder:
-      return score(mesh, make_axial(kind, fit_axial(hull.vertices, axes, false, cylinder_for_axis)));
+      return score(mesh, make_axial(kind, fit_axial(hull, axes, false, cylinder_for_axis)));
     case PrimitiveKind::cone:
-      return score(mesh, make_axial(kind, fit_axial(hull.vertices, axes, true, cone_for_axis)));
+      return score(mesh, make_axial(kind, fit_axial(hull, axes, true, cone_for_axis)));
   }
   return {};
 }

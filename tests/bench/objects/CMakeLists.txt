@@ -1,0 +1,1 @@
+graspsim_add_benchmark(bench_objects SOURCES bench_objects.cpp LIBS graspsim_objects)
