@@ -1,0 +1,866 @@
+#include "robots/grasp_pose.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numeric>
+#include <random>
+#include <stdexcept>
+
+#include "robots/kinematics.hpp"
+
+namespace graspsim {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.14159265358979323846;
+
+std::string mm(double metres) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.1f mm", metres * 1000.0);
+  return buffer;
+}
+
+// ------------------------------------------------------------------------------------------ object geometry
+
+// Signed distance in the primitive's own frame (exact for box, sphere, cylinder and cone).
+double primitive_signed_distance(const Primitive& prim, const Eigen::Vector3d& p) {
+  switch (prim.kind) {
+    case PrimitiveKind::sphere:
+      return p.norm() - prim.radius;
+    case PrimitiveKind::box: {
+      const Eigen::Vector3d q = p.cwiseAbs() - prim.half_extents;
+      return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+    }
+    case PrimitiveKind::cylinder: {
+      const Eigen::Vector2d d(std::hypot(p.x(), p.y()) - prim.radius, std::abs(p.z()) - 0.5 * prim.height);
+      return d.cwiseMax(0.0).norm() + std::min(d.maxCoeff(), 0.0);
+    }
+    case PrimitiveKind::cone: {
+      // In the (rho, z) half plane the cone is the triangle (0, -h/2), (R, -h/2), (0, h/2); its surface is the
+      // base segment and the slanted segment (the axis edge is interior).
+      const double h = prim.height, R = prim.radius;
+      const Eigen::Vector2d x(std::hypot(p.x(), p.y()), p.z());
+      const Eigen::Vector2d a(0, -0.5 * h), b(R, -0.5 * h), c(0, 0.5 * h);
+      auto segment = [&](const Eigen::Vector2d& s0, const Eigen::Vector2d& s1) {
+        const Eigen::Vector2d e = s1 - s0;
+        const double t = std::clamp((x - s0).dot(e) / e.squaredNorm(), 0.0, 1.0);
+        return (x - (s0 + t * e)).norm();
+      };
+      const double d = std::min(segment(a, b), segment(b, c));
+      // inside: above the base and below the slant
+      const Eigen::Vector2d slant = c - b;
+      const double side = slant.x() * (x.y() - b.y()) - slant.y() * (x.x() - b.x());  // > 0: toward the axis
+      const bool inside = x.y() >= -0.5 * h && side >= 0.0;
+      return inside ? -d : d;
+    }
+  }
+  return kInf;
+}
+
+struct ObjectGeometry {
+  const ObjectModel* object = nullptr;
+  Eigen::Isometry3d X_OW = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d center_W = Eigen::Vector3d::Zero();  // bounding sphere
+  double radius = 0.0;
+
+  ObjectGeometry(const ObjectModel& o, const Eigen::Isometry3d& X_WO) : object(&o), X_OW(X_WO.inverse()) {
+    Eigen::Vector3d center_O = Eigen::Vector3d::Zero();
+    if (o.primitive) {
+      const Primitive& p = *o.primitive;
+      center_O = p.origin();
+      switch (p.kind) {
+        case PrimitiveKind::box: radius = p.half_extents.norm(); break;
+        case PrimitiveKind::sphere: radius = p.radius; break;
+        case PrimitiveKind::cylinder:
+        case PrimitiveKind::cone: radius = std::hypot(p.radius, 0.5 * p.height); break;
+      }
+    } else if (o.mesh && !o.mesh->vertices.empty()) {
+      Eigen::Vector3d lo = o.mesh->vertices.front(), hi = lo;
+      for (const auto& v : o.mesh->vertices) {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+      }
+      center_O = 0.5 * (lo + hi);
+      for (const auto& v : o.mesh->vertices) radius = std::max(radius, (v - center_O).norm());
+    }
+    center_W = X_WO * center_O;
+  }
+
+  // Depth of a world point inside the object (0 outside).
+  double depth(const Eigen::Vector3d& p_W) const {
+    if ((p_W - center_W).squaredNorm() > radius * radius) return 0.0;
+    return std::max(0.0, -signed_distance(p_W));
+  }
+
+  double signed_distance(const Eigen::Vector3d& p_W) const {
+    const Eigen::Vector3d p_O = X_OW * p_W;
+    if (object->primitive) {
+      const Primitive& prim = *object->primitive;
+      return primitive_signed_distance(prim, prim.pose.inverse() * p_O);
+    }
+    if (!object->mesh) return kInf;
+    // A ray leaving an inside point first meets the surface from behind (outward normal along the ray).
+    static const Eigen::Vector3d kSkew = Eigen::Vector3d(0.2113, 0.5774, 0.7887).normalized();
+    Ray ray{p_O, kSkew, kInf};
+    const auto hit = cast_ray(*object, ray);
+    if (!hit || hit->normal.dot(kSkew) <= 0.0) return kInf;
+    double depth = hit->distance;
+    for (int axis = 0; axis < 3; ++axis)
+      for (double sign : {1.0, -1.0}) {
+        ray.direction = Eigen::Vector3d::Unit(axis) * sign;
+        const auto h = cast_ray(*object, ray);
+        if (h && h->normal.dot(ray.direction) > 0.0) depth = std::min(depth, h->distance);
+      }
+    return -depth;
+  }
+};
+
+// ------------------------------------------------------------------------------------- link surface samples
+
+struct Sample {
+  int link = -1;
+  Eigen::Vector3d p_L;
+};
+
+void sample_geometry(const Geometry& g, int link, double spacing, std::vector<Sample>& out) {
+  auto add = [&](const Eigen::Vector3d& p_G) { out.push_back({link, g.X_LG * p_G}); };
+  auto count = [&](double length) { return std::max(2, static_cast<int>(std::ceil(length / spacing)) + 1); };
+  switch (g.type) {
+    case Geometry::Type::box: {
+      const Eigen::Vector3d h = 0.5 * g.box_size;
+      for (int axis = 0; axis < 3; ++axis) {
+        const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+        const int nu = count(g.box_size[u]), nv = count(g.box_size[v]);
+        for (double sign : {-1.0, 1.0})
+          for (int i = 0; i < nu; ++i)
+            for (int j = 0; j < nv; ++j) {
+              Eigen::Vector3d p;
+              p[axis] = sign * h[axis];
+              p[u] = -h[u] + 2 * h[u] * i / (nu - 1);
+              p[v] = -h[v] + 2 * h[v] * j / (nv - 1);
+              add(p);
+            }
+      }
+      break;
+    }
+    case Geometry::Type::sphere: {
+      const int n = std::max(12, static_cast<int>(std::ceil(4 * kPi * g.radius * g.radius / (spacing * spacing))));
+      const double golden = kPi * (3.0 - std::sqrt(5.0));
+      for (int i = 0; i < n; ++i) {
+        const double z = 1.0 - 2.0 * (i + 0.5) / n, r = std::sqrt(1.0 - z * z);
+        add(g.radius * Eigen::Vector3d(r * std::cos(golden * i), r * std::sin(golden * i), z));
+      }
+      break;
+    }
+    case Geometry::Type::cylinder: {
+      const int nt = std::max(8, static_cast<int>(std::ceil(2 * kPi * g.radius / spacing)));
+      const int nz = count(g.length);
+      for (int k = 0; k < nz; ++k)
+        for (int i = 0; i < nt; ++i) {
+          const double t = 2 * kPi * i / nt;
+          add(Eigen::Vector3d(g.radius * std::cos(t), g.radius * std::sin(t), -0.5 * g.length + g.length * k / (nz - 1)));
+        }
+      const int nr = count(g.radius);
+      for (double sign : {-1.0, 1.0})
+        for (int k = 0; k < nr - 1; ++k) {  // rings inside the caps (the rim is on the side already)
+          const double r = g.radius * k / (nr - 1);
+          const int n = k == 0 ? 1 : std::max(6, static_cast<int>(std::ceil(2 * kPi * r / spacing)));
+          for (int i = 0; i < n; ++i) {
+            const double t = 2 * kPi * i / n;
+            add(Eigen::Vector3d(r * std::cos(t), r * std::sin(t), sign * 0.5 * g.length));
+          }
+        }
+      break;
+    }
+    case Geometry::Type::mesh: {
+      if (!g.mesh) break;
+      const auto& vertices = g.mesh->vertices;
+      const std::size_t stride = std::max<std::size_t>(1, vertices.size() / 2000);
+      for (std::size_t i = 0; i < vertices.size(); i += stride) add(vertices[i]);
+      break;
+    }
+  }
+}
+
+std::vector<Sample> sample_links(const RobotModel& model, const std::vector<int>& links, double spacing) {
+  std::vector<Sample> out;
+  for (int l : links)
+    for (const Geometry& g : model.links[l].collisions) sample_geometry(g, l, spacing, out);
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------- hand setup
+
+bool is_ancestor_link(const RobotModel& model, int ancestor, int link) {
+  for (int l = link; l >= 0;) {
+    if (l == ancestor) return true;
+    const int j = model.links[l].parent_joint;
+    if (j < 0) return false;
+    l = model.joints[j].parent_link;
+  }
+  return false;
+}
+
+struct Hand {
+  const RobotDescription* desc = nullptr;
+  int palm = -1;
+  std::vector<int> links;       // the palm and every link below it
+  std::vector<int> free_q;      // hand q entries the solver moves (leaders), finger order
+  std::vector<int> free_joint;  // joint index of each free_q entry
+  std::vector<int> closing;     // closing sign of each free_q entry (0: spread)
+  Eigen::VectorXd lower, upper;
+};
+
+Hand make_hand(const RobotDescription& desc) {
+  Hand hand;
+  hand.desc = &desc;
+  const RobotModel& model = desc.model;
+  hand.palm = desc.palm.link;
+  for (int l = 0; l < static_cast<int>(model.links.size()); ++l)
+    if (is_ancestor_link(model, hand.palm, l)) hand.links.push_back(l);
+  hand.lower = lower_limits(model);
+  hand.upper = upper_limits(model);
+  for (int f = 0; f < static_cast<int>(desc.fingers.size()); ++f)
+    for (int qi : finger_free_q_indices(desc, f, false)) {
+      if (std::find(hand.free_q.begin(), hand.free_q.end(), qi) != hand.free_q.end()) continue;
+      int joint = -1;
+      for (int j = 0; j < static_cast<int>(model.joints.size()); ++j)
+        if (model.joints[j].q_index == qi) joint = j;
+      int sign = 0;
+      const FingerDescription& finger = desc.fingers[f];
+      for (std::size_t k = 0; k < finger.joints.size(); ++k)
+        if (finger.joints[k] == joint) sign = finger.closing_sign[k];
+      hand.free_q.push_back(qi);
+      hand.free_joint.push_back(joint);
+      hand.closing.push_back(sign);
+    }
+  return hand;
+}
+
+// Link poses in W with the palm at X_WP (the arm's own joint values do not matter: hand links are placed relative
+// to the palm).
+std::vector<Eigen::Isometry3d> hand_poses(const Hand& hand, const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WP) {
+  std::vector<Eigen::Isometry3d> X = forward_kinematics(hand.desc->model, q);
+  const Eigen::Isometry3d X_WPfk_inv = X[hand.palm].inverse();
+  const Eigen::Isometry3d correction = X_WP * X_WPfk_inv;
+  for (int l : hand.links) X[l] = correction * X[l];
+  return X;
+}
+
+// ------------------------------------------------------------------------------------------ least squares
+
+struct FingerTarget {
+  int finger = -1;
+  int contact = -1;  // index into the input contacts
+  Eigen::Vector3d p_W, n_W;
+};
+
+struct Problem {
+  const Hand* hand = nullptr;
+  std::vector<FingerTarget> fingers;
+  std::vector<int> palm_contacts;               // indices into the contacts
+  std::span<const GraspPoseContact> contacts;
+  const ObjectGeometry* object = nullptr;
+  const std::vector<Sample>* samples = nullptr;  // stage 2 only
+  double floor_z = -kInf;
+  Eigen::VectorXd q_ref;                        // posture reference (the seed)
+  GraspPoseOptions options;
+
+  int size() const {
+    return static_cast<int>(fingers.size()) * 6 + static_cast<int>(palm_contacts.size()) * 6 +
+           static_cast<int>(hand->free_q.size()) + (samples ? static_cast<int>(samples->size()) : 0);
+  }
+
+  Eigen::VectorXd residual(const Eigen::Isometry3d& X_WP, const Eigen::VectorXd& q) const {
+    const RobotDescription& desc = *hand->desc;
+    const auto X = hand_poses(*hand, q, X_WP);
+    Eigen::VectorXd r(size());
+    int k = 0;
+    for (const FingerTarget& t : fingers) {
+      Eigen::Vector3d p, n;
+      finger_pad_in_world(desc, t.finger, X, p, n);
+      r.segment<3>(k) = p - t.p_W;
+      r.segment<3>(k + 3) = options.normal_weight_m * (n - t.n_W);
+      k += 6;
+    }
+    const Eigen::Isometry3d& X_WPalm = X[hand->palm];
+    const Eigen::Vector3d n_palm = X_WPalm.linear() * desc.palm.normal;
+    const Eigen::Vector3d c_palm = X_WPalm * desc.palm.patch_center;
+    for (int i : palm_contacts) {
+      const GraspPoseContact& c = contacts[i];
+      const Eigen::Vector3d d = c.p_W - c_palm;
+      r[k] = n_palm.dot(d);
+      const Eigen::Vector3d lateral = d - n_palm.dot(d) * n_palm;
+      // outside the patch: measured in the patch's own axes (palm x, y projected)
+      Eigen::Vector3d ex = X_WPalm.linear() * (Eigen::Vector3d::UnitX() - desc.palm.normal.x() * desc.palm.normal);
+      if (ex.norm() < 1e-6) ex = X_WPalm.linear() * (Eigen::Vector3d::UnitY() - desc.palm.normal.y() * desc.palm.normal);
+      ex.normalize();
+      const Eigen::Vector3d ey = n_palm.cross(ex);
+      r[k + 1] = std::max(0.0, std::abs(lateral.dot(ex)) - desc.palm.patch_half_size.x());
+      r[k + 2] = std::max(0.0, std::abs(lateral.dot(ey)) - desc.palm.patch_half_size.y());
+      r.segment<3>(k + 3) = options.normal_weight_m * (n_palm - c.n_W);
+      k += 6;
+    }
+    for (std::size_t i = 0; i < hand->free_q.size(); ++i, ++k)
+      r[k] = options.posture_weight_m * (q[hand->free_q[i]] - q_ref[hand->free_q[i]]);
+    if (samples)
+      for (const Sample& s : *samples) {
+        const Eigen::Vector3d p = X[s.link] * s.p_L;
+        double depth = object->depth(p);
+        depth = std::max(depth, floor_z - p.z());
+        r[k++] = options.penetration_weight * std::max(0.0, depth);
+      }
+    return r;
+  }
+};
+
+struct State {
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
+  Eigen::VectorXd q;
+  double cost = kInf;
+};
+
+Eigen::Isometry3d perturb(const Eigen::Isometry3d& X, const Eigen::Matrix<double, 6, 1>& d) {
+  Eigen::Isometry3d dX = Eigen::Isometry3d::Identity();
+  dX.translation() = d.head<3>();
+  const double angle = d.tail<3>().norm();
+  if (angle > 0) dX.linear() = Eigen::AngleAxisd(angle, d.tail<3>() / angle).toRotationMatrix();
+  return X * dX;
+}
+
+Eigen::VectorXd set_free(const Hand& hand, Eigen::VectorXd q, int i, double value) {
+  q[hand.free_q[i]] = std::clamp(value, hand.lower[hand.free_q[i]], hand.upper[hand.free_q[i]]);
+  return q;
+}
+
+State levenberg_marquardt(const Problem& problem, State s, int iterations) {
+  const Hand& hand = *problem.hand;
+  const RobotModel& model = hand.desc->model;
+  const int nh = static_cast<int>(hand.free_q.size());
+  const int n = 6 + nh;
+  s.q = expand_mimic(model, s.q);
+  Eigen::VectorXd r = problem.residual(s.X_WP, s.q);
+  s.cost = r.squaredNorm();
+  double lambda = 1e-3;
+  Eigen::MatrixXd J(r.size(), n);
+  constexpr double h = 1e-6;
+  for (int it = 0; it < iterations; ++it) {
+    for (int c = 0; c < 6; ++c) {
+      Eigen::Matrix<double, 6, 1> d = Eigen::Matrix<double, 6, 1>::Zero();
+      d[c] = h;
+      J.col(c) = (problem.residual(perturb(s.X_WP, d), s.q) - r) / h;
+    }
+    for (int i = 0; i < nh; ++i) {
+      const int qi = hand.free_q[i];
+      const double step = s.q[qi] + h <= hand.upper[qi] ? h : -h;
+      Eigen::VectorXd q2 = s.q;
+      q2[qi] += step;
+      J.col(6 + i) = (problem.residual(s.X_WP, expand_mimic(model, q2)) - r) / step;
+    }
+    const Eigen::MatrixXd A = J.transpose() * J;
+    const Eigen::VectorXd g = J.transpose() * r;
+    bool improved = false;
+    for (int attempt = 0; attempt < 8 && !improved; ++attempt) {
+      Eigen::MatrixXd M = A;
+      M.diagonal() += lambda * (A.diagonal().array() + 1e-9).matrix();
+      const Eigen::VectorXd delta = -M.ldlt().solve(g);
+      // limit the step: 2 cm, 0.3 rad
+      double scale = 1.0;
+      scale = std::min(scale, 0.02 / std::max(1e-12, delta.head<3>().norm()));
+      scale = std::min(scale, 0.3 / std::max(1e-12, delta.tail(n - 3).cwiseAbs().maxCoeff()));
+      const Eigen::VectorXd step = delta * scale;
+      State t;
+      t.X_WP = perturb(s.X_WP, step.head<6>());
+      t.q = s.q;
+      for (int i = 0; i < nh; ++i) t.q = set_free(hand, t.q, i, s.q[hand.free_q[i]] + step[6 + i]);
+      t.q = expand_mimic(model, t.q);
+      const Eigen::VectorXd rt = problem.residual(t.X_WP, t.q);
+      t.cost = rt.squaredNorm();
+      if (t.cost < s.cost) {
+        const double decrease = s.cost - t.cost;
+        s = t;
+        r = rt;
+        lambda = std::max(1e-9, lambda / 3);
+        improved = true;
+        if (decrease < 1e-14 * std::max(1.0, s.cost)) return s;
+      } else {
+        lambda *= 4;
+      }
+    }
+    if (!improved || s.cost < 1e-14) break;
+  }
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------- seeding
+
+Eigen::Vector3d any_perpendicular(const Eigen::Vector3d& v) {
+  Eigen::Vector3d e = Eigen::Vector3d::UnitX();
+  if (std::abs(v.x()) > 0.9) e = Eigen::Vector3d::UnitY();
+  return (e - e.dot(v) * v).normalized();
+}
+
+// Palm rotation taking the palm normal to a_W and the palm's finger-to-thumb direction u_P to x_W (made
+// perpendicular to a_W).
+Eigen::Matrix3d palm_rotation(const Eigen::Vector3d& n_P, const Eigen::Vector3d& u_P, const Eigen::Vector3d& a_W,
+                              Eigen::Vector3d x_W) {
+  x_W -= x_W.dot(a_W) * a_W;
+  if (x_W.norm() < 1e-6) x_W = any_perpendicular(a_W);
+  x_W.normalize();
+  Eigen::Matrix3d B_P, B_W;
+  B_P << u_P, n_P.cross(u_P), n_P;
+  B_W << x_W, a_W.cross(x_W), a_W;
+  return B_W * B_P.transpose();
+}
+
+struct Orientation {
+  Eigen::Vector3d a_W;  // palm normal in W
+  Eigen::Vector3d x_W;  // finger-to-thumb direction in W
+};
+
+}  // namespace
+
+// ------------------------------------------------------------------------------------------- public API
+
+Eigen::Isometry3d place_object_on_table(const ObjectModel& object, const TablePlacement& placement,
+                                        const Eigen::Matrix3d& R_WO) {
+  double lowest = 0.0;
+  if (object.primitive) {
+    const Primitive& p = *object.primitive;
+    const TriangleMesh mesh = primitive_mesh(p, 64);
+    lowest = kInf;
+    for (const auto& v : mesh.vertices) lowest = std::min(lowest, (R_WO * v).z());
+    if (p.kind == PrimitiveKind::sphere) lowest = (R_WO * p.origin()).z() - p.radius;
+  } else if (object.mesh) {
+    lowest = kInf;
+    for (const auto& v : object.mesh->vertices) lowest = std::min(lowest, (R_WO * v).z());
+  }
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  X_WO.linear() = R_WO;
+  X_WO.translation() << placement.object_xy_W.x(), placement.object_xy_W.y(), placement.table_top_z - lowest;
+  return X_WO;
+}
+
+Eigen::VectorXd default_arm_posture(const RobotDescription& desc) {
+  if (desc.arm_joints.empty()) return Eigen::VectorXd();
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(desc.model.nq);
+  const std::vector<int> arm = desc.arm_q_indices();
+  if (desc.name == "graspsim_arm_hand" && arm.size() == 7) {
+    const double posture[7] = {0.0, 0.6, 0.0, 1.6, 0.0, 0.9, 0.0};
+    for (int i = 0; i < 7; ++i) q[arm[i]] = posture[i];
+  } else {
+    const Eigen::VectorXd lo = lower_limits(desc.model), hi = upper_limits(desc.model);
+    for (int qi : arm) q[qi] = std::isfinite(lo[qi]) && std::isfinite(hi[qi]) ? 0.5 * (lo[qi] + hi[qi]) : 0.0;
+  }
+  return q;
+}
+
+double object_signed_distance(const ObjectModel& object, const Eigen::Isometry3d& X_WO, const Eigen::Vector3d& p_W) {
+  return ObjectGeometry(object, X_WO).signed_distance(p_W);
+}
+
+namespace {
+
+double deepest(const std::vector<Sample>& samples, const std::vector<Eigen::Isometry3d>& X, const ObjectGeometry& geo,
+               const RobotModel& model, std::string* link_out) {
+  double best = 0.0;
+  int best_link = -1;
+  for (const Sample& s : samples) {
+    const double d = geo.depth(X[s.link] * s.p_L);
+    if (d > best) {
+      best = d;
+      best_link = s.link;
+    }
+  }
+  if (link_out) *link_out = best_link >= 0 ? model.links[best_link].name : "";
+  return best;
+}
+
+double lowest_z(const std::vector<Sample>& samples, const std::vector<Eigen::Isometry3d>& X, int* link_out) {
+  double z = kInf;
+  for (const Sample& s : samples) {
+    const double zs = (X[s.link] * s.p_L).z();
+    if (zs < z) {
+      z = zs;
+      *link_out = s.link;
+    }
+  }
+  return z;
+}
+
+}  // namespace
+
+double robot_penetration(const RobotDescription& desc, const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WP,
+                         const ObjectModel& object, const Eigen::Isometry3d& X_WO, double sample_spacing_m,
+                         std::string* link_out) {
+  const Hand hand = make_hand(desc);
+  const std::vector<Sample> samples = sample_links(desc.model, hand.links, sample_spacing_m);
+  const ObjectGeometry geo(object, X_WO);
+  return deepest(samples, hand_poses(hand, expand_mimic(desc.model, q), X_WP), geo, desc.model, link_out);
+}
+
+GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& grasp_type,
+                           std::span<const GraspPoseContact> contacts, const ObjectModel& object,
+                           const Eigen::Isometry3d& X_WO, const GraspPoseOptions& options) {
+  const RobotModel& model = desc.model;
+  const Hand hand = make_hand(desc);
+  const Eigen::VectorXd q_zero = Eigen::VectorXd::Zero(model.nq);
+  const Eigen::VectorXd q_preshape = desc.apply_preshape(grasp_type, q_zero);  // throws for unknown types
+
+  // ---- contacts to targets
+  Problem problem;
+  problem.hand = &hand;
+  problem.contacts = contacts;
+  problem.options = options;
+  problem.floor_z = options.floor_z_W;
+  int thumb_contact = -1;
+  for (int i = 0; i < static_cast<int>(contacts.size()); ++i) {
+    const GraspPoseContact& c = contacts[i];
+    if (c.part == "palm") {
+      problem.palm_contacts.push_back(i);
+      continue;
+    }
+    int f = desc.finger_index(c.part);
+    if (f < 0 && c.part == "thumb") f = desc.thumb();
+    if (f < 0) throw std::invalid_argument("solve_grasp_pose: contact " + std::to_string(i) + " names part '" + c.part +
+                                           "', which is neither a finger of '" + desc.name + "' nor 'palm'");
+    for (const FingerTarget& t : problem.fingers)
+      if (t.finger == f)
+        throw std::invalid_argument("solve_grasp_pose: two contacts for finger '" + desc.fingers[f].name + "'");
+    if (f == desc.thumb()) thumb_contact = i;
+    problem.fingers.push_back({f, i, c.p_W, c.n_W.normalized()});
+  }
+  if (problem.fingers.empty()) throw std::invalid_argument("solve_grasp_pose: no finger contact");
+
+  GraspPose result;
+  result.grasp_type = grasp_type;
+  const ObjectGeometry geo(object, X_WO);
+  problem.object = &geo;
+
+  // ---- palm-frame layout of the hand at the preshape: finger bases, pads
+  const auto X0 = hand_poses(hand, q_preshape, Eigen::Isometry3d::Identity());  // palm frame = W here
+  const Eigen::Vector3d n_P = desc.palm.normal.normalized();
+  auto base_P = [&](int f) {
+    const Joint& j = model.joints[desc.fingers[f].joints.front()];
+    return Eigen::Vector3d((X0[j.parent_link] * j.X_PJ).translation());
+  };
+  const int thumb = desc.thumb();
+  Eigen::Vector3d others = Eigen::Vector3d::Zero();
+  std::vector<int> non_thumb;
+  for (int f = 0; f < static_cast<int>(desc.fingers.size()); ++f)
+    if (f != thumb) {
+      others += base_P(f);
+      non_thumb.push_back(f);
+    }
+  others /= std::max<std::size_t>(1, non_thumb.size());
+  Eigen::Vector3d u_P = base_P(thumb) - others;
+  u_P -= u_P.dot(n_P) * n_P;
+  u_P = u_P.norm() > 1e-9 ? u_P.normalized() : any_perpendicular(n_P);
+  const Eigen::Vector3d y_P = n_P.cross(u_P);
+
+  // ---- approach candidates
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const FingerTarget& t : problem.fingers) centroid += t.p_W;
+  centroid /= static_cast<double>(problem.fingers.size());
+  Eigen::Vector3d x0 = Eigen::Vector3d::Zero();  // finger-to-thumb direction wanted in W
+  if (thumb_contact >= 0) {
+    x0 = -contacts[thumb_contact].n_W.normalized();
+    Eigen::Vector3d finger_mean = Eigen::Vector3d::Zero();
+    int count = 0;
+    for (const FingerTarget& t : problem.fingers)
+      if (t.finger != thumb) finger_mean += t.p_W, ++count;
+    if (count > 0 && x0.norm() < 1e-9) x0 = (contacts[thumb_contact].p_W - finger_mean / count).normalized();
+  }
+  if (x0.norm() < 1e-9) x0 = any_perpendicular(Eigen::Vector3d::UnitZ());
+  std::vector<Orientation> orientations;
+  auto add = [&](Eigen::Vector3d a) {
+    if (a.norm() < 1e-9) return;
+    a.normalize();
+    for (const Orientation& o : orientations)
+      if (o.a_W.dot(a) > std::cos(10.0 * kPi / 180.0)) return;
+    orientations.push_back({a, x0});
+  };
+  std::vector<Eigen::Vector3d> preferred;
+  if (!problem.palm_contacts.empty()) {
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    for (int i : problem.palm_contacts) n += contacts[i].n_W.normalized();
+    preferred.push_back(n);
+  }
+  if (problem.fingers.size() >= 3) {
+    const Eigen::Vector3d m = (problem.fingers[1].p_W - problem.fingers[0].p_W)
+                                  .cross(problem.fingers[2].p_W - problem.fingers[0].p_W);
+    if (m.norm() > 1e-9 && grasp_type == "spherical") {
+      preferred.push_back(m);
+      preferred.push_back(-m);
+    }
+  }
+  std::sort(preferred.begin(), preferred.end(),
+            [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.normalized().z() < b.normalized().z(); });
+  for (const auto& a : preferred) add(a);
+  {
+    // around the finger-thumb axis, top-down first
+    Eigen::Vector3d b1 = -Eigen::Vector3d::UnitZ() + x0.z() * x0;
+    if (b1.norm() < 1e-6) b1 = any_perpendicular(x0);
+    b1.normalize();
+    const Eigen::Vector3d b2 = x0.cross(b1);
+    std::vector<Eigen::Vector3d> ring;
+    for (int k = 0; k < 8; ++k) {
+      const double t = 2 * kPi * k / 8;
+      ring.push_back(std::cos(t) * b1 + std::sin(t) * b2);
+    }
+    std::stable_sort(ring.begin(), ring.end(), [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+      return a.z() < b.z() - 1e-9;
+    });
+    for (const auto& a : ring) add(a);
+  }
+
+  // ---- seeds: orientations x finger starts
+  std::vector<State> seeds;
+  std::vector<bool> seed_swapped;
+  const int finger_starts = 2;
+  for (const Orientation& o : orientations) {
+    for (int start = 0; start < finger_starts; ++start) {
+      if (static_cast<int>(seeds.size()) >= std::max(1, options.max_seeds)) break;
+      State s;
+      s.q = q_preshape;
+      for (std::size_t i = 0; i < hand.free_q.size(); ++i)
+        if (hand.closing[i] != 0) s.q = set_free(hand, s.q, static_cast<int>(i), hand.closing[i] * 0.4 * start);
+      s.q = expand_mimic(model, s.q);
+      const Eigen::Matrix3d R_WP = palm_rotation(n_P, u_P, o.a_W, o.x_W);
+      // palm placed so that the pads' mean maps onto the contacts' centroid
+      const auto Xs = hand_poses(hand, s.q, Eigen::Isometry3d::Identity());
+      Eigen::Vector3d pad_mean = Eigen::Vector3d::Zero();
+      for (const FingerTarget& t : problem.fingers) {
+        Eigen::Vector3d p, n;
+        finger_pad_in_world(desc, t.finger, Xs, p, n);
+        pad_mean += p;
+      }
+      pad_mean /= static_cast<double>(problem.fingers.size());
+      s.X_WP.linear() = R_WP;
+      s.X_WP.translation() = centroid - R_WP * pad_mean;
+      seeds.push_back(s);
+      seed_swapped.push_back(false);
+    }
+  }
+
+  // Finger assignment per seed: non-thumb fingers swapped when the contacts lie on the mirrored side (symmetric
+  // fingers such as F1 and F2 of a BarrettHand-like hand).
+  std::vector<Problem> problems;
+  for (std::size_t s = 0; s < seeds.size(); ++s) {
+    Problem p = problem;
+    if (non_thumb.size() == 2) {
+      int i0 = -1, i1 = -1;
+      for (int k = 0; k < static_cast<int>(p.fingers.size()); ++k) {
+        if (p.fingers[k].finger == non_thumb[0]) i0 = k;
+        if (p.fingers[k].finger == non_thumb[1]) i1 = k;
+      }
+      if (i0 >= 0 && i1 >= 0) {
+        const Eigen::Vector3d y_W = seeds[s].X_WP.linear() * y_P;
+        const double want = (base_P(non_thumb[0]) - base_P(non_thumb[1])).dot(y_P);
+        const double have = (p.fingers[i0].p_W - p.fingers[i1].p_W).dot(y_W);
+        if (want * have < 0) {
+          std::swap(p.fingers[i0].finger, p.fingers[i1].finger);
+          seed_swapped[s] = true;
+        }
+      }
+    }
+    p.q_ref = seeds[s].q;
+    problems.push_back(p);
+  }
+
+  // ---- stage 1: contacts only
+  std::vector<State> solved(seeds.size());
+  for (std::size_t s = 0; s < seeds.size(); ++s) solved[s] = levenberg_marquardt(problems[s], seeds[s], options.max_iterations);
+  std::vector<std::size_t> order(seeds.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return solved[a].cost < solved[b].cost; });
+  result.seeds_tried = static_cast<int>(seeds.size());
+
+  // ---- stage 2: with the penetration (and floor) penalty, for the best few
+  const std::vector<Sample> coarse = sample_links(model, hand.links, 1.5 * options.sample_spacing_m);
+  const std::vector<Sample> fine = sample_links(model, hand.links, 0.5 * options.sample_spacing_m);
+  const int refine = std::min<int>(3, static_cast<int>(order.size()));
+  struct Candidate {
+    std::size_t seed;
+    State state;
+    double cost;
+  };
+  std::vector<Candidate> candidates;
+  for (int k = 0; k < refine; ++k) {
+    Problem p = problems[order[k]];
+    p.samples = &coarse;
+    State s = levenberg_marquardt(p, solved[order[k]], std::max(10, options.max_iterations / 3));
+    candidates.push_back({order[k], s, s.cost});
+  }
+  std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
+
+  // ---- checks, arm IK; the first candidate passing everything wins, otherwise the best one is reported
+  std::mt19937_64 rng(options.seed);
+  const bool with_arm = options.solve_arm && !desc.arm_joints.empty();
+  Eigen::Isometry3d X_LT = Eigen::Isometry3d::Identity();
+  Eigen::VectorXd q_arm_seed = options.q_arm_seed.size() == model.nq ? options.q_arm_seed : default_arm_posture(desc);
+  if (with_arm) {
+    const auto Xz = forward_kinematics(model, q_arm_seed);
+    X_LT = Xz[desc.arm_tool_link].inverse() * Xz[hand.palm];
+  }
+  bool have_result = false;
+  for (const Candidate& cand : candidates) {
+    GraspPose g;
+    g.grasp_type = grasp_type;
+    g.seeds_tried = result.seeds_tried;
+    g.cost = cand.cost;
+    g.X_WP = cand.state.X_WP;
+    g.q = cand.state.q;
+    const Problem& p = problems[cand.seed];
+    const auto X = hand_poses(hand, g.q, g.X_WP);
+    // residuals in input order
+    g.residuals.resize(contacts.size());
+    std::string reason;
+    for (const FingerTarget& t : p.fingers) {
+      Eigen::Vector3d pad, n;
+      finger_pad_in_world(desc, t.finger, X, pad, n);
+      ContactResidual& cr = g.residuals[t.contact];
+      cr.part = desc.fingers[t.finger].name;
+      cr.distance_m = (pad - t.p_W).norm();
+      cr.normal_error_rad = std::acos(std::clamp(n.dot(t.n_W), -1.0, 1.0));
+      cr.p_W_pad = pad;
+      g.max_residual_m = std::max(g.max_residual_m, cr.distance_m);
+    }
+    const Eigen::Isometry3d& X_WPalm = X[hand.palm];
+    const Eigen::Vector3d n_palm = X_WPalm.linear() * n_P;
+    for (int i : p.palm_contacts) {
+      ContactResidual& cr = g.residuals[i];
+      const Eigen::Vector3d c = X_WPalm * desc.palm.patch_center;
+      const Eigen::Vector3d d = contacts[i].p_W - c;
+      cr.part = "palm";
+      cr.distance_m = std::abs(n_palm.dot(d));
+      cr.normal_error_rad = std::acos(std::clamp(n_palm.dot(contacts[i].n_W.normalized()), -1.0, 1.0));
+      cr.p_W_pad = contacts[i].p_W - n_palm.dot(d) * n_palm;
+    }
+    // margins
+    g.min_margin = kInf;
+    for (std::size_t i = 0; i < hand.free_q.size(); ++i) {
+      const int qi = hand.free_q[i];
+      const double m = std::min(g.q[qi] - hand.lower[qi], hand.upper[qi] - g.q[qi]);
+      g.margins.push_back({model.joints[hand.free_joint[i]].name, g.q[qi], m});
+      g.min_margin = std::min(g.min_margin, m);
+    }
+    // 1. reachability of the finger contacts
+    for (const FingerTarget& t : p.fingers) {
+      const ContactResidual& cr = g.residuals[t.contact];
+      if (cr.distance_m <= options.max_residual_m) continue;
+      std::string at_limit;
+      const FingerDescription& finger = desc.fingers[t.finger];
+      for (std::size_t i = 0; i < hand.free_q.size() && at_limit.empty(); ++i) {
+        if (std::find(finger.joints.begin(), finger.joints.end(), hand.free_joint[i]) == finger.joints.end()) continue;
+        const int qi = hand.free_q[i];
+        if (g.q[qi] - hand.lower[qi] < 1e-6) at_limit = model.joints[hand.free_joint[i]].name + " at its lower limit";
+        if (hand.upper[qi] - g.q[qi] < 1e-6) at_limit = model.joints[hand.free_joint[i]].name + " at its upper limit";
+      }
+      reason = (at_limit.empty() ? "unreachable contact: the " : "joint limit: " + at_limit + " leaves the ") +
+               finger.name + " pad " + mm(cr.distance_m) + " from its contact (max " + mm(options.max_residual_m) +
+               ")";
+      break;
+    }
+    // 2. palm contacts
+    if (reason.empty())
+      for (int i : p.palm_contacts) {
+        const double gap = g.residuals[i].distance_m;
+        if (gap > options.palm_gap_tolerance_m) {
+          reason = "palm contact: the palm patch is " + mm(gap) + " from the palm contact (max " +
+                   mm(options.palm_gap_tolerance_m) + ")";
+          break;
+        }
+      }
+    // 3. penetration and the floor
+    g.penetration_m = deepest(fine, X, geo, model, &g.deepest_link);
+    if (reason.empty() && g.penetration_m > options.max_penetration_m)
+      reason = "penetration: " + g.deepest_link + " " + mm(g.penetration_m) + " inside the object (max " +
+               mm(options.max_penetration_m) + ")";
+    if (reason.empty() && std::isfinite(options.floor_z_W)) {
+      int link = -1;
+      const double z = lowest_z(coarse, X, &link);
+      if (z < options.floor_z_W - options.max_penetration_m)
+        reason = "table: " + model.links[link].name + " " + mm(options.floor_z_W - z) + " below the table top";
+    }
+    // pre-grasp: back off along the approach, open the fingers
+    g.approach_W = n_palm;
+    g.pre_grasp_X_WP = Eigen::Translation3d(-options.pre_grasp_distance_m * g.approach_W) * g.X_WP;
+    g.q_pre_grasp = g.q;
+    for (std::size_t i = 0; i < hand.free_q.size(); ++i)
+      if (hand.closing[i] != 0)
+        g.q_pre_grasp = set_free(hand, g.q_pre_grasp, static_cast<int>(i),
+                                 g.q[hand.free_q[i]] - hand.closing[i] * options.pre_grasp_opening_rad);
+    g.q_pre_grasp = expand_mimic(model, g.q_pre_grasp);
+    for (int k = 0; k <= 4; ++k) {
+      const Eigen::Isometry3d X_line =
+          Eigen::Translation3d(-options.pre_grasp_distance_m * (k / 4.0) * g.approach_W) * g.X_WP;
+      g.approach_penetration_m =
+          std::max(g.approach_penetration_m, deepest(coarse, hand_poses(hand, g.q_pre_grasp, X_line), geo, model, nullptr));
+    }
+    // 4. arm
+    if (reason.empty() && with_arm) {
+      ArmIkOptions ik = options.arm_ik;
+      ik.X_LT = X_LT;
+      if (ik.q_posture.size() != model.nq) ik.q_posture = q_arm_seed;
+      Eigen::VectorXd seed = q_arm_seed;
+      for (int qi : hand.free_q) seed[qi] = g.q[qi];
+      seed = expand_mimic(model, seed);
+      const IkResult arm = solve_arm_ik(desc, g.X_WP, seed, ik, rng);
+      g.arm_position_error_m = arm.position_error_m;
+      g.arm_orientation_error_rad = arm.orientation_error_rad;
+      if (!arm.converged) {
+        reason = "arm IK failed: palm pose out of reach (position error " + mm(arm.position_error_m) +
+                 ", orientation error " + std::to_string(arm.orientation_error_rad * 180.0 / kPi).substr(0, 5) +
+                 " deg)";
+      } else {
+        for (int qi : desc.arm_q_indices()) g.q[qi] = arm.q[qi];
+        g.q = expand_mimic(model, g.q);
+        Eigen::VectorXd pre_seed = g.q_pre_grasp;
+        for (int qi : desc.arm_q_indices()) pre_seed[qi] = arm.q[qi];
+        const IkResult pre = solve_arm_ik(desc, g.pre_grasp_X_WP, expand_mimic(model, pre_seed), ik, rng);
+        if (!pre.converged) {
+          reason = "arm IK failed for the pre-grasp pose (position error " + mm(pre.position_error_m) + ")";
+        } else {
+          for (int qi : desc.arm_q_indices()) g.q_pre_grasp[qi] = pre.q[qi];
+          g.q_pre_grasp = expand_mimic(model, g.q_pre_grasp);
+          g.arm_solved = true;
+          // arm links against the object
+          const std::vector<Eigen::Isometry3d> X_arm = forward_kinematics(model, g.q);
+          std::vector<int> arm_links;
+          for (int l = 0; l < static_cast<int>(model.links.size()); ++l)
+            if (std::find(hand.links.begin(), hand.links.end(), l) == hand.links.end()) arm_links.push_back(l);
+          std::string link;
+          const double d = deepest(sample_links(model, arm_links, 2 * options.sample_spacing_m), X_arm, geo, model, &link);
+          if (d > g.penetration_m) {
+            g.penetration_m = d;
+            g.deepest_link = link;
+          }
+          if (d > options.max_penetration_m)
+            reason = "penetration: " + link + " " + mm(d) + " inside the object (max " + mm(options.max_penetration_m) + ")";
+        }
+      }
+      for (int qi : desc.arm_q_indices()) {
+        int joint = -1;
+        for (int j = 0; j < static_cast<int>(model.joints.size()); ++j)
+          if (model.joints[j].q_index == qi) joint = j;
+        const double m = std::min(g.q[qi] - hand.lower[qi], hand.upper[qi] - g.q[qi]);
+        g.margins.push_back({model.joints[joint].name, g.q[qi], m});
+        g.min_margin = std::min(g.min_margin, m);
+      }
+    }
+    g.feasible = reason.empty();
+    g.reason = reason;
+    (void)seed_swapped;
+    if (!have_result || g.feasible) {
+      result = g;
+      have_result = true;
+    }
+    if (g.feasible) break;
+  }
+  return result;
+}
+
+}  // namespace graspsim

@@ -1,0 +1,128 @@
+#pragma once
+// Grasp pose solver: turns a planned grasp (contacts with hand-part names, on an object at a known pose) into a
+// palm pose and every finger joint such that the finger pads reach their contacts, then the arm joints for that
+// palm pose, plus a pre-grasp pose backed off along the approach direction.
+//
+// Frames (monograms): W world (= the robot's root link frame; for a hand-only description, the frame the free palm
+// moves in), P the palm link frame (RobotDescription::palm.link), O the object frame. Units: m, rad.
+// Contact convention (as the planner's): n_W is the unit INWARD normal, pointing into the object (the direction
+// the finger pushes). A finger pad faces its contact when its outward pad normal equals n_W; the palm patch faces
+// a palm contact when the palm normal equals n_W.
+//
+// Method: least squares (Levenberg-Marquardt, forward-difference Jacobian) over the palm pose (6) and the hand's
+// free joints, started from the grasp type's preshape and palm orientations derived from the contacts (palm
+// normal along the palm contact's normal, perpendicular to the contacts' plane for spherical grasps, otherwise
+// perpendicular to the thumb's normal, top-down approaches first), several seeds; joint limits by projection.
+// A second stage adds a penalty on link surface samples inside the object. Deterministic.
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "objects/object_model.hpp"
+#include "robots/hand_description.hpp"
+#include "robots/ik.hpp"
+
+namespace graspsim {
+
+// One contact of the planned grasp, in the world frame.
+struct GraspPoseContact {
+  std::string part;                               // finger name ("thumb", "F1", "F2") or "palm"
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // contact point on the object surface [m]
+  Eigen::Vector3d n_W = Eigen::Vector3d::UnitZ(); // unit inward normal (into the object)
+};
+
+// Where the object stands: on a table in front of the robot. Our arm's shoulder is 0.85 m above the floor; a table
+// top at 0.70 m with the object 0.45 m ahead of the base lets the arm reach it from above and from the side with
+// the elbow comfortably bent.
+struct TablePlacement {
+  Eigen::Vector2d object_xy_W = Eigen::Vector2d(0.45, 0.0);  // object origin, horizontal position [m]
+  double table_top_z = 0.70;                                 // height of the table's top face [m]
+  Eigen::Vector3d table_half_extents = Eigen::Vector3d(0.30, 0.40, 0.35);  // table as a box under the top [m]
+  Eigen::Vector2d table_center_xy_W = Eigen::Vector2d(0.45, 0.0);
+};
+
+// The object's pose X_WO with orientation R_WO and its lowest point resting on the table top.
+Eigen::Isometry3d place_object_on_table(const ObjectModel& object, const TablePlacement& placement = {},
+                                        const Eigen::Matrix3d& R_WO = Eigen::Matrix3d::Identity());
+
+// Arm posture used to seed the arm IK and as its null-space posture: the hand held above the table, palm down
+// (our robot: {0, 0.6, 0, 1.6, 0, 0.9, 0}). Size nq; hand entries zero. Empty when the description has no arm.
+Eigen::VectorXd default_arm_posture(const RobotDescription& desc);
+
+struct GraspPoseOptions {
+  double max_residual_m = 0.002;      // feasible: every finger pad within this of its contact
+  double max_penetration_m = 0.002;   // feasible: no link surface sample deeper than this inside the object
+  double palm_gap_tolerance_m = 0.003;  // palm contacts: |distance of the contact from the patch plane| <= this
+  double normal_weight_m = 0.01;      // least-squares weight of a unit normal difference, in metres
+  double posture_weight_m = 0.0005;   // pull of the hand joints toward the seed, metres per radian
+  double penetration_weight = 3.0;    // stage 2: residual per metre of depth of a link sample inside the object
+  int max_iterations = 150;           // per seed (stage 1); stage 2 uses a third of it
+  int max_seeds = 8;                  // palm orientations x finger starts tried
+  double sample_spacing_m = 0.004;    // link surface samples for the penetration checks (final check: half)
+  // A horizontal plane (e.g. the table top, TablePlacement::table_top_z) that no hand link may go below; -inf: none.
+  double floor_z_W = -std::numeric_limits<double>::infinity();
+  double pre_grasp_distance_m = 0.10; // pre-grasp: palm backed off along the approach direction by this
+  double pre_grasp_opening_rad = 0.35;  // pre-grasp: flexion joints opened by this (within limits)
+  bool solve_arm = true;              // run the arm IK (ignored when the description has no arm joints)
+  ArmIkOptions arm_ik;                // X_LT is set by the solver (tool link to palm link)
+  Eigen::VectorXd q_arm_seed;         // size nq: arm seed and posture; empty: default_arm_posture
+  std::uint64_t seed = 1;             // arm IK restarts
+};
+
+struct ContactResidual {
+  std::string part;
+  double distance_m = 0.0;        // pad point (finger) or patch plane (palm) to the contact [m]
+  double normal_error_rad = 0.0;  // angle between the pad outward normal (palm normal) and n_W
+  Eigen::Vector3d p_W_pad = Eigen::Vector3d::Zero();  // where the pad (patch point nearest the contact) is
+};
+
+struct JointMargin {
+  std::string joint;
+  double value = 0.0;    // [rad or m]
+  double margin = 0.0;   // distance to the nearer limit (negative: outside) [rad or m]
+};
+
+struct GraspPose {
+  bool feasible = false;
+  std::string reason;                 // empty when feasible; otherwise why not (the first failed check)
+  std::string grasp_type;
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();   // palm link pose at the grasp
+  Eigen::VectorXd q;                  // full configuration (nq): arm joints (if solved) and hand joints
+  Eigen::Vector3d approach_W = Eigen::Vector3d::UnitZ();    // unit direction the palm moves in along the approach
+  Eigen::Isometry3d pre_grasp_X_WP = Eigen::Isometry3d::Identity();  // X_WP moved by -pre_grasp_distance * approach
+  Eigen::VectorXd q_pre_grasp;        // hand opened by pre_grasp_opening_rad, arm (if solved) for pre_grasp_X_WP
+  std::vector<ContactResidual> residuals;  // one per input contact, in input order (palm contacts included)
+  double max_residual_m = 0.0;        // over finger contacts
+  std::vector<JointMargin> margins;   // hand joints (free, in finger order), then arm joints
+  double min_margin = 0.0;            // smallest of margins
+  double penetration_m = 0.0;         // deepest link surface sample inside the object at the grasp [m]
+  std::string deepest_link;           // link of that sample (empty if none inside)
+  double approach_penetration_m = 0.0;  // same for the opened hand along the approach line (informative)
+  bool arm_solved = false;            // arm IK converged (always false without an arm or when not asked)
+  double arm_position_error_m = 0.0, arm_orientation_error_rad = 0.0;
+  double cost = 0.0;                  // final least-squares cost of the chosen seed
+  int seeds_tried = 0;
+};
+
+// Solves the grasp. grasp_type names a preshape of desc ("pinch", ...); contacts name fingers of desc (finger
+// names, or "thumb" for the role-thumb finger) or "palm". Never throws on an infeasible grasp: the result says
+// why. Throws std::invalid_argument for an unknown grasp type, an unknown part name or no finger contact.
+GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& grasp_type,
+                           std::span<const GraspPoseContact> contacts, const ObjectModel& object,
+                           const Eigen::Isometry3d& X_WO, const GraspPoseOptions& options = {});
+
+// Deepest surface sample of the hand's links (the palm and every link below it, hand joints from q, the palm at
+// X_WP) inside the object [m]; 0 when nothing penetrates. link_out gets the link's name. Samples are spaced about
+// sample_spacing_m on each collision shape. Meshes use ray casting (the first hit's facing tells inside).
+double robot_penetration(const RobotDescription& desc, const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WP,
+                         const ObjectModel& object, const Eigen::Isometry3d& X_WO, double sample_spacing_m,
+                         std::string* link_out = nullptr);
+
+// Signed distance of a world point to the object's surface (negative inside) for primitive objects; for meshes
+// the depth estimate of ray casts (exact sign, distance an upper bound inside, +inf for outside points).
+double object_signed_distance(const ObjectModel& object, const Eigen::Isometry3d& X_WO, const Eigen::Vector3d& p_W);
+
+}  // namespace graspsim
