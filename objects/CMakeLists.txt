@@ -4,6 +4,7 @@ add_library(graspsim_objects
   ray_caster.cpp
   fit.cpp
   object_model.cpp
+  mass_properties.cpp
 )
 target_include_directories(graspsim_objects PUBLIC ${GRASPSIM_INCLUDE_ROOT})
 target_link_libraries(graspsim_objects
