@@ -1,6 +1,9 @@
 # Bullet is PRIVATE: sim's public headers never include Bullet, so no other target sees its precision macro.
 add_library(graspsim_sim
   physics_settings.cpp
+  shapes.cpp
+  world.cpp
+  trial.cpp
 )
 target_include_directories(graspsim_sim PUBLIC ${GRASPSIM_INCLUDE_ROOT})
 target_link_libraries(graspsim_sim

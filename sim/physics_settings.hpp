@@ -9,6 +9,9 @@ struct PhysicsSettings {
   int solver_iterations = 20;
   double gravity_mps2 = 9.81;
   bool friction_anchors = true; // CF_HAS_FRICTION_ANCHOR on fingers and object: stops creeping slip
+  bool self_collision = false;  // robot links colliding with each other (adjacent links never do)
+  double deep_penetration_m = 0.005;  // a contact deeper than this is counted as physics trouble
+  double link_damping = 0.0;    // btMultiBody linear and angular damping (Bullet's default 0.04 is not physical)
 };
 
 }  // namespace graspsim

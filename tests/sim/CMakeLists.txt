@@ -1,1 +1,2 @@
-# sim tests are added here
+graspsim_add_test(test_sim_world SOURCES test_world.cpp LIBS graspsim_sim)
+graspsim_add_test(test_sim_trial SOURCES test_trial.cpp LIBS graspsim_sim)

@@ -1,0 +1,167 @@
+#include "sim/shapes.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <LinearMath/btConvexHullComputer.h>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "HACD/hacdHACD.h"
+
+namespace graspsim {
+
+MassProperties mesh_mass_properties(const std::vector<Eigen::Vector3d>& vertices,
+                                    const std::vector<Eigen::Vector3i>& triangles, double density) {
+  // Signed tetrahedra from a reference point (the first vertex, for conditioning) to each triangle.
+  MassProperties out;
+  if (vertices.empty() || triangles.empty()) return out;
+  const Eigen::Vector3d ref = vertices.front();
+  double volume = 0.0;
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();  // integral of p p^T dV (relative to ref)
+  for (const Eigen::Vector3i& t : triangles) {
+    const Eigen::Vector3d a = vertices[t[0]] - ref, b = vertices[t[1]] - ref, c = vertices[t[2]] - ref;
+    const double v = a.dot(b.cross(c)) / 6.0;
+    volume += v;
+    first += v * (a + b + c) / 4.0;
+    // Integral over the tetrahedron (0, a, b, c) of p p^T = v/20 (sum x x^T + (sum x)(sum x)^T).
+    const Eigen::Vector3d s = a + b + c;
+    second += v / 20.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
+  }
+  out.volume = volume;
+  if (volume <= 0.0) return out;
+  const Eigen::Vector3d com_rel = first / volume;
+  out.centroid = ref + com_rel;
+  const Eigen::Matrix3d cov = second - volume * com_rel * com_rel.transpose();  // about the centroid
+  out.inertia = density * (cov.trace() * Eigen::Matrix3d::Identity() - cov);
+  return out;
+}
+
+void principal_axes(const Eigen::Matrix3d& inertia, Eigen::Matrix3d& R, Eigen::Vector3d& diagonal) {
+  const Eigen::Matrix3d sym = 0.5 * (inertia + inertia.transpose());
+  const double off = std::abs(sym(0, 1)) + std::abs(sym(0, 2)) + std::abs(sym(1, 2));
+  if (off <= 1e-15 * std::max(1e-30, sym.diagonal().cwiseAbs().maxCoeff())) {
+    R.setIdentity();  // already diagonal: keep the frame (no axis permutation)
+    diagonal = sym.diagonal();
+    return;
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(sym);
+  R = solver.eigenvectors();
+  diagonal = solver.eigenvalues();
+  if (R.determinant() < 0.0) R.col(2) = -R.col(2);
+}
+
+std::vector<Eigen::Vector3d> convex_hull_vertices(const std::vector<Eigen::Vector3d>& points) {
+  std::vector<Eigen::Vector3d> out;
+  if (points.size() < 4) return points;
+  btConvexHullComputer hull;
+  hull.compute(points.data()->data(), static_cast<int>(sizeof(Eigen::Vector3d)), static_cast<int>(points.size()), 0.0,
+               0.0);
+  out.reserve(hull.vertices.size());
+  for (int i = 0; i < hull.vertices.size(); ++i) {
+    const btVector3& v = hull.vertices[i];
+    out.emplace_back(v.x(), v.y(), v.z());
+  }
+  return out;
+}
+
+TriangleMesh convex_hull_mesh(const std::vector<Eigen::Vector3d>& points) {
+  TriangleMesh mesh;
+  if (points.size() < 4) return mesh;
+  btConvexHullComputer hull;
+  hull.compute(points.data()->data(), static_cast<int>(sizeof(Eigen::Vector3d)), static_cast<int>(points.size()), 0.0,
+               0.0);
+  for (int i = 0; i < hull.vertices.size(); ++i) {
+    const btVector3& v = hull.vertices[i];
+    mesh.vertices.emplace_back(v.x(), v.y(), v.z());
+  }
+  for (int f = 0; f < hull.faces.size(); ++f) {
+    // Walk the face's edge ring and fan-triangulate it (faces are counter-clockwise seen from outside).
+    const btConvexHullComputer::Edge* start = &hull.edges[hull.faces[f]];
+    const btConvexHullComputer::Edge* edge = start->getNextEdgeOfFace();
+    const int v0 = start->getSourceVertex();
+    int v1 = edge->getSourceVertex();
+    edge = edge->getNextEdgeOfFace();
+    while (edge != start) {
+      const int v2 = edge->getSourceVertex();
+      mesh.triangles.emplace_back(v0, v1, v2);
+      v1 = v2;
+      edge = edge->getNextEdgeOfFace();
+    }
+  }
+  return mesh;
+}
+
+std::vector<std::vector<Eigen::Vector3d>> convex_decomposition(const TriangleMesh& mesh, double concavity) {
+  std::vector<HACD::Vec3<HACD::Real>> points(mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+    points[i] = HACD::Vec3<HACD::Real>(mesh.vertices[i].x(), mesh.vertices[i].y(), mesh.vertices[i].z());
+  std::vector<HACD::Vec3<long>> triangles(mesh.triangles.size());
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
+    triangles[i] = HACD::Vec3<long>(mesh.triangles[i][0], mesh.triangles[i][1], mesh.triangles[i][2]);
+  HACD::HACD hacd;
+  hacd.SetPoints(points.data());
+  hacd.SetNPoints(points.size());
+  hacd.SetTriangles(triangles.data());
+  hacd.SetNTriangles(triangles.size());
+  hacd.SetCompacityWeight(0.1);
+  hacd.SetVolumeWeight(0.0);
+  hacd.SetNClusters(2);
+  hacd.SetNVerticesPerCH(64);
+  hacd.SetConcavity(concavity);  // in HACD's normalised units (the mesh is scaled to 1000)
+  hacd.SetAddExtraDistPoints(true);
+  hacd.SetAddNeighboursDistPoints(true);
+  hacd.SetAddFacesPoints(true);
+  std::vector<std::vector<Eigen::Vector3d>> pieces;
+  if (!hacd.Compute()) return pieces;
+  const std::size_t n = hacd.GetNClusters();
+  for (std::size_t c = 0; c < n; ++c) {
+    std::vector<HACD::Vec3<HACD::Real>> ch_points(hacd.GetNPointsCH(c));
+    std::vector<HACD::Vec3<long>> ch_triangles(hacd.GetNTrianglesCH(c));
+    if (ch_points.size() < 4) continue;
+    hacd.GetCH(c, ch_points.data(), ch_triangles.data());
+    std::vector<Eigen::Vector3d> piece;
+    piece.reserve(ch_points.size());
+    for (const auto& p : ch_points) piece.emplace_back(p.X(), p.Y(), p.Z());
+    pieces.push_back(std::move(piece));
+  }
+  return pieces;
+}
+
+double min_along(const SimShape& shape, const Eigen::Isometry3d& X_WF, const Eigen::Vector3d& d_W) {
+  const Eigen::Isometry3d X_WS = X_WF * shape.X_FS;
+  const Eigen::Vector3d d = X_WS.linear().transpose() * d_W;  // direction in the shape frame
+  const double c = d.dot(X_WS.translation());
+  switch (shape.kind) {
+    case SimShape::Kind::box:
+      return c - shape.half_extents.cwiseProduct(d.cwiseAbs()).sum();
+    case SimShape::Kind::sphere:
+      return c - shape.radius * d.norm();
+    case SimShape::Kind::cylinder: {
+      const double radial = std::sqrt(std::max(0.0, d.squaredNorm() - d.z() * d.z()));
+      return c - std::abs(d.z()) * shape.height / 2 - shape.radius * radial;
+    }
+    case SimShape::Kind::cone: {
+      const double radial = std::sqrt(std::max(0.0, d.squaredNorm() - d.z() * d.z()));
+      const double apex = d.z() * shape.height / 2;
+      const double base = -d.z() * shape.height / 2 - shape.radius * radial;
+      return c + std::min(apex, base);
+    }
+    case SimShape::Kind::convex: {
+      double m = std::numeric_limits<double>::infinity();
+      for (const Eigen::Vector3d& p : shape.points) m = std::min(m, d.dot(p));
+      return c + m;
+    }
+  }
+  return c;
+}
+
+std::vector<int> subtree_links(const RobotModel& model, int root) {
+  std::vector<int> out{root};
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    for (int j : model.links[out[i]].child_joints) out.push_back(model.joints[j].child_link);
+  }
+  return out;
+}
+
+}  // namespace graspsim

@@ -1,0 +1,346 @@
+#include "sim/trial.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <numbers>
+#include <stdexcept>
+
+#include "robots/kinematics.hpp"
+
+namespace graspsim {
+namespace {
+
+double smooth_step(double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);  // quintic: zero velocity and acceleration at both ends
+}
+
+Eigen::Isometry3d interpolate(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double s) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = (1.0 - s) * a.translation() + s * b.translation();
+  const Eigen::Quaterniond qa(a.linear()), qb(b.linear());
+  X.linear() = qa.slerp(s, qb).toRotationMatrix();
+  return X;
+}
+
+double angle_deg(const Eigen::Matrix3d& R) {
+  return Eigen::AngleAxisd(R).angle() * 180.0 / std::numbers::pi;
+}
+
+class TrialRunner {
+ public:
+  TrialRunner(std::shared_ptr<const WorldModel> model, const TrialGrasp& grasp, const TrialSettings& ts)
+      : model_(model), world_(model), g_(grasp), ts_(ts), robot_(*model->robot),
+        floating_(model->base_mode == BaseMode::floating), dt_(model->physics.time_step_s) {
+    if (g_.palm_link < 0 || model->body_of_link.at(g_.palm_link) < 0)
+      throw std::invalid_argument("run_trial: the palm link is not simulated");
+    if (!floating_) {
+      if (g_.q_arm_home.size() != static_cast<long>(g_.arm_joints.size()) ||
+          g_.q_arm_pregrasp.size() != static_cast<long>(g_.arm_joints.size()))
+        throw std::invalid_argument("run_trial: arm mode needs home and pre-grasp arm joints");
+      q_cmd_ = Eigen::VectorXd::Zero(robot_.nq);
+    }
+  }
+
+  TrialResult run() {
+    const Eigen::Isometry3d X_WO_nominal = model_->X_WO0;
+    Eigen::Isometry3d X_WP_grasp = X_WO_nominal * g_.X_OP;
+    const Eigen::Vector3d approach_W0 = X_WP_grasp.linear() * g_.approach_P.normalized();
+    Eigen::Isometry3d X_WP_pre = X_WP_grasp;
+    X_WP_pre.translation() -= ts_.pregrasp_backoff_m * approach_W0;
+
+    // Initial configuration: fingers open, arm at home or the hand at the pre-grasp.
+    for (const auto& [j, q] : g_.finger_q) {
+      if (!world_.simulated(j) || robot_.joints[j].mimic) continue;
+      const double open = open_value(j, q);
+      world_.reset_joint(j, open);
+      world_.set_position_target(j, open, 0.0, ts_.hand_kp);
+    }
+    if (floating_) {
+      X_PB_ = world_.link_pose(g_.palm_link).inverse() * world_.base_pose();
+      command_palm(X_WP_pre);
+    } else {
+      for (std::size_t i = 0; i < g_.arm_joints.size(); ++i) {
+        world_.reset_joint(g_.arm_joints[i], g_.q_arm_home[i]);
+        q_cmd_[robot_.joints[g_.arm_joints[i]].q_index] = g_.q_arm_home[i];
+      }
+      command_arm(g_.q_arm_home, Eigen::VectorXd::Zero(g_.arm_joints.size()));
+    }
+
+    // Settle the object on the table.
+    run_for(ts_.settle_s, [](double) {});
+    const Eigen::Isometry3d X_WO_settled = world_.object_pose();
+    X_WP_grasp = X_WO_settled * g_.X_OP;
+    const Eigen::Vector3d approach_W = X_WP_grasp.linear() * g_.approach_P.normalized();
+    X_WP_pre = X_WP_grasp;
+    X_WP_pre.translation() -= ts_.pregrasp_backoff_m * approach_W;
+
+    if (!floating_) {
+      // Home to pre-grasp on a smooth joint-space trajectory.
+      const Eigen::VectorXd q0 = g_.q_arm_home, q1 = g_.q_arm_pregrasp;
+      const double T = std::max(ts_.home_to_pregrasp_s, dt_);
+      run_for(T, [&](double t) {
+        const double s = smooth_step(t / T);
+        const double ds = (smooth_step((t + dt_) / T) - s) / dt_;
+        command_arm(q0 + s * (q1 - q0), ds * (q1 - q0));
+      });
+      for (std::size_t i = 0; i < g_.arm_joints.size(); ++i) q_cmd_[robot_.joints[g_.arm_joints[i]].q_index] = q1[i];
+      // Hold a moment at the pre-grasp, tracking the Cartesian pre-grasp pose from here on.
+      run_for(0.1, [&](double) { command_palm(X_WP_pre); });
+    }
+
+    // Approach along a straight line.
+    {
+      const double T = std::max(ts_.approach_s, dt_);
+      run_for(T, [&](double t) {
+        command_palm(interpolate(X_WP_pre, X_WP_grasp, smooth_step((t + dt_) / T)));
+        result_.palm_tracking_error_m = std::max(
+            result_.palm_tracking_error_m,
+            (world_.link_pose(g_.palm_link).translation() - interpolate(X_WP_pre, X_WP_grasp, smooth_step(t / T)).translation()).norm());
+      });
+    }
+
+    // Close until contact, then hold with the grip effort.
+    PhaseObservation close{"close"};
+    for (const auto& [j, sign] : g_.closing_sign) {
+      if (!world_.simulated(j) || robot_.joints[j].mimic || sign == 0) continue;
+      world_.set_velocity_target(j, sign * ts_.close_speed_rad_s, grip_effort(j));
+    }
+    {
+      double still_since = -1.0;
+      const double t0 = world_.time();
+      while (world_.time() - t0 < ts_.close_max_s) {
+        command_palm(X_WP_grasp);
+        step();
+        const double t = world_.time() - t0;
+        bool still = true;
+        for (const auto& [j, sign] : g_.closing_sign)
+          if (world_.simulated(j) && sign != 0 && std::abs(world_.joint_velocity(j)) > 0.02) still = false;
+        if (!still) still_since = -1.0;
+        else if (still_since < 0.0) still_since = t;
+        if (t >= ts_.close_min_s && still_since >= 0.0 && t - still_since >= 0.1) break;
+      }
+    }
+    X_PO_ref_ = world_.link_pose(g_.palm_link).inverse() * world_.object_pose();
+    fill(close, world_.object_contacts());
+    close.held = close.hand_links_touching >= ts_.min_hand_links;
+    close.ran = true;
+    result_.phases.push_back(close);
+    const double z_before_lift = world_.object_pose().translation().z();
+
+    // Lift, then hold.
+    monitoring_ = true;
+    begin_phase("lift");
+    Eigen::Isometry3d X_WP_lift = X_WP_grasp;
+    X_WP_lift.translation().z() += ts_.lift_m;
+    {
+      const double T = std::max(ts_.lift_s, dt_);
+      run_for(T, [&](double t) { command_palm(interpolate(X_WP_grasp, X_WP_lift, smooth_step((t + dt_) / T))); });
+      table_check_ = true;
+      run_for(ts_.hold_s, [&](double) { command_palm(X_WP_lift); });
+    }
+    result_.object_lift_m = world_.object_pose().translation().z() - z_before_lift;
+    end_phase();
+    result_.held_after_lift = !dropped_;
+
+    // Gravity along the six palm axes.
+    begin_phase("gravity");
+    if (ts_.gravity_test && !(dropped_ && ts_.stop_after_drop)) {
+      const Eigen::Matrix3d R_WP = world_.link_pose(g_.palm_link).linear();
+      const double gmag = model_->physics.gravity_mps2;
+      for (int axis = 0; axis < 3 && !(dropped_ && ts_.stop_after_drop); ++axis) {
+        for (double sign : {1.0, -1.0}) {
+          if (dropped_ && ts_.stop_after_drop) break;
+          world_.set_gravity(gmag * sign * R_WP.col(axis));
+          run_for(ts_.gravity_phase_s, [&](double) { command_palm(X_WP_lift); });
+        }
+      }
+      world_.set_gravity(Eigen::Vector3d(0, 0, -gmag));
+      run_for(0.2, [&](double) { command_palm(X_WP_lift); });
+    }
+    end_phase();
+    result_.held_after_gravity = !dropped_ && result_.held_after_lift;
+
+    // Shake: translations along, then rotations about, the three palm axes.
+    begin_phase("shake");
+    if (ts_.shake_test && !(dropped_ && ts_.stop_after_drop)) {
+      const double two_pi = 2.0 * std::numbers::pi;
+      for (int axis = 0; axis < 3 && !(dropped_ && ts_.stop_after_drop); ++axis) {
+        const double T = ts_.shake_cycles / ts_.shake_translation_hz;
+        run_for(T, [&](double t) {
+          Eigen::Isometry3d X = X_WP_lift;
+          X.translation() += X_WP_lift.linear().col(axis) * ts_.shake_translation_m *
+                             std::sin(two_pi * ts_.shake_translation_hz * (t + dt_));
+          command_palm(X);
+        });
+      }
+      for (int axis = 0; axis < 3 && !(dropped_ && ts_.stop_after_drop); ++axis) {
+        const double T = ts_.shake_cycles / ts_.shake_rotation_hz;
+        const double amplitude = ts_.shake_rotation_deg * std::numbers::pi / 180.0;
+        run_for(T, [&](double t) {
+          Eigen::Isometry3d X = X_WP_lift;
+          const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis);
+          X.linear() = X_WP_lift.linear() *
+                       Eigen::AngleAxisd(amplitude * std::sin(two_pi * ts_.shake_rotation_hz * (t + dt_)), e).toRotationMatrix();
+          command_palm(X);
+        });
+      }
+      run_for(0.2, [&](double) { command_palm(X_WP_lift); });
+    }
+    end_phase();
+    result_.held_after_shake = !dropped_ && result_.held_after_gravity;
+
+    if (!dropped_) {
+      const auto [slip, rot] = relative_motion();
+      result_.slip_m = slip;
+      result_.rotation_deg = rot;
+    }
+    result_.health = world_.health();
+    result_.max_penetration_m = world_.health().max_penetration_m;
+    result_.sim_time_s = world_.time();
+    result_.steps = world_.steps();
+    return std::move(result_);
+  }
+
+ private:
+  double open_value(int j, double q) const {
+    auto it = g_.closing_sign.find(j);
+    if (it == g_.closing_sign.end() || it->second == 0) return q;
+    const Joint& joint = robot_.joints[j];
+    double open = q - it->second * ts_.finger_open_rad;
+    if (joint.lower < joint.upper) open = std::clamp(open, joint.lower, joint.upper);
+    return open;
+  }
+
+  double grip_effort(int j) const { return ts_.grip_effort_fraction * model_->joint_effort[j]; }
+
+  void command_arm(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+    for (std::size_t i = 0; i < g_.arm_joints.size(); ++i)
+      world_.set_position_target(g_.arm_joints[i], q[i], qd[i], ts_.arm_kp);
+  }
+
+  // Drives the palm toward X_WP (reached at the next step): the floating base directly, or the arm by
+  // resolved-rate damped least squares on the commanded joint vector.
+  void command_palm(const Eigen::Isometry3d& X_WP) {
+    if (floating_) {
+      world_.set_base_target(X_WP * X_PB_);
+      return;
+    }
+    const Eigen::VectorXd q_before = q_cmd_;
+    const int n = static_cast<int>(g_.arm_joints.size());
+    for (int iter = 0; iter < 2; ++iter) {
+      const std::vector<Eigen::Isometry3d> X = forward_kinematics(robot_, q_cmd_, model_->X_WB0);
+      const Eigen::Isometry3d& X_now = X[g_.palm_link];
+      Eigen::Matrix<double, 6, 1> err;
+      err.head<3>() = X_WP.translation() - X_now.translation();
+      err.tail<3>() = rotation_error(X_WP.linear(), X_now.linear());
+      if (err.head<3>().norm() < 1e-6 && err.tail<3>().norm() < 1e-5) break;
+      const Eigen::MatrixXd J = geometric_jacobian(robot_, X, g_.palm_link);
+      Eigen::MatrixXd Ja(6, n);
+      for (int i = 0; i < n; ++i) Ja.col(i) = J.col(robot_.joints[g_.arm_joints[i]].q_index);
+      const double lambda2 = 1e-4;
+      const Eigen::Matrix<double, 6, 6> A = Ja * Ja.transpose() + lambda2 * Eigen::Matrix<double, 6, 6>::Identity();
+      const Eigen::VectorXd dq = Ja.transpose() * A.ldlt().solve(err);
+      for (int i = 0; i < n; ++i) {
+        const Joint& joint = robot_.joints[g_.arm_joints[i]];
+        double& q = q_cmd_[joint.q_index];
+        q += dq[i];
+        if (joint.type != JointType::continuous && joint.lower < joint.upper) q = std::clamp(q, joint.lower, joint.upper);
+      }
+    }
+    Eigen::VectorXd q(n), qd(n);
+    for (int i = 0; i < n; ++i) {
+      const int qi = robot_.joints[g_.arm_joints[i]].q_index;
+      q[i] = q_cmd_[qi];
+      qd[i] = (q_cmd_[qi] - q_before[qi]) / dt_;
+    }
+    command_arm(q, qd);
+  }
+
+  std::pair<double, double> relative_motion() const {
+    const Eigen::Isometry3d X_PO = world_.link_pose(g_.palm_link).inverse() * world_.object_pose();
+    return {(X_PO.translation() - X_PO_ref_.translation()).norm(), angle_deg(X_PO_ref_.linear().transpose() * X_PO.linear())};
+  }
+
+  void step() {
+    world_.step();
+    if (!monitoring_) return;
+    const ObjectContacts c = world_.object_contacts();
+    phase_.max_penetration_m = std::max(phase_.max_penetration_m, c.max_penetration_m);
+    if (dropped_) return;
+    const auto [slip, rot] = relative_motion();
+    std::string reason;
+    if (table_check_ && c.table_touching) reason = "table";
+    if (c.hand_links_touching < ts_.min_hand_links) {
+      if (lost_since_ < 0.0) lost_since_ = world_.time();
+      if (world_.time() - lost_since_ > ts_.contact_loss_grace_s && reason.empty()) reason = "contacts";
+    } else {
+      lost_since_ = -1.0;
+    }
+    if (reason.empty() && slip > ts_.drop_distance_m) reason = "slip";
+    if (reason.empty() && rot > ts_.drop_rotation_deg) reason = "rotation";
+    if (!reason.empty()) {
+      dropped_ = true;
+      result_.drop_reason = reason;
+      result_.drop_time_s = world_.time();
+      result_.slip_m = slip;
+      result_.rotation_deg = rot;
+    }
+  }
+
+  void run_for(double duration, const std::function<void(double)>& command) {
+    const long n = std::lround(duration / dt_);
+    for (long i = 0; i < n; ++i) {
+      if (dropped_ && ts_.stop_after_drop) return;
+      command(static_cast<double>(i) * dt_);
+      step();
+    }
+  }
+
+  void fill(PhaseObservation& p, const ObjectContacts& c) const {
+    p.contact_points = c.hand_points;
+    p.hand_links_touching = c.hand_links_touching;
+    p.contact_force_n = c.hand_force_n;
+    p.end_time_s = world_.time();
+    const auto [slip, rot] = relative_motion();
+    p.slip_m = slip;
+    p.rotation_deg = rot;
+  }
+
+  void begin_phase(const std::string& name) {
+    phase_ = PhaseObservation{};
+    phase_.name = name;
+    phase_.ran = !(dropped_ && ts_.stop_after_drop);
+  }
+  void end_phase() {
+    fill(phase_, world_.object_contacts());
+    phase_.held = !dropped_;
+    result_.phases.push_back(phase_);
+  }
+
+  std::shared_ptr<const WorldModel> model_;
+  World world_;
+  const TrialGrasp& g_;
+  const TrialSettings& ts_;
+  const RobotModel& robot_;
+  bool floating_;
+  double dt_;
+  Eigen::Isometry3d X_PB_ = Eigen::Isometry3d::Identity();
+  Eigen::VectorXd q_cmd_;
+  Eigen::Isometry3d X_PO_ref_ = Eigen::Isometry3d::Identity();
+  bool monitoring_ = false, table_check_ = false, dropped_ = false;
+  double lost_since_ = -1.0;
+  PhaseObservation phase_;
+  TrialResult result_;
+};
+
+}  // namespace
+
+TrialResult run_trial(std::shared_ptr<const WorldModel> model, const TrialGrasp& grasp, const TrialSettings& settings) {
+  TrialRunner runner(std::move(model), grasp, settings);
+  return runner.run();
+}
+
+}  // namespace graspsim

@@ -1,0 +1,83 @@
+#pragma once
+// One grasp trial in physics (issue 4, steps 1-7): approach, close, lift and hold, six gravity directions in the
+// palm frame, shake; held or dropped after every phase.
+//
+// The trial knows nothing of the planner: it takes a grasp as a palm pose in the object frame plus finger and
+// arm joint values (what the robot's grasp pose solver returns) and reports observations as plain values. The
+// caller carries the prediction (force closure, J, epsilon) alongside.
+#include <Eigen/Geometry>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/world.hpp"
+
+namespace graspsim {
+
+// What to execute. Joint indices are RobotModel joints.
+struct TrialGrasp {
+  int palm_link = -1;
+  Eigen::Isometry3d X_OP = Eigen::Isometry3d::Identity();  // palm link frame at the grasp, in the object frame
+  Eigen::Vector3d approach_P = Eigen::Vector3d::UnitZ();   // unit: the palm moves along it to the object (palm frame)
+  std::map<int, double> finger_q;   // finger joints at the grasp (spread joints are held at these values)
+  std::map<int, int> closing_sign;  // closing finger joints: +1 / -1, the direction that closes
+  // Fixed base (arm) only: the arm joints, base to tool, and their values at home and at the pre-grasp.
+  std::vector<int> arm_joints;
+  Eigen::VectorXd q_arm_home, q_arm_pregrasp;
+};
+
+struct TrialSettings {
+  double settle_s = 0.3;            // object settles on the table (hand held at the pre-grasp / arm at home)
+  double home_to_pregrasp_s = 0.5;  // arm: joint-space move (kept short so trials are cheap)
+  double pregrasp_backoff_m = 0.06; // pre-grasp = grasp backed off along -approach
+  double approach_s = 0.5;
+  double finger_open_rad = 0.35;    // closing joints start this far open from the grasp values
+  double close_speed_rad_s = 1.5;
+  double close_min_s = 0.3, close_max_s = 1.5;
+  double grip_effort_fraction = 0.5;  // of each closing joint's effort limit, held from closing on
+  double lift_m = 0.15, lift_s = 1.0, hold_s = 2.0;
+  bool gravity_test = true;
+  double gravity_phase_s = 1.0;     // per direction: +x, -x, +y, -y, +z, -z of the palm frame
+  bool shake_test = true;
+  double shake_translation_m = 0.03, shake_translation_hz = 2.0;
+  double shake_rotation_deg = 15.0, shake_rotation_hz = 1.0;
+  int shake_cycles = 1;             // full periods per axis
+  double drop_distance_m = 0.02, drop_rotation_deg = 15.0;  // relative to the palm since closing
+  int min_hand_links = 2;
+  double contact_loss_grace_s = 0.1;  // fewer hand links than min for longer than this = dropped
+  double arm_kp = 0.1, hand_kp = 0.05;  // motor position gains (dimensionless, see NOTES)
+  bool stop_after_drop = true;      // skip the remaining phases once dropped
+};
+
+struct PhaseObservation {
+  std::string name;  // "close", "lift", "gravity", "shake"
+  bool held = false;
+  double slip_m = 0.0;        // object displacement relative to the palm since closing, at the phase's end
+  double rotation_deg = 0.0;  // object rotation relative to the palm since closing
+  int contact_points = 0;
+  int hand_links_touching = 0;
+  double contact_force_n = 0.0;
+  double max_penetration_m = 0.0;  // deepest contact during the phase
+  double end_time_s = 0.0;
+  bool ran = false;  // false when skipped after a drop
+};
+
+struct TrialResult {
+  std::vector<PhaseObservation> phases;
+  bool held_after_lift = false, held_after_gravity = false, held_after_shake = false;
+  double slip_m = 0.0, rotation_deg = 0.0;   // at the end (or at the drop)
+  double max_penetration_m = 0.0;            // whole trial
+  double drop_time_s = -1.0;                 // simulated time of the drop, -1 if held
+  std::string drop_reason;                   // "table", "contacts", "slip", "rotation", or empty
+  double sim_time_s = 0.0;
+  long steps = 0;
+  PhysicsHealth health;
+  double palm_tracking_error_m = 0.0;        // largest palm position error during approach (arm mode)
+  double object_lift_m = 0.0;                // object height gain at the end of the lift
+};
+
+// Runs the trial in a fresh World of the model. Thread-safe (shares only the read-only model).
+TrialResult run_trial(std::shared_ptr<const WorldModel> model, const TrialGrasp& grasp, const TrialSettings& settings);
+
+}  // namespace graspsim

@@ -1,0 +1,657 @@
+#include "sim/world.hpp"
+
+#include <btBulletDynamicsCommon.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <set>
+#include <stdexcept>
+
+#include "objects/error.hpp"
+#include "sim/shapes.hpp"
+
+namespace graspsim {
+namespace {
+
+constexpr int kRobotGroup = 1 << 6;
+constexpr int kObjectGroup = 1 << 7;
+constexpr int kTableGroup = 1 << 8;
+constexpr int kObjectTag = -2;
+constexpr int kTableTag = -3;
+constexpr double kMinLinkMass = 1e-3;     // kg, for links the URDF gives no inertial
+constexpr double kMinLinkInertia = 1e-7;  // kg m^2
+constexpr double kTouchDistance = 5e-4;   // m: a manifold point this close counts as touching
+
+btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+Eigen::Vector3d eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+btMatrix3x3 bt(const Eigen::Matrix3d& m) {
+  return btMatrix3x3(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2));
+}
+Eigen::Matrix3d eig(const btMatrix3x3& m) {
+  Eigen::Matrix3d r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r(i, j) = m[i][j];
+  return r;
+}
+btQuaternion btq(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return btQuaternion(q.x(), q.y(), q.z(), q.w());
+}
+btTransform bt(const Eigen::Isometry3d& X) { return btTransform(bt(Eigen::Matrix3d(X.linear())), bt(Eigen::Vector3d(X.translation()))); }
+Eigen::Isometry3d eig(const btTransform& t) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = eig(t.getBasis());
+  X.translation() = eig(t.getOrigin());
+  return X;
+}
+
+SimShape shape_from_geometry(const Geometry& g, const std::string& file, const std::string& link_name) {
+  SimShape s;
+  s.X_FS = g.X_LG;
+  switch (g.type) {
+    case Geometry::Type::box:
+      s.kind = SimShape::Kind::box;
+      s.half_extents = g.box_size / 2;
+      break;
+    case Geometry::Type::sphere:
+      s.kind = SimShape::Kind::sphere;
+      s.radius = g.radius;
+      break;
+    case Geometry::Type::cylinder:
+      s.kind = SimShape::Kind::cylinder;
+      s.radius = g.radius;
+      s.height = g.length;
+      break;
+    case Geometry::Type::mesh: {
+      if (!g.mesh) throw InputError(file, "link '" + link_name + "' collision mesh '" + g.mesh_path + "' is not loaded");
+      s.kind = SimShape::Kind::convex;
+      s.points = convex_hull_vertices(g.mesh->vertices);
+      if (s.points.size() < 4)
+        throw InputError(file, "link '" + link_name + "' collision mesh '" + g.mesh_path + "' is flat or empty");
+      break;
+    }
+  }
+  return s;
+}
+
+// Analytic mass properties of a primitive in its own frame (COM offset along z for the cone).
+void primitive_mass(const Primitive& p, double density, double& volume, Eigen::Vector3d& com_P, Eigen::Vector3d& I_unit) {
+  com_P.setZero();
+  switch (p.kind) {
+    case PrimitiveKind::box: {
+      const Eigen::Vector3d e = 2 * p.half_extents;
+      volume = e.prod();
+      I_unit = Eigen::Vector3d(e.y() * e.y() + e.z() * e.z(), e.x() * e.x() + e.z() * e.z(), e.x() * e.x() + e.y() * e.y()) / 12.0;
+      break;
+    }
+    case PrimitiveKind::sphere:
+      volume = 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius, 3);
+      I_unit = Eigen::Vector3d::Constant(0.4 * p.radius * p.radius);
+      break;
+    case PrimitiveKind::cylinder: {
+      volume = std::numbers::pi * p.radius * p.radius * p.height;
+      const double side = (3 * p.radius * p.radius + p.height * p.height) / 12.0;
+      I_unit = Eigen::Vector3d(side, side, 0.5 * p.radius * p.radius);
+      break;
+    }
+    case PrimitiveKind::cone: {
+      volume = std::numbers::pi * p.radius * p.radius * p.height / 3.0;
+      com_P = Eigen::Vector3d(0, 0, -p.height / 4.0);  // a quarter of the height above the base at -h/2
+      const double side = 3.0 / 20.0 * p.radius * p.radius + 3.0 / 80.0 * p.height * p.height;
+      I_unit = Eigen::Vector3d(side, side, 0.3 * p.radius * p.radius);
+      break;
+    }
+  }
+  (void)density;
+}
+
+}  // namespace
+
+ObjectPhysics object_physics(const ObjectModel& object, double default_density_kg_m3, double fallback_mass_kg) {
+  ObjectPhysics out;
+  double density = object.density_kg_m3.value_or(default_density_kg_m3);
+  if (object.primitive) {
+    const Primitive& p = *object.primitive;
+    double volume = 0.0;
+    Eigen::Vector3d com_P = Eigen::Vector3d::Zero(), I_unit = Eigen::Vector3d::Zero();
+    primitive_mass(p, density, volume, com_P, I_unit);
+    out.volume = volume;
+    out.mass = object.mass_kg.value_or(density * volume);
+    out.inertia = out.mass * I_unit;
+    out.X_OC = Eigen::Isometry3d::Identity();
+    out.X_OC.linear() = p.pose.linear();
+    out.X_OC.translation() = p.pose * com_P;
+    SimShape s;
+    s.X_FS = out.X_OC.inverse() * p.pose;
+    switch (p.kind) {
+      case PrimitiveKind::box: s.kind = SimShape::Kind::box; s.half_extents = p.half_extents; break;
+      case PrimitiveKind::sphere: s.kind = SimShape::Kind::sphere; s.radius = p.radius; break;
+      case PrimitiveKind::cylinder: s.kind = SimShape::Kind::cylinder; s.radius = p.radius; s.height = p.height; break;
+      case PrimitiveKind::cone: s.kind = SimShape::Kind::cone; s.radius = p.radius; s.height = p.height; break;
+    }
+    out.shapes.push_back(s);
+    out.convex_pieces = 1;
+    return out;
+  }
+  if (!object.mesh) throw InputError(object.source, "object has neither a primitive nor a mesh");
+  const TriangleMesh& mesh = *object.mesh;
+  MassProperties mp = mesh_mass_properties(mesh.vertices, mesh.triangles, 1.0);
+  const TriangleMesh hull = convex_hull_mesh(mesh.vertices);
+  const MassProperties hull_mp = mesh_mass_properties(hull.vertices, hull.triangles, 1.0);
+  if (hull_mp.volume <= 0.0) throw InputError(object.source, "object mesh is flat or empty");
+  const bool closed = mp.volume > 0.0;
+  if (!closed) mp = hull_mp;  // open mesh: use its hull for mass properties
+  out.volume = mp.volume;
+  out.mass = object.mass_kg.value_or(object.density_kg_m3 || object.mass_kg ? density * mp.volume
+                                                                            : default_density_kg_m3 * mp.volume);
+  if (!(out.mass > 0.0)) out.mass = fallback_mass_kg;
+  Eigen::Matrix3d R;
+  Eigen::Vector3d diag;
+  principal_axes(mp.inertia * (out.mass / mp.volume), R, diag);
+  out.inertia = diag.cwiseMax(1e-9);
+  out.X_OC = Eigen::Isometry3d::Identity();
+  out.X_OC.linear() = R;
+  out.X_OC.translation() = mp.centroid;
+  const Eigen::Isometry3d X_CO = out.X_OC.inverse();
+  std::vector<std::vector<Eigen::Vector3d>> pieces;
+  const bool convex = !closed || mp.volume >= 0.97 * hull_mp.volume;
+  if (convex) {
+    pieces.push_back(hull.vertices);
+  } else {
+    pieces = convex_decomposition(mesh);
+    if (pieces.empty()) pieces.push_back(hull.vertices);
+  }
+  for (auto& piece : pieces) {
+    SimShape s;
+    s.kind = SimShape::Kind::convex;
+    s.X_FS = Eigen::Isometry3d::Identity();
+    for (const Eigen::Vector3d& p : piece) s.points.push_back(X_CO * p);
+    out.shapes.push_back(std::move(s));
+  }
+  out.convex_pieces = static_cast<int>(out.shapes.size());
+  return out;
+}
+
+WorldModel make_world_model(std::shared_ptr<const RobotModel> robot_ptr, const ObjectModel& object,
+                            const WorldModelOptions& options) {
+  if (!robot_ptr) throw std::invalid_argument("make_world_model: no robot");
+  const RobotModel& robot = *robot_ptr;
+  WorldModel w;
+  w.robot = robot_ptr;
+  w.base_mode = options.base_mode;
+  w.physics = options.physics;
+  w.table = options.table;
+  w.object_friction = options.object_friction;
+  w.finger_friction = options.finger_friction;
+  w.spinning_friction = options.spinning_friction;
+  w.rolling_friction = options.rolling_friction;
+
+  const int root = options.base_mode == BaseMode::floating && options.floating_root_link >= 0 ? options.floating_root_link
+                                                                                            : robot.root_link;
+  if (options.base_mode == BaseMode::floating) {
+    w.X_WB0 = options.X_WB_floating;
+  } else {
+    w.X_WB0 = options.X_WR;
+    if (root != robot.root_link) throw std::invalid_argument("make_world_model: a fixed base starts at the root");
+  }
+  const std::vector<int> links = subtree_links(robot, root);
+  const std::set<int> hand(options.hand_links.begin(), options.hand_links.end());
+  w.body_of_link.assign(robot.links.size(), -1);
+  for (int link_index : links) {
+    const Link& link = robot.links[link_index];
+    SimBody b;
+    b.link = link_index;
+    b.joint = link_index == root ? -1 : link.parent_joint;
+    b.parent_body = b.joint < 0 ? -1 : w.body_of_link[robot.joints[b.joint].parent_link];
+    b.hand = hand.empty() || hand.count(link_index) > 0;
+    if (link.inertial && link.inertial->mass > 0.0) {
+      Eigen::Matrix3d R;
+      Eigen::Vector3d d;
+      principal_axes(link.inertial->inertia, R, d);
+      b.mass = link.inertial->mass;
+      b.principal_inertia = d.cwiseMax(kMinLinkInertia);
+      b.X_LC = link.inertial->X_LI;
+      b.X_LC.linear() = link.inertial->X_LI.linear() * R;
+    } else {
+      b.mass = kMinLinkMass;
+      b.principal_inertia = Eigen::Vector3d::Constant(kMinLinkInertia);
+    }
+    for (const Geometry& g : link.collisions) b.shapes.push_back(shape_from_geometry(g, robot.urdf_path, link.name));
+    w.body_of_link[link_index] = static_cast<int>(w.bodies.size());
+    w.bodies.push_back(std::move(b));
+  }
+  w.joint_effort.assign(robot.joints.size(), 0.0);
+  for (std::size_t j = 0; j < robot.joints.size(); ++j) {
+    double e = robot.joints[j].effort;
+    if (auto it = options.effort_overrides.find(static_cast<int>(j)); it != options.effort_overrides.end()) e = it->second;
+    if (!(e > 0.0)) e = options.default_effort;
+    w.joint_effort[j] = e * options.effort_scale;
+  }
+
+  ObjectPhysics op = object_physics(object, options.default_density_kg_m3, options.fallback_mass_kg);
+  w.object_name = object.name;
+  w.object_shapes = std::move(op.shapes);
+  w.X_OC = op.X_OC;
+  w.object_mass = op.mass;
+  w.object_inertia = op.inertia;
+  w.object_convex_pieces = op.convex_pieces;
+  // Rest the object on the table: its lowest point on the top face.
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  X_WO.linear() = options.R_WO;
+  X_WO.translation() = Eigen::Vector3d(options.object_xy_W.x(), options.object_xy_W.y(), 0.0);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const SimShape& s : w.object_shapes) lowest = std::min(lowest, min_along(s, X_WO * w.X_OC, Eigen::Vector3d::UnitZ()));
+  X_WO.translation().z() = options.table.top_center_W.z() - lowest;
+  w.X_WO0 = X_WO;
+  return w;
+}
+
+// ------------------------------------------------------------------------------------------------------------
+struct World::Impl {
+  const WorldModel* m = nullptr;
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::unique_ptr<btMultiBody> mb;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // per body
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
+  std::vector<btMultiBodyJointMotor*> motor_of_joint;  // per RobotModel joint, null if none
+  std::vector<std::vector<int>> followers;             // per RobotModel joint: mimic followers
+  std::unique_ptr<btMultiBodyFixedConstraint> base_constraint;
+  std::unique_ptr<btRigidBody> object;
+  std::unique_ptr<btRigidBody> table;
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_v;
+  long steps = 0;
+  PhysicsHealth health;
+
+  int bt_link(int body) const { return body - 1; }  // body 0 is the base (-1)
+
+  btCollisionShape* make_shape(const SimShape& s) {
+    std::unique_ptr<btCollisionShape> shape;
+    switch (s.kind) {
+      case SimShape::Kind::box: shape = std::make_unique<btBoxShape>(bt(s.half_extents)); break;
+      case SimShape::Kind::sphere: shape = std::make_unique<btSphereShape>(s.radius); break;
+      case SimShape::Kind::cylinder:
+        shape = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, s.height / 2));
+        break;
+      case SimShape::Kind::cone: shape = std::make_unique<btConeShapeZ>(s.radius, s.height); break;
+      case SimShape::Kind::convex: {
+        auto hull = std::make_unique<btConvexHullShape>();
+        for (const Eigen::Vector3d& p : s.points) hull->addPoint(bt(p), false);
+        hull->recalcLocalAabb();
+        hull->setMargin(0.001);
+        shape = std::move(hull);
+        break;
+      }
+    }
+    if (s.kind == SimShape::Kind::box || s.kind == SimShape::Kind::cylinder || s.kind == SimShape::Kind::cone)
+      shape->setMargin(std::min<double>(0.001, shape->getMargin()));
+    btCollisionShape* raw = shape.get();
+    shapes.push_back(std::move(shape));
+    return raw;
+  }
+
+  // A compound of the shapes (frames in F), expressed in frame C (X_FC given).
+  btCollisionShape* make_compound(const std::vector<SimShape>& list, const Eigen::Isometry3d& X_FC) {
+    auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(list.size()));
+    const Eigen::Isometry3d X_CF = X_FC.inverse();
+    for (const SimShape& s : list) {
+      btCollisionShape* child = make_shape(s);
+      compound->addChildShape(bt(Eigen::Isometry3d(X_CF * s.X_FS * Eigen::Isometry3d::Identity())), child);
+    }
+    btCollisionShape* raw = compound.get();
+    shapes.push_back(std::move(compound));
+    return raw;
+  }
+
+  void update_link_transforms() {
+    mb->forwardKinematics(scratch_q, scratch_v);
+    mb->updateCollisionObjectWorldTransforms(scratch_q, scratch_v);
+  }
+
+  void record_penetration() {
+    const int n = dispatcher.getNumManifolds();
+    double deepest = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const btPersistentManifold* pm = dispatcher.getManifoldByIndexInternal(i);
+      for (int k = 0; k < pm->getNumContacts(); ++k) deepest = std::max(deepest, -pm->getContactPoint(k).getDistance());
+    }
+    health.max_penetration_m = std::max(health.max_penetration_m, deepest);
+    if (deepest > m->physics.deep_penetration_m) ++health.deep_penetration_steps;
+    const btVector3 p = object->getWorldTransform().getOrigin();
+    bool finite = std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
+    const btVector3 b = mb->getBaseWorldTransform().getOrigin();
+    finite = finite && std::isfinite(b.x()) && std::isfinite(b.y()) && std::isfinite(b.z());
+    for (int l = 0; l < mb->getNumLinks() && finite; ++l) finite = std::isfinite(mb->getJointPos(l));
+    if (!finite) ++health.nan_steps;
+  }
+};
+
+World::World(std::shared_ptr<const WorldModel> model) : model_(std::move(model)), impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  const WorldModel& m = *model_;
+  const RobotModel& robot = *m.robot;
+  s.m = model_.get();
+  s.world = std::make_unique<btMultiBodyDynamicsWorld>(&s.dispatcher, &s.broadphase, &s.solver, &s.config);
+  s.world->setGravity(btVector3(0, 0, -m.physics.gravity_mps2));
+  s.world->getSolverInfo().m_numIterations = m.physics.solver_iterations;
+
+  // --- robot ---
+  const int n_links = static_cast<int>(m.bodies.size()) - 1;
+  const SimBody& root = m.bodies.front();
+  const bool fixed = m.base_mode == BaseMode::fixed;
+  s.mb = std::make_unique<btMultiBody>(n_links, fixed ? 0.0 : root.mass,
+                                       fixed ? btVector3(0, 0, 0) : bt(root.principal_inertia), fixed, false);
+  s.mb->setBaseWorldTransform(bt(Eigen::Isometry3d(m.X_WB0 * root.X_LC)));
+  for (int b = 1; b <= n_links; ++b) {
+    const SimBody& body = m.bodies[b];
+    const SimBody& parent = m.bodies[body.parent_body];
+    const Joint& joint = robot.joints[body.joint];
+    // Parent COM frame Cp, joint frame J (= child link frame at q = 0), child COM frame C.
+    const Eigen::Isometry3d X_CpJ = parent.X_LC.inverse() * joint.X_PJ;
+    const Eigen::Isometry3d X_CL = body.X_LC.inverse();
+    const Eigen::Matrix3d R_CCp = X_CL.linear() * X_CpJ.linear().transpose();
+    const btQuaternion rot_parent_to_this = btq(R_CCp);
+    const btVector3 parent_com_to_pivot = bt(Eigen::Vector3d(X_CpJ.translation()));
+    const btVector3 pivot_to_com = bt(Eigen::Vector3d(X_CL.linear() * body.X_LC.translation()));
+    const btVector3 axis = bt(Eigen::Vector3d(X_CL.linear() * joint.axis));
+    switch (joint.type) {
+      case JointType::revolute:
+      case JointType::continuous:
+        s.mb->setupRevolute(s.bt_link(b), body.mass, bt(body.principal_inertia), s.bt_link(body.parent_body),
+                            rot_parent_to_this, axis, parent_com_to_pivot, pivot_to_com, true);
+        break;
+      case JointType::prismatic:
+        s.mb->setupPrismatic(s.bt_link(b), body.mass, bt(body.principal_inertia), s.bt_link(body.parent_body),
+                             rot_parent_to_this, axis, parent_com_to_pivot, pivot_to_com, true);
+        break;
+      case JointType::fixed:
+        s.mb->setupFixed(s.bt_link(b), body.mass, bt(body.principal_inertia), s.bt_link(body.parent_body),
+                         rot_parent_to_this, parent_com_to_pivot, pivot_to_com);
+        break;
+    }
+  }
+  s.mb->finalizeMultiDof();
+  s.mb->setCanSleep(false);
+  s.mb->setLinearDamping(m.physics.link_damping);
+  s.mb->setAngularDamping(m.physics.link_damping);
+  s.mb->setHasSelfCollision(m.physics.self_collision);
+  s.world->addMultiBody(s.mb.get());
+
+  const int robot_mask = kObjectGroup | kTableGroup | (m.physics.self_collision ? kRobotGroup : 0);
+  s.colliders.resize(m.bodies.size());
+  for (std::size_t b = 0; b < m.bodies.size(); ++b) {
+    const SimBody& body = m.bodies[b];
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(s.mb.get(), s.bt_link(static_cast<int>(b)));
+    int group = kRobotGroup, mask = robot_mask;
+    if (body.shapes.empty()) {
+      // A link without a collider is left out of the solver: give it a tiny one that collides with nothing.
+      SimShape tiny;
+      tiny.kind = SimShape::Kind::sphere;
+      tiny.radius = 1e-3;
+      collider->setCollisionShape(s.make_compound({tiny}, Eigen::Isometry3d::Identity()));
+      group = 0;
+      mask = 0;
+    } else {
+      collider->setCollisionShape(s.make_compound(body.shapes, body.X_LC));
+    }
+    collider->setUserIndex(body.link);
+    collider->setFriction(body.hand ? m.finger_friction : 1.0);
+    if (m.spinning_friction > 0.0) collider->setSpinningFriction(1.0);
+    if (m.rolling_friction > 0.0) collider->setRollingFriction(1.0);
+    if (m.physics.friction_anchors)
+      collider->setCollisionFlags(collider->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+    collider->setActivationState(DISABLE_DEACTIVATION);
+    s.world->addCollisionObject(collider.get(), group, mask);
+    if (b == 0)
+      s.mb->setBaseCollider(collider.get());
+    else
+      s.mb->getLink(s.bt_link(static_cast<int>(b))).m_collider = collider.get();
+    s.colliders[b] = std::move(collider);
+  }
+
+  // Motors, limits, gears.
+  const double dt = m.physics.time_step_s;
+  s.motor_of_joint.assign(robot.joints.size(), nullptr);
+  s.followers.assign(robot.joints.size(), {});
+  for (std::size_t b = 1; b < m.bodies.size(); ++b) {
+    const int j = m.bodies[b].joint;
+    const Joint& joint = robot.joints[j];
+    if (joint.type == JointType::fixed) continue;
+    const int link = s.bt_link(static_cast<int>(b));
+    if (joint.type != JointType::continuous && joint.lower < joint.upper) {
+      auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(s.mb.get(), link, joint.lower, joint.upper);
+      s.world->addMultiBodyConstraint(limit.get());
+      s.constraints.push_back(std::move(limit));
+    }
+    if (joint.mimic && m.body_of_link[robot.joints[joint.mimic->joint].child_link] >= 0) {
+      const int leader_body = m.body_of_link[robot.joints[joint.mimic->joint].child_link];
+      auto gear = std::make_unique<btMultiBodyGearConstraint>(s.mb.get(), link, s.mb.get(), s.bt_link(leader_body),
+                                                              btVector3(0, 0, 0), btVector3(0, 0, 0),
+                                                              btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
+      gear->setGearRatio(-joint.mimic->multiplier);
+      gear->setRelativePositionTarget(joint.mimic->offset);
+      gear->setErp(0.2);
+      gear->setMaxAppliedImpulse(1e3);
+      s.world->addMultiBodyConstraint(gear.get());
+      s.followers[joint.mimic->joint].push_back(j);
+      s.constraints.push_back(std::move(gear));
+      continue;
+    }
+    auto motor = std::make_unique<btMultiBodyJointMotor>(s.mb.get(), link, 0.0, m.joint_effort[j] * dt);
+    motor->setPositionTarget(0.0, 0.05);
+    motor->setVelocityTarget(0.0, 1.0);
+    s.world->addMultiBodyConstraint(motor.get());
+    s.motor_of_joint[j] = motor.get();
+    s.constraints.push_back(std::move(motor));
+  }
+  if (!fixed) {
+    const Eigen::Isometry3d X_WC = m.X_WB0 * root.X_LC;
+    s.base_constraint = std::make_unique<btMultiBodyFixedConstraint>(
+        s.mb.get(), -1, static_cast<btRigidBody*>(nullptr), btVector3(0, 0, 0), bt(Eigen::Vector3d(X_WC.translation())),
+        btMatrix3x3::getIdentity(), bt(Eigen::Matrix3d(X_WC.linear())));
+    s.base_constraint->setMaxAppliedImpulse(1e3 * dt * 100);
+    s.world->addMultiBodyConstraint(s.base_constraint.get());
+  }
+  s.update_link_transforms();
+
+  // --- object ---
+  {
+    btCollisionShape* shape = s.make_compound(m.object_shapes, Eigen::Isometry3d::Identity());
+    btRigidBody::btRigidBodyConstructionInfo info(m.object_mass, nullptr, shape, bt(m.object_inertia));
+    info.m_startWorldTransform = bt(Eigen::Isometry3d(m.X_WO0 * m.X_OC));
+    info.m_friction = m.object_friction;
+    info.m_spinningFriction = m.spinning_friction;
+    info.m_rollingFriction = m.rolling_friction;
+    s.object = std::make_unique<btRigidBody>(info);
+    s.object->setUserIndex(kObjectTag);
+    s.object->setActivationState(DISABLE_DEACTIVATION);
+    if (m.physics.friction_anchors)
+      s.object->setCollisionFlags(s.object->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+    s.world->addRigidBody(s.object.get(), kObjectGroup, kRobotGroup | kTableGroup);
+  }
+  // --- table ---
+  {
+    SimShape box;
+    box.kind = SimShape::Kind::box;
+    box.half_extents = m.table.half_extents;
+    btCollisionShape* shape = s.make_shape(box);
+    btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape);
+    Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
+    X_WT.translation() = m.table.top_center_W - Eigen::Vector3d(0, 0, m.table.half_extents.z());
+    info.m_startWorldTransform = bt(X_WT);
+    info.m_friction = m.table.friction;
+    s.table = std::make_unique<btRigidBody>(info);
+    s.table->setUserIndex(kTableTag);
+    s.world->addRigidBody(s.table.get(), kTableGroup, kRobotGroup | kObjectGroup);
+  }
+}
+
+World::~World() {
+  Impl& s = *impl_;
+  if (s.base_constraint) s.world->removeMultiBodyConstraint(s.base_constraint.get());
+  for (auto& c : s.constraints) s.world->removeMultiBodyConstraint(c.get());
+  for (auto& c : s.colliders) s.world->removeCollisionObject(c.get());
+  s.world->removeMultiBody(s.mb.get());
+  s.world->removeRigidBody(s.object.get());
+  s.world->removeRigidBody(s.table.get());
+}
+
+double World::time() const { return static_cast<double>(impl_->steps) * model_->physics.time_step_s; }
+long World::steps() const { return impl_->steps; }
+
+void World::step() {
+  const double dt = model_->physics.time_step_s;
+  impl_->world->stepSimulation(dt, 0, dt);
+  ++impl_->steps;
+  impl_->record_penetration();
+}
+
+bool World::simulated(int joint) const {
+  const RobotModel& r = *model_->robot;
+  if (joint < 0 || joint >= static_cast<int>(r.joints.size())) return false;
+  const int b = model_->body_of_link[r.joints[joint].child_link];
+  return b > 0 && model_->bodies[b].joint == joint && r.joints[joint].type != JointType::fixed;
+}
+
+namespace {
+int checked_body(const WorldModel& m, int joint) {
+  const RobotModel& r = *m.robot;
+  if (joint < 0 || joint >= static_cast<int>(r.joints.size()))
+    throw std::out_of_range("World: joint index " + std::to_string(joint));
+  const int b = m.body_of_link[r.joints[joint].child_link];
+  if (b <= 0 || m.bodies[b].joint != joint)
+    throw std::out_of_range("World: joint '" + r.joints[joint].name + "' is not simulated");
+  return b;
+}
+}  // namespace
+
+double World::joint_position(int joint) const {
+  const int b = checked_body(*model_, joint);
+  if (model_->robot->joints[joint].type == JointType::fixed) return 0.0;
+  return impl_->mb->getJointPos(impl_->bt_link(b));
+}
+
+double World::joint_velocity(int joint) const {
+  const int b = checked_body(*model_, joint);
+  if (model_->robot->joints[joint].type == JointType::fixed) return 0.0;
+  return impl_->mb->getJointVel(impl_->bt_link(b));
+}
+
+void World::reset_joint(int joint, double position) {
+  const RobotModel& r = *model_->robot;
+  const int b = checked_body(*model_, joint);
+  impl_->mb->setJointPos(impl_->bt_link(b), position);
+  impl_->mb->setJointVel(impl_->bt_link(b), 0.0);
+  if (auto* motor = impl_->motor_of_joint[joint]) motor->setPositionTarget(position, 0.05);
+  for (int f : impl_->followers[joint]) {
+    const Mimic& mm = *r.joints[f].mimic;
+    const int fb = checked_body(*model_, f);
+    impl_->mb->setJointPos(impl_->bt_link(fb), mm.multiplier * position + mm.offset);
+    impl_->mb->setJointVel(impl_->bt_link(fb), 0.0);
+  }
+  impl_->update_link_transforms();
+}
+
+void World::set_position_target(int joint, double position, double velocity, double kp, double max_effort) {
+  checked_body(*model_, joint);
+  btMultiBodyJointMotor* motor = impl_->motor_of_joint[joint];
+  if (!motor) throw std::invalid_argument("World: joint '" + model_->robot->joints[joint].name + "' has no motor");
+  motor->setPositionTarget(position, kp);
+  motor->setVelocityTarget(velocity, 1.0);
+  const double effort = max_effort < 0.0 ? model_->joint_effort[joint] : max_effort;
+  motor->setMaxAppliedImpulse(effort * model_->physics.time_step_s);
+}
+
+void World::set_velocity_target(int joint, double velocity, double max_effort) {
+  checked_body(*model_, joint);
+  btMultiBodyJointMotor* motor = impl_->motor_of_joint[joint];
+  if (!motor) throw std::invalid_argument("World: joint '" + model_->robot->joints[joint].name + "' has no motor");
+  motor->setPositionTarget(0.0, 0.0);
+  motor->setVelocityTarget(velocity, 1.0);
+  const double effort = max_effort < 0.0 ? model_->joint_effort[joint] : max_effort;
+  motor->setMaxAppliedImpulse(effort * model_->physics.time_step_s);
+}
+
+Eigen::Isometry3d World::link_pose(int link) const {
+  const int b = link >= 0 && link < static_cast<int>(model_->body_of_link.size()) ? model_->body_of_link[link] : -1;
+  if (b < 0) throw std::out_of_range("World: link " + std::to_string(link) + " is not simulated");
+  const Eigen::Isometry3d X_WC = eig(impl_->colliders[b]->getWorldTransform());
+  return X_WC * model_->bodies[b].X_LC.inverse();
+}
+
+Eigen::Isometry3d World::base_pose() const {
+  return eig(impl_->mb->getBaseWorldTransform()) * model_->bodies.front().X_LC.inverse();
+}
+
+Eigen::Isometry3d World::object_pose() const {
+  return eig(impl_->object->getWorldTransform()) * model_->X_OC.inverse();
+}
+
+Eigen::Vector3d World::object_velocity() const { return eig(impl_->object->getLinearVelocity()); }
+
+void World::set_base_target(const Eigen::Isometry3d& X_WB) {
+  if (!impl_->base_constraint) throw std::logic_error("World: set_base_target needs a floating base");
+  const Eigen::Isometry3d X_WC = X_WB * model_->bodies.front().X_LC;
+  impl_->base_constraint->setPivotInB(bt(Eigen::Vector3d(X_WC.translation())));
+  impl_->base_constraint->setFrameInB(bt(Eigen::Matrix3d(X_WC.linear())));
+}
+
+void World::set_gravity(const Eigen::Vector3d& g_W) {
+  impl_->world->setGravity(bt(g_W));
+  impl_->object->setGravity(bt(g_W));
+}
+
+ObjectContacts World::object_contacts() const {
+  ObjectContacts out;
+  const Impl& s = *impl_;
+  std::set<int> links;
+  const double dt = model_->physics.time_step_s;
+  const int n = s.dispatcher.getNumManifolds();
+  for (int i = 0; i < n; ++i) {
+    const btPersistentManifold* pm = s.dispatcher.getManifoldByIndexInternal(i);
+    const btCollisionObject* a = pm->getBody0();
+    const btCollisionObject* b = pm->getBody1();
+    const btCollisionObject* other = nullptr;
+    if (a == s.object.get()) other = b;
+    else if (b == s.object.get()) other = a;
+    if (!other) continue;
+    for (int k = 0; k < pm->getNumContacts(); ++k) {
+      const btManifoldPoint& pt = pm->getContactPoint(k);
+      if (pt.getDistance() > kTouchDistance) continue;
+      out.max_penetration_m = std::max(out.max_penetration_m, -static_cast<double>(pt.getDistance()));
+      if (other->getUserIndex() == kTableTag) {
+        out.table_touching = true;
+        continue;
+      }
+      const int link = other->getUserIndex();
+      if (link < 0 || link >= static_cast<int>(model_->body_of_link.size())) continue;
+      const int body = model_->body_of_link[link];
+      if (body < 0 || !model_->bodies[body].hand) continue;
+      ++out.hand_points;
+      links.insert(link);
+      const btVector3 f = (pt.m_normalWorldOnB * pt.m_appliedImpulse + pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
+                           pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2) / dt;
+      out.hand_force_n += f.length();
+    }
+  }
+  out.hand_links_touching = static_cast<int>(links.size());
+  return out;
+}
+
+const PhysicsHealth& World::health() const { return impl_->health; }
+
+}  // namespace graspsim

@@ -1,0 +1,67 @@
+// Grasp trials in physics: what is held, what drops, what slips.
+#include "sim/trial.hpp"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "test_hand.hpp"
+
+namespace graspsim {
+namespace {
+
+ObjectModel box_object(const Eigen::Vector3d& half, double mass = 0.3) {
+  ObjectModel o;
+  o.name = "box";
+  o.primitive = Primitive::box(half);
+  o.mass_kg = mass;
+  return o;
+}
+
+ObjectModel sphere_object(double r, double mass = 0.2) {
+  ObjectModel o;
+  o.name = "sphere";
+  o.primitive = Primitive::sphere(r);
+  o.mass_kg = mass;
+  return o;
+}
+
+std::shared_ptr<const WorldModel> floating_world(std::shared_ptr<const RobotModel> robot, const ObjectModel& object,
+                                                 double mu, const TrialGrasp& g) {
+  WorldModelOptions opt;
+  opt.base_mode = BaseMode::floating;
+  opt.object_friction = mu;
+  opt.table.top_center_W = Eigen::Vector3d(0.6, 0, 0.0);
+  opt.object_xy_W = Eigen::Vector2d(0.6, 0.0);
+  auto model = std::make_shared<WorldModel>(make_world_model(robot, object, opt));
+  // Start the hand at the pre-grasp above the object.
+  model->X_WB0 = model->X_WO0 * g.X_OP;
+  model->X_WB0.translation() += Eigen::Vector3d(0, 0, 0.06);
+  return model;
+}
+
+void print(const char* name, const TrialResult& r) {
+  std::cout << name << ": lift " << r.held_after_lift << " gravity " << r.held_after_gravity << " shake "
+            << r.held_after_shake << " slip " << r.slip_m << " rot " << r.rotation_deg << " pen " << r.max_penetration_m
+            << " drop " << r.drop_reason << " at " << r.drop_time_s << " lift_m " << r.object_lift_m << " sim "
+            << r.sim_time_s << "\n";
+  for (const auto& p : r.phases)
+    std::cout << "  " << p.name << " held " << p.held << " links " << p.hand_links_touching << " pts " << p.contact_points
+              << " F " << p.contact_force_n << " slip " << p.slip_m << " rot " << p.rotation_deg << "\n";
+}
+
+TEST(Trial, ForceClosurePinchOnABoxIsHeldThroughLiftGravityAndShake) {
+  auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
+  const TrialGrasp g = testing::top_grasp(*robot, 0.10);
+  auto model = floating_world(robot, box_object({0.025, 0.04, 0.05}), 0.5, g);
+  const TrialResult r = run_trial(model, g, TrialSettings{});
+  print("pinch", r);
+  EXPECT_TRUE(r.held_after_lift);
+  EXPECT_TRUE(r.held_after_gravity);
+  EXPECT_TRUE(r.held_after_shake);
+  EXPECT_GT(r.object_lift_m, 0.13);
+  EXPECT_LT(r.slip_m, 0.01);
+}
+
+}  // namespace
+}  // namespace graspsim

@@ -1,0 +1,149 @@
+// The world built from models: bodies, mass properties, object resting, the hand holding still.
+#include "sim/world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/shapes.hpp"
+#include "test_hand.hpp"
+
+namespace graspsim {
+namespace {
+
+ObjectModel box_object(const Eigen::Vector3d& half, double mass = 0.3, double mu = 0.5) {
+  ObjectModel o;
+  o.name = "box";
+  o.primitive = Primitive::box(half);
+  o.mass_kg = mass;
+  o.friction = mu;
+  return o;
+}
+
+WorldModelOptions floating_options(const Eigen::Isometry3d& X_WB) {
+  WorldModelOptions opt;
+  opt.base_mode = BaseMode::floating;
+  opt.X_WB_floating = X_WB;
+  opt.table.top_center_W = Eigen::Vector3d(0.6, 0, 0.0);
+  opt.object_xy_W = Eigen::Vector2d(0.6, 0.0);
+  return opt;
+}
+
+TEST(MeshMassProperties, UnitCubeMatchesTheAnalyticValues) {
+  const TriangleMesh cube = convex_hull_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}});
+  const MassProperties mp = mesh_mass_properties(cube.vertices, cube.triangles, 6.0);
+  EXPECT_NEAR(mp.volume, 1.0, 1e-12);
+  EXPECT_NEAR((mp.centroid - Eigen::Vector3d::Constant(0.5)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(mp.inertia(0, 0), 6.0 * 2.0 / 12.0, 1e-12);  // m (a^2 + b^2) / 12
+  EXPECT_NEAR(mp.inertia(0, 1), 0.0, 1e-12);
+}
+
+TEST(PrincipalAxes, RecoverTheTensor) {
+  Eigen::Matrix3d I;
+  I << 0.3, 0.05, -0.02, 0.05, 0.2, 0.01, -0.02, 0.01, 0.1;
+  Eigen::Matrix3d R;
+  Eigen::Vector3d d;
+  principal_axes(I, R, d);
+  EXPECT_NEAR(R.determinant(), 1.0, 1e-12);
+  EXPECT_LT((R * d.asDiagonal() * R.transpose() - I).norm(), 1e-14);
+}
+
+TEST(ObjectPhysics, ConeComIsAQuarterUpFromTheBase) {
+  ObjectModel o;
+  o.primitive = Primitive::cone(0.04, 0.12);
+  o.density_kg_m3 = 1000;
+  const ObjectPhysics p = object_physics(o, 500, 0.3);
+  EXPECT_NEAR(p.X_OC.translation().z(), -0.12 / 4, 1e-12);
+  EXPECT_NEAR(p.mass, 1000 * M_PI * 0.04 * 0.04 * 0.12 / 3, 1e-9);
+}
+
+TEST(ObjectPhysics, ConcaveMeshIsDecomposedIntoSeveralConvexPieces) {
+  // A U-shaped block (a crude mug cross-section): three boxes joined, concave.
+  TriangleMesh u;
+  const double a = 0.03, b = 0.01, h = 0.05;
+  const Eigen::Vector2d outline[] = {{-a, -a}, {a, -a}, {a, a}, {a - b, a}, {a - b, -a + b}, {-a + b, -a + b}, {-a + b, a}, {-a, a}};
+  const int n = 8;
+  for (int i = 0; i < n; ++i) u.vertices.emplace_back(outline[i].x(), outline[i].y(), 0.0);
+  for (int i = 0; i < n; ++i) u.vertices.emplace_back(outline[i].x(), outline[i].y(), h);
+  for (int i = 0; i < n; ++i) {  // side walls (outline is counter-clockwise seen from +z)
+    const int j = (i + 1) % n;
+    u.triangles.emplace_back(i, j, n + j);
+    u.triangles.emplace_back(i, n + j, n + i);
+  }
+  // Bottom (facing -z) and top (+z) of the U, as three quads each: left post, base, right post.
+  const int quads[3][4] = {{0, 5, 6, 7}, {0, 1, 4, 5}, {4, 1, 2, 3}};
+  for (const auto& q : quads) {
+    u.triangles.emplace_back(q[0], q[2], q[1]);
+    u.triangles.emplace_back(q[0], q[3], q[2]);
+    u.triangles.emplace_back(n + q[0], n + q[1], n + q[2]);
+    u.triangles.emplace_back(n + q[0], n + q[2], n + q[3]);
+  }
+  const MassProperties mp = mesh_mass_properties(u.vertices, u.triangles, 1.0);
+  ASSERT_GT(mp.volume, 0.0);
+  const double expected = h * (4 * a * a - (2 * a - 2 * b) * (2 * a - b));
+  EXPECT_NEAR(mp.volume, expected, 1e-9);
+  ObjectModel o;
+  o.mesh = std::make_shared<TriangleMesh>(u);
+  o.mass_kg = 0.2;
+  const ObjectPhysics p = object_physics(o, 500, 0.3);
+  EXPECT_GE(p.convex_pieces, 2);
+}
+
+TEST(World, ObjectRestsOnTheTableWithNoGrasp) {
+  auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translation() = Eigen::Vector3d(0.0, 0.0, 0.5);  // hand far away
+  auto model = std::make_shared<WorldModel>(make_world_model(robot, box_object({0.025, 0.04, 0.05}), floating_options(X_WB)));
+  EXPECT_NEAR(model->X_WO0.translation().z(), 0.05, 1e-12);
+  World world(model);
+  const Eigen::Isometry3d start = world.object_pose();
+  for (int i = 0; i < 2000; ++i) world.step();
+  const Eigen::Isometry3d end = world.object_pose();
+  EXPECT_LT((end.translation() - start.translation()).norm(), 1e-3);
+  EXPECT_TRUE(world.object_contacts().table_touching);
+  EXPECT_EQ(world.object_contacts().hand_points, 0);
+  EXPECT_LT(world.health().max_penetration_m, 1e-3);
+  EXPECT_EQ(world.health().nan_steps, 0);
+}
+
+TEST(World, FloatingHandHoldsItsPoseAndFingersHoldTheirTargets) {
+  auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translation() = Eigen::Vector3d(0.2, 0.1, 0.4);
+  X_WB.linear() = Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix();
+  auto model = std::make_shared<WorldModel>(make_world_model(robot, box_object({0.025, 0.04, 0.05}), floating_options(X_WB)));
+  World world(model);
+  const testing::TestHandJoints j = testing::test_hand_joints(*robot);
+  world.reset_joint(j.f1_proximal, 0.4);
+  world.set_position_target(j.f1_proximal, 0.4);
+  world.set_base_target(X_WB);
+  const Eigen::Isometry3d palm0 = world.link_pose(robot->link_index("palm"));
+  EXPECT_LT((palm0.translation() - X_WB.translation()).norm(), 1e-9);
+  for (int i = 0; i < 5000; ++i) world.step();
+  const Eigen::Isometry3d palm = world.link_pose(robot->link_index("palm"));
+  EXPECT_LT((palm.translation() - X_WB.translation()).norm(), 1e-3);
+  EXPECT_LT(Eigen::AngleAxisd(palm.linear().transpose() * X_WB.linear()).angle(), 0.01);
+  EXPECT_NEAR(world.joint_position(j.f1_proximal), 0.4, 0.01);
+  // Link frames follow the joints: the distal link sits `proximal` along the rotated proximal link.
+  const Eigen::Isometry3d prox = world.link_pose(robot->link_index("f1_proximal"));
+  const Eigen::Isometry3d dist = world.link_pose(robot->link_index("f1_distal"));
+  EXPECT_NEAR((dist.translation() - prox * Eigen::Vector3d(0, 0, 0.06)).norm(), 0.0, 1e-3);
+}
+
+TEST(World, BaseTargetMovesTheHand) {
+  auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translation() = Eigen::Vector3d(0.0, 0.0, 0.5);
+  auto model = std::make_shared<WorldModel>(make_world_model(robot, box_object({0.025, 0.04, 0.05}), floating_options(X_WB)));
+  World world(model);
+  Eigen::Isometry3d target = X_WB;
+  target.translation() += Eigen::Vector3d(0.05, 0, 0);
+  target.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  world.set_base_target(target);
+  for (int i = 0; i < 1000; ++i) world.step();
+  EXPECT_LT((world.base_pose().translation() - target.translation()).norm(), 1e-3);
+  EXPECT_LT(Eigen::AngleAxisd(world.base_pose().linear().transpose() * target.linear()).angle(), 0.01);
+}
+
+}  // namespace
+}  // namespace graspsim
