@@ -4,7 +4,7 @@ add_library(graspsim_objects
   ray_caster.cpp
   fit.cpp
   object_model.cpp
-  mass_properties.cpp
+  solid_inertia.cpp
 )
 target_include_directories(graspsim_objects PUBLIC ${GRASPSIM_INCLUDE_ROOT})
 target_link_libraries(graspsim_objects

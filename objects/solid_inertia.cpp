@@ -1,4 +1,4 @@
-#include "objects/mass_properties.hpp"
+#include "objects/solid_inertia.hpp"
 
 namespace graspsim {
 namespace {
@@ -6,7 +6,7 @@ namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-MassProperties scaled(MassProperties p, double factor) {
+SolidInertia scaled(SolidInertia p, double factor) {
   p.mass_kg *= factor;
   p.inertia *= factor;
   return p;
@@ -14,7 +14,7 @@ MassProperties scaled(MassProperties p, double factor) {
 
 }  // namespace
 
-MassProperties mass_properties(const Primitive& primitive, double density) {
+SolidInertia solid_inertia(const Primitive& primitive, double density) {
   const double m = density * volume(primitive);
   const double r = primitive.radius, h = primitive.height;
   Vector3d com_local = Vector3d::Zero();
@@ -40,14 +40,14 @@ MassProperties mass_properties(const Primitive& primitive, double density) {
     }
   }
   const Matrix3d R = primitive.pose.linear();
-  MassProperties out;
+  SolidInertia out;
   out.mass_kg = m;
   out.com = primitive.pose * com_local;
   out.inertia = R * diagonal.asDiagonal() * R.transpose();
   return out;
 }
 
-MassProperties mass_properties(const TriangleMesh& mesh, double density) {
+SolidInertia solid_inertia(const TriangleMesh& mesh, double density) {
   // Tetrahedra (o, a, b, c) from a reference point o near the mesh, to keep the sums well conditioned.
   Vector3d o = Vector3d::Zero();
   for (const Vector3d& v : mesh.vertices) o += v;
@@ -64,7 +64,7 @@ MassProperties mass_properties(const TriangleMesh& mesh, double density) {
     // Integral over a tetrahedron with one corner at the origin: V/20 (sum of v v^T over corners + s s^T).
     second += v / 20 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
   }
-  MassProperties out;
+  SolidInertia out;
   if (!(volume > 0)) return out;
   const Vector3d centroid = first / volume;
   const Matrix3d covariance = density * (second - volume * centroid * centroid.transpose());
@@ -74,11 +74,11 @@ MassProperties mass_properties(const TriangleMesh& mesh, double density) {
   return out;
 }
 
-MassProperties object_mass_properties(const ObjectModel& object, double default_density) {
+SolidInertia object_inertia(const ObjectModel& object, double default_density) {
   const double density = object.density_kg_m3.value_or(default_density);
-  MassProperties p = object.primitive ? mass_properties(*object.primitive, density)
-                     : object.mesh    ? mass_properties(*object.mesh, density)
-                                      : MassProperties{};
+  SolidInertia p = object.primitive ? solid_inertia(*object.primitive, density)
+                     : object.mesh    ? solid_inertia(*object.mesh, density)
+                                      : SolidInertia{};
   if (object.mass_kg && p.mass_kg > 0) p = scaled(p, *object.mass_kg / p.mass_kg);
   return p;
 }

@@ -1,4 +1,4 @@
-#include "objects/mass_properties.hpp"
+#include "objects/solid_inertia.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,7 +19,7 @@ Eigen::Isometry3d some_pose() {
 }
 
 // Analytic and polyhedral integrals agree: exactly for a box, to the tessellation error for round shapes.
-TEST(MassProperties, MeshIntegralsMatchAnalyticPrimitives) {
+TEST(SolidInertia, MeshIntegralsMatchAnalyticPrimitives) {
   struct Case {
     Primitive primitive;
     double tolerance;  // relative
@@ -30,8 +30,8 @@ TEST(MassProperties, MeshIntegralsMatchAnalyticPrimitives) {
                         {Primitive::cone(0.05, 0.1, some_pose()), 5e-3}};
   for (const Case& c : cases) {
     SCOPED_TRACE(std::string(to_string(c.primitive.kind)));
-    const MassProperties analytic = mass_properties(c.primitive, 800);
-    const MassProperties mesh = mass_properties(primitive_mesh(c.primitive, 256), 800);
+    const SolidInertia analytic = solid_inertia(c.primitive, 800);
+    const SolidInertia mesh = solid_inertia(primitive_mesh(c.primitive, 256), 800);
     EXPECT_NEAR(mesh.mass_kg, analytic.mass_kg, c.tolerance * analytic.mass_kg);
     const double size = std::cbrt(volume(c.primitive));
     EXPECT_LT((mesh.com - analytic.com).norm(), c.tolerance * size);
@@ -39,27 +39,27 @@ TEST(MassProperties, MeshIntegralsMatchAnalyticPrimitives) {
   }
 }
 
-TEST(MassProperties, ConeCentreOfMassIsAQuarterUpFromTheBase) {
-  const MassProperties p = mass_properties(Primitive::cone(0.05, 0.2), 1000);
+TEST(SolidInertia, ConeCentreOfMassIsAQuarterUpFromTheBase) {
+  const SolidInertia p = solid_inertia(Primitive::cone(0.05, 0.2), 1000);
   EXPECT_NEAR(p.com.z(), -0.1 + 0.05, 1e-15);
   EXPECT_NEAR(p.mass_kg, 1000 * M_PI * 0.05 * 0.05 * 0.2 / 3, 1e-12);
 }
 
-TEST(MassProperties, InertiaIsSymmetricPositiveAndObeysTriangleInequality) {
-  const MassProperties p = mass_properties(primitive_mesh(Primitive::cylinder(0.02, 0.3, some_pose()), 64), 1000);
+TEST(SolidInertia, InertiaIsSymmetricPositiveAndObeysTriangleInequality) {
+  const SolidInertia p = solid_inertia(primitive_mesh(Primitive::cylinder(0.02, 0.3, some_pose()), 64), 1000);
   EXPECT_TRUE(p.inertia.isApprox(p.inertia.transpose(), 1e-12));
   const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Matrix3d>(p.inertia).eigenvalues();
   EXPECT_GT(moments.minCoeff(), 0);
   EXPECT_LE(moments[2], moments[0] + moments[1] + 1e-15);
 }
 
-TEST(MassProperties, ObjectMassComesFromFileThenDensityThenDefault) {
+TEST(SolidInertia, ObjectMassComesFromFileThenDensityThenDefault) {
   ObjectModel object = make_primitive_object(Primitive::box(Vector3d(0.05, 0.05, 0.05)));  // 1e-3 m^3
-  EXPECT_NEAR(object_mass_properties(object, 500).mass_kg, 0.5, 1e-12);
+  EXPECT_NEAR(object_inertia(object, 500).mass_kg, 0.5, 1e-12);
   object.density_kg_m3 = 2000;
-  EXPECT_NEAR(object_mass_properties(object, 500).mass_kg, 2.0, 1e-12);
+  EXPECT_NEAR(object_inertia(object, 500).mass_kg, 2.0, 1e-12);
   object.mass_kg = 0.3;
-  const MassProperties p = object_mass_properties(object, 500);
+  const SolidInertia p = object_inertia(object, 500);
   EXPECT_NEAR(p.mass_kg, 0.3, 1e-12);
   EXPECT_NEAR(p.inertia(0, 0), 0.3 / 3 * (0.05 * 0.05 * 2), 1e-15);
 }
