@@ -1,13 +1,188 @@
-// PLACEHOLDER until the 'plan' sub-command lands: registers it and reports that it is unavailable.
+// graspsim plan OBJECT [--types a,b] [--seed N] [--trials N] [--grasps K] [--friction MU] [--cone-edges M]
+//                      [--taxonomy FILE] [--rays origin|axis] [--min-j J] [--out FILE]
+// Plans grasps for an object file (YAML) or a mesh file and prints them as JSON (keys below are a contract).
+// Exit status: 0 at least one force-closure grasp found, 1 none found, 2 bad input.
+#include <cstdint>
+#include <memory>
+#include <random>
+
 #include "cli_common.hpp"
 #include "objects/error.hpp"
+#include "objects/object_model.hpp"
+#include "planner/planning.hpp"
+#include "planner/taxonomy.hpp"
 
 namespace graspsim::cli {
+namespace {
+
+using nlohmann::json;
+
+json vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+json primitive_json(const PrimitiveFit& fit) {
+  const Primitive& p = fit.primitive;
+  json dims;
+  switch (p.kind) {
+    case PrimitiveKind::box: dims = {{"half_extents", vec(p.half_extents)}}; break;
+    case PrimitiveKind::sphere: dims = {{"radius", p.radius}}; break;
+    case PrimitiveKind::cylinder:
+    case PrimitiveKind::cone: dims = {{"radius", p.radius}, {"height", p.height}}; break;
+  }
+  json rotation = json::array();
+  for (int r = 0; r < 3; ++r) rotation.push_back(vec(p.pose.linear().row(r).transpose()));
+  return {{"kind", std::string(to_string(p.kind))},
+          {"dims", dims},
+          {"pose", {{"xyz", vec(p.pose.translation())}, {"rotation", rotation}}},
+          {"axis", vec(p.axis())},
+          {"fit_score", fit.score}};
+}
+
+json optional_number(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+json quality_json(const Quality& q) {
+  return {{"force_closure", q.force_closure},
+          {"rank", q.rank},
+          {"wrench_count", q.wrench_count},
+          {"PO", q.PO},
+          {"PQ", optional_number(q.PQ)},
+          {"J", optional_number(q.J)},
+          {"J_unbounded", q.J_unbounded},
+          {"epsilon", optional_number(q.epsilon)}};
+}
+
+json candidate_json(const GraspCandidate& c) {
+  json params = json::object();
+  for (const GraspParameter& p : c.params) params[p.name] = p.value;
+  json contacts = json::array();
+  for (const Contact& k : c.contacts) {
+    json contact = {{"finger", k.part},
+                    {"position", vec(k.position)},
+                    {"normal", vec(k.normal)},
+                    {"friction", k.friction},
+                    {"model", std::string(to_string(k.model))}};
+    if (k.model == ContactModel::soft) contact["torsional_friction"] = k.torsional_friction;
+    contacts.push_back(contact);
+  }
+  return {{"type", std::string(to_string(c.type))},
+          {"parameters", params},
+          {"contacts", contacts},
+          {"center", vec(c.settings.center)},
+          {"torque_scale", c.settings.torque_scale},
+          {"cone_edges", c.settings.cone_edges},
+          {"trials", c.trials}};
+}
+
+struct PlanArgs {
+  std::string object;
+  std::string types;
+  std::uint64_t seed = 1;
+  int trials = 50;
+  int grasps = 5;
+  std::optional<double> friction;
+  int cone_edges = 8;
+  std::string taxonomy;
+  std::string rays = "origin";
+  double min_J = 0.1;
+  std::string out;
+};
+
+int run_plan(const PlanArgs& a) {
+  PlanOptions options;
+  options.trials = a.trials;
+  options.grasps = a.grasps;
+  options.friction = a.friction;
+  options.cone_edges = a.cone_edges;
+  options.min_J = a.min_J;
+  const auto rays = ray_target_from_string(a.rays);
+  if (!rays) throw InputError("", "--rays must be 'origin' or 'axis', got '" + a.rays + "'");
+  options.rays = *rays;
+  if (!a.types.empty()) options.types = parse_grasp_types(a.types, "");
+  validate(options);  // flags first: bad flags are reported before any file is read
+
+  const Taxonomy taxonomy = a.taxonomy.empty() ? default_taxonomy() : load_taxonomy(a.taxonomy);
+  const ObjectModel object = load_object(a.object);
+
+  std::mt19937_64 rng(a.seed);
+  const PlanResult result = plan_grasps(object, taxonomy, options, rng);
+
+  json grasps = json::array();
+  int rank = 1;
+  for (const PlannedGrasp& g : result.grasps) {
+    json entry = candidate_json(g.candidate);
+    entry.update(quality_json(g.quality));
+    entry["rank"] = rank++;
+    grasps.push_back(entry);
+  }
+  json types = json::array();
+  for (const TypeReport& r : result.reports) {
+    json reasons = json::array();
+    for (const auto& [why, count] : r.invalid_reasons) reasons.push_back({{"reason", why}, {"count", count}});
+    types.push_back({{"type", std::string(to_string(r.type))},
+                     {"skipped", r.skipped.empty() ? json(nullptr) : json(r.skipped)},
+                     {"trials", r.trials},
+                     {"invalid", r.invalid},
+                     {"rejected", r.rejected},
+                     {"accepted", r.accepted},
+                     {"invalid_reasons", reasons}});
+  }
+  json type_names = json::array();
+  for (GraspType t : result.types) type_names.push_back(std::string(to_string(t)));
+  int not_fc = 0;
+  for (const RejectedSample& s : result.rejected) not_fc += s.reason == RejectReason::not_force_closure;
+
+  const json output = {
+      {"object",
+       {{"name", object.name},
+        {"source", object.source},
+        {"surface", object.mesh ? "mesh" : "primitive"},
+        {"triangles", object.mesh ? json(object.mesh->triangles.size()) : json(nullptr)}}},
+      {"virtual_primitive", primitive_json(result.virtual_primitive)},
+      {"settings",
+       {{"seed", a.seed},
+        {"trials", options.trials},
+        {"grasps", options.grasps},
+        {"friction", result.friction},
+        {"cone_edges", options.cone_edges},
+        {"min_J", options.min_J},
+        {"rays", std::string(to_string(options.rays))},
+        {"taxonomy", a.taxonomy.empty() ? std::string("<default>") : a.taxonomy},
+        {"types", type_names},
+        {"center", vec(result.settings.center)},
+        {"torque_scale", result.settings.torque_scale}}},
+      {"found", result.found()},
+      {"grasps", grasps},
+      {"types", types},
+      {"samples",
+       {{"total", result.samples},
+        {"invalid", result.invalid_samples},
+        {"rejected", result.rejected_total},
+        {"rejected_not_force_closure_kept", not_fc}}},
+      {"timing",
+       {{"total_ms", 1e3 * result.timing.total_s},
+        {"first_grasp_ms", result.timing.first_grasp_s ? json(1e3 * *result.timing.first_grasp_s) : json(nullptr)}}}};
+  write_json(output, a.out);
+  return result.found() ? 0 : 1;
+}
+
+}  // namespace
 
 void add_plan_command(CLI::App& app, CommandRunner& runner) {
-  CLI::App* cmd = app.add_subcommand("plan", "(not available yet)");
-  cmd->allow_extras();
-  cmd->callback([&runner] { runner = [] () -> int { throw InputError("", "the 'plan' command is not available yet"); }; });
+  auto args = std::make_shared<PlanArgs>();
+  CLI::App* cmd = app.add_subcommand("plan", "Plan grasps for an object file or mesh with the grasp taxonomy");
+  cmd->add_option("OBJECT", args->object, "object file (YAML) or mesh file (OBJ, STL, PLY, DAE, ...)")->required();
+  cmd->add_option("--types", args->types,
+                  "comma-separated grasp types to try, in order (default: the taxonomy's list for the primitive): "
+                  "pinch, spherical, thumb_supported_pinch, palm_supported_pinch");
+  cmd->add_option("--seed", args->seed, "random seed (default 1)");
+  cmd->add_option("--trials", args->trials, "samples per grasp type, N (default 50)");
+  cmd->add_option("--grasps", args->grasps, "force-closure grasps to collect, K (default 5)");
+  cmd->add_option("--friction", args->friction, "friction coefficient mu (default: the object's, else 0.5)");
+  cmd->add_option("--cone-edges", args->cone_edges, "edges of each friction cone (default 8)");
+  cmd->add_option("--taxonomy", args->taxonomy, "taxonomy YAML file (default: paper Table 2)");
+  cmd->add_option("--rays", args->rays, "ray target: origin (default) or axis");
+  cmd->add_option("--min-j", args->min_J, "J threshold below which a grasp is re-sampled (default 0.1)");
+  cmd->add_option("--out", args->out, "write the JSON here instead of standard output");
+  cmd->callback([&runner, args] { runner = [args] { return run_plan(*args); }; });
 }
 
 }  // namespace graspsim::cli

@@ -1,0 +1,408 @@
+#include "planner/preformed_grasp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <sstream>
+
+namespace graspsim {
+namespace {
+
+using Eigen::Vector3d;
+constexpr double kPi = std::numbers::pi;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+// A lateral offset may use this fraction of the room between the axis and the surface, so that fingers side by
+// side stay on the object and, on round objects, within about 49 degrees of the pinch axis.
+constexpr double kMaxOffsetFraction = 0.75;
+constexpr double kDeg = kPi / 180.0;
+
+std::string metres(double value) {
+  std::ostringstream out;
+  out.precision(3);
+  out << value << " m";
+  return out.str();
+}
+
+double top_z(const Primitive& p) {
+  switch (p.kind) {
+    case PrimitiveKind::box: return p.half_extents.z();
+    case PrimitiveKind::sphere: return p.radius;
+    case PrimitiveKind::cylinder:
+    case PrimitiveKind::cone: return p.height / 2;
+  }
+  return 0.0;
+}
+
+// Horizontal distance from the axis to the surface at depth d: the smallest over directions (box: the nearer
+// side face) and the largest.
+double room_min(const Primitive& p, double depth) {
+  const double z = top_z(p) - depth;
+  switch (p.kind) {
+    case PrimitiveKind::box: return std::min(p.half_extents.x(), p.half_extents.y());
+    case PrimitiveKind::sphere: return std::sqrt(std::max(0.0, p.radius * p.radius - z * z));
+    case PrimitiveKind::cylinder: return p.radius;
+    case PrimitiveKind::cone: return p.radius * std::clamp(depth / p.height, 0.0, 1.0);
+  }
+  return 0.0;
+}
+double room_max(const Primitive& p, double depth) {
+  if (p.kind == PrimitiveKind::box) return std::max(p.half_extents.x(), p.half_extents.y());
+  return room_min(p, depth);
+}
+
+// The smallest horizontal half-width over a depth range (the extremes are at its ends or, for a sphere, there).
+double narrowest(const Primitive& p, double lo, double hi) { return std::min(room_min(p, lo), room_min(p, hi)); }
+double widest(const Primitive& p, double lo, double hi) {
+  double w = std::max(room_max(p, lo), room_max(p, hi));
+  if (p.kind == PrimitiveKind::sphere && lo <= p.radius && p.radius <= hi) w = p.radius;
+  return w;
+}
+
+// Depth range of the patterns made with the hand above the top (pinch, spherical, thumb-supported pinch):
+// away from the top and bottom edges, no deeper than the fingers reach; a sphere within about 30 degrees of its
+// equator.
+struct DepthRange {
+  double lo, hi;
+};
+DepthRange top_approach_depths(const Primitive& p, const HandGeometry& hand, double min_room) {
+  const double H = 2 * top_z(p);
+  DepthRange r{0.15 * H, std::min(0.85 * H, hand.finger_length)};
+  if (p.kind == PrimitiveKind::sphere) r = {0.5 * p.radius, std::min(1.5 * p.radius, hand.finger_length)};
+  if (p.kind == PrimitiveKind::cone) r.lo = std::max(r.lo, p.height * min_room / p.radius);
+  return r;
+}
+
+ParameterRange angle_range() { return {"angle", 0.0, kTwoPi, 0.15, true}; }
+ParameterRange length_range(std::string name, double lo, double hi, double step_fraction = 0.1) {
+  return {std::move(name), lo, hi, std::max(step_fraction * (hi - lo), 1e-4), false};
+}
+
+void make_pinch(PreformedGrasp& g) {
+  const Primitive& p = g.primitive;
+  const HandGeometry& hand = g.hand;
+  const double tip = hand.fingertip_width;
+  // Two fingers side by side need a lateral half-room of tip / 2 / kMaxOffsetFraction.
+  const DepthRange d = top_approach_depths(p, hand, tip / 2 / kMaxOffsetFraction);
+  if (d.lo > d.hi) {
+    g.unfit_reason = "no depth between " + metres(d.lo) + " and " + metres(d.hi) +
+                     " from the top leaves room for the fingers within their reach";
+    return;
+  }
+  if (2 * narrowest(p, d.lo, d.hi) > hand.max_aperture) {
+    g.unfit_reason = "narrowest width " + metres(2 * narrowest(p, d.lo, d.hi)) + " exceeds the hand's aperture " +
+                     metres(hand.max_aperture);
+    return;
+  }
+  const double s_hi = std::min(hand.finger_spacing, 2 * kMaxOffsetFraction * widest(p, d.lo, d.hi));
+  if (s_hi < tip) {
+    g.unfit_reason = "too narrow for F1 and F2 side by side: the widest lateral room allows a spacing of " +
+                     metres(s_hi) + ", two fingertips need " + metres(tip);
+    return;
+  }
+  g.parameters = {angle_range(), length_range("depth", d.lo, d.hi), length_range("spacing", tip, s_hi, 0.15)};
+}
+
+void make_spherical(PreformedGrasp& g) {
+  const Primitive& p = g.primitive;
+  const HandGeometry& hand = g.hand;
+  const double r_min = hand.fingertip_width / std::sqrt(3.0);  // three fingertips 120 deg apart, tip widths apart
+  DepthRange d = top_approach_depths(p, hand, r_min);
+  if (p.kind == PrimitiveKind::cone) d.hi = std::min(d.hi, p.height * (hand.max_aperture / 2) / p.radius);
+  if (d.lo > d.hi) {
+    g.unfit_reason = "no depth between " + metres(d.lo) + " and " + metres(d.hi) +
+                     " from the top gives a grasp circle the three fingertips fit around";
+    return;
+  }
+  if (widest(p, d.lo, d.hi) < r_min) {
+    g.unfit_reason = "too thin for three fingertips 120 degrees apart: radius " + metres(widest(p, d.lo, d.hi)) +
+                     ", needs " + metres(r_min);
+    return;
+  }
+  if (2 * narrowest(p, d.lo, d.hi) > hand.max_aperture) {
+    g.unfit_reason = "grasp circle diameter " + metres(2 * narrowest(p, d.lo, d.hi)) +
+                     " exceeds the hand's aperture " + metres(hand.max_aperture);
+    return;
+  }
+  g.parameters = {angle_range(), length_range("depth", d.lo, d.hi)};
+}
+
+void make_thumb_supported(PreformedGrasp& g) {
+  const Primitive& p = g.primitive;
+  const HandGeometry& hand = g.hand;
+  const double r_min = hand.fingertip_width / std::sqrt(3.0);
+  const DepthRange d = top_approach_depths(p, hand, r_min);
+  if (d.lo > d.hi) {
+    g.unfit_reason = "no depth between " + metres(d.lo) + " and " + metres(d.hi) +
+                     " from the top leaves room for three fingers within their reach";
+    return;
+  }
+  if (2 * narrowest(p, d.lo, d.hi) > hand.max_aperture) {
+    g.unfit_reason = "narrowest width " + metres(2 * narrowest(p, d.lo, d.hi)) + " exceeds the hand's aperture " +
+                     metres(hand.max_aperture);
+    return;
+  }
+  if (widest(p, d.lo, d.hi) < r_min) {
+    g.unfit_reason = "too thin for three fingertips around it: half-width " + metres(widest(p, d.lo, d.hi)) +
+                     ", needs " + metres(r_min);
+    return;
+  }
+  g.parameters = {angle_range(), length_range("depth", d.lo, d.hi)};
+}
+
+double reach(const HandGeometry& hand) { return hand.finger_length + hand.palm_width / 2; }
+
+void make_palm_supported(PreformedGrasp& g) {
+  const Primitive& p = g.primitive;
+  const HandGeometry& hand = g.hand;
+  const double tip = hand.fingertip_width;
+  const double H = 2 * top_z(p);
+  if (p.kind == PrimitiveKind::cone) {
+    const DepthRange d{std::max(0.3 * H, p.height * (tip / 2 / kMaxOffsetFraction) / p.radius), 0.85 * H};
+    if (d.lo > d.hi) {
+      g.unfit_reason = "too slender for F1 and F2 side by side on its side near the base";
+      return;
+    }
+    if (2 * room_min(p, d.lo) > hand.max_aperture) {
+      g.unfit_reason = "width " + metres(2 * room_min(p, d.lo)) + " exceeds the hand's aperture " +
+                       metres(hand.max_aperture);
+      return;
+    }
+    const double s_hi = std::min(hand.finger_spacing, 2 * kMaxOffsetFraction * room_min(p, d.hi));
+    g.parameters = {angle_range(), length_range("depth", d.lo, d.hi), length_range("spacing", tip, s_hi, 0.15),
+                    length_range("thumb_offset", 0.0, 0.7 * p.radius)};
+    return;
+  }
+  const double s_hi = std::min(hand.finger_spacing, 0.6 * H);
+  if (s_hi < tip) {
+    g.unfit_reason = "too short along its axis (" + metres(H) + ") for F1 and F2 side by side";
+    return;
+  }
+  const DepthRange d{0.1 * H + s_hi / 2, 0.9 * H - s_hi / 2};
+  if (2 * narrowest(p, d.lo, d.hi) > hand.max_aperture) {
+    g.unfit_reason = "narrowest width " + metres(2 * narrowest(p, d.lo, d.hi)) + " exceeds the hand's aperture " +
+                     metres(hand.max_aperture);
+    return;
+  }
+  // The fingers wrap from the palm round to angle 180 deg +- wrap: an arc of rho (pi - wrap) they must reach.
+  const double rho = widest(p, d.lo, d.hi);
+  const double wrap_hi = 80 * kDeg;
+  const double wrap_lo = std::max(20 * kDeg, kPi - reach(hand) / rho);
+  if (wrap_lo > wrap_hi) {
+    g.unfit_reason = "too large (half-width " + metres(rho) + ") for the fingers to wrap around";
+    return;
+  }
+  g.parameters = {angle_range(), length_range("depth", d.lo, d.hi), length_range("spacing", tip, s_hi, 0.15),
+                  {"wrap", wrap_lo, wrap_hi, 0.1, false}};
+}
+
+// Lays finger-prints in the primitive's local frame and maps them to the object frame.
+class Layout {
+ public:
+  explicit Layout(const PreformedGrasp& g) : g_(g), local_(g.primitive), top_(top_z(g.primitive)) {
+    local_.pose = Eigen::Isometry3d::Identity();
+  }
+
+  double z_at(double depth) const { return top_ - depth; }
+
+  // Distance from the axis point at height z to the surface along the horizontal direction dir; 0 if outside.
+  double room(double z, const Vector3d& dir) const {
+    const Vector3d start(0, 0, z);
+    if (!contains(local_, start)) return 0.0;
+    const auto hit = intersect(local_, Ray{start, dir, std::numeric_limits<double>::infinity()});
+    return hit ? hit->distance : 0.0;
+  }
+
+  // Side print in direction angle at height z, offset laterally; false (with a reason) when it falls off.
+  bool side(const std::string& part, double z, double angle, double offset) {
+    const Vector3d u(std::cos(angle), std::sin(angle), 0.0);
+    const Vector3d t(-std::sin(angle), std::cos(angle), 0.0);
+    if (offset != 0.0 && std::abs(offset) > kMaxOffsetFraction * room(z, offset > 0 ? t : Vector3d(-t))) {
+      fail(part + " would fall off the object's side (lateral offset " + metres(std::abs(offset)) + ")");
+      return false;
+    }
+    const Vector3d start = Vector3d(0, 0, z) + offset * t;
+    if (!contains(local_, start)) {
+      fail(part + " lies above or below the object");
+      return false;
+    }
+    const auto hit = intersect(local_, Ray{start, u, std::numeric_limits<double>::infinity()});
+    if (!hit) {
+      fail(part + ": no side surface in its direction");
+      return false;
+    }
+    const Vector3d axis_point(0, 0, hit->point.z());
+    Vector3d inward = axis_point - hit->point;
+    if (inward.norm() < 1e-12) inward = -hit->normal;
+    add(part, hit->point, inward.normalized());
+    return true;
+  }
+
+  // Print on a cap (the cone's base), pushing along the axis.
+  void cap(const std::string& part, const Vector3d& point, const Vector3d& push) { add(part, point, push); }
+
+  void fail(std::string why) {
+    if (out_.invalid_reason.empty()) out_.invalid_reason = std::move(why);
+  }
+
+  // Widest distance between thumb, F1 and F2 within the aperture; palm-supported: fingers within reach of the palm.
+  void check_hand(bool palm) {
+    if (!out_.valid()) return;
+    double widest_pair = 0.0;
+    for (std::size_t i = 0; i < out_.prints.size(); ++i)
+      for (std::size_t j = i + 1; j < out_.prints.size(); ++j)
+        if (out_.prints[i].part != "palm" && out_.prints[j].part != "palm")
+          widest_pair = std::max(widest_pair, (out_.prints[i].point - out_.prints[j].point).norm());
+    if (widest_pair > g_.hand.max_aperture) {
+      fail("fingers " + metres(widest_pair) + " apart, wider than the hand opens (" + metres(g_.hand.max_aperture) +
+           ")");
+      return;
+    }
+    if (!palm) return;
+    Vector3d palm_centre = Vector3d::Zero();
+    int count = 0;
+    for (const FingerPrint& f : out_.prints)
+      if (f.part == "palm") palm_centre += f.point, ++count;
+    palm_centre /= std::max(count, 1);
+    for (const FingerPrint& f : out_.prints)
+      if (f.part != "palm" && (f.point - palm_centre).norm() > reach(g_.hand))
+        fail(f.part + " is out of the fingers' reach from the palm");
+  }
+
+  // Palm patch: 4 side prints in direction angle around height z (axial +-a, lateral +-b).
+  void palm(double z, double angle, double a) {
+    const Vector3d t(-std::sin(angle), std::cos(angle), 0.0);
+    const double b = std::min(g_.hand.palm_width / 4, 0.3 * std::min(room(z, t), room(z, -t)));
+    for (double dz : {a, -a})
+      for (double dl : {-b, b})
+        if (!side("palm", z + dz, angle, dl)) return;
+  }
+
+  FingerPrints take() { return std::move(out_); }
+
+ private:
+  void add(const std::string& part, const Vector3d& p_P, const Vector3d& dir_P) {
+    const Eigen::Isometry3d& X = g_.primitive.pose;
+    out_.prints.push_back(FingerPrint{part, X * p_P, (X.linear() * dir_P).normalized()});
+  }
+
+  const PreformedGrasp& g_;
+  Primitive local_;
+  double top_;
+  FingerPrints out_;
+};
+
+}  // namespace
+
+PreformedGrasp make_preformed_grasp(GraspType type, const Primitive& virtual_primitive, const HandGeometry& hand) {
+  PreformedGrasp g;
+  g.type = type;
+  g.primitive = virtual_primitive;
+  g.hand = hand;
+  switch (type) {
+    case GraspType::pinch: make_pinch(g); break;
+    case GraspType::spherical: make_spherical(g); break;
+    case GraspType::thumb_supported_pinch: make_thumb_supported(g); break;
+    case GraspType::palm_supported_pinch: make_palm_supported(g); break;
+  }
+  if (!g.fits()) g.parameters.clear();
+  return g;
+}
+
+double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+double standard_normal(std::mt19937_64& rng) {
+  // Box-Muller with one of the pair: u1 in (0, 1], so the logarithm is finite.
+  const double u1 = 1.0 - uniform01(rng);
+  const double u2 = uniform01(rng);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
+}
+
+std::vector<double> sample_parameters(const PreformedGrasp& grasp, std::mt19937_64& rng) {
+  std::vector<double> values;
+  values.reserve(grasp.parameters.size());
+  for (const ParameterRange& r : grasp.parameters) values.push_back(r.min + (r.max - r.min) * uniform01(rng));
+  return values;
+}
+
+std::vector<double> perturb_parameters(const PreformedGrasp& grasp, std::span<const double> previous,
+                                       std::mt19937_64& rng) {
+  std::vector<double> values(previous.begin(), previous.end());
+  values.resize(grasp.parameters.size(), 0.0);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const ParameterRange& r = grasp.parameters[i];
+    double v = values[i] + r.step * standard_normal(rng);
+    const double span = r.max - r.min;
+    if (r.periodic) {
+      v = r.min + std::fmod(v - r.min, span);
+      if (v < r.min) v += span;
+    } else {
+      if (v > r.max) v = 2 * r.max - v;
+      if (v < r.min) v = 2 * r.min - v;
+      v = std::clamp(v, r.min, r.max);
+    }
+    values[i] = v;
+  }
+  return values;
+}
+
+FingerPrints lay_finger_prints(const PreformedGrasp& grasp, std::span<const double> parameters) {
+  FingerPrints bad;
+  if (!grasp.fits()) {
+    bad.invalid_reason = "pattern does not fit: " + grasp.unfit_reason;
+    return bad;
+  }
+  if (parameters.size() != grasp.parameters.size()) {
+    bad.invalid_reason = "expected " + std::to_string(grasp.parameters.size()) + " parameters";
+    return bad;
+  }
+  Layout L(grasp);
+  const double angle = parameters[0];
+  const double z = L.z_at(parameters[1]);
+  switch (grasp.type) {
+    case GraspType::pinch: {
+      const double half = parameters[2] / 2;
+      L.side("thumb", z, angle, 0.0) && L.side("F1", z, angle + kPi, half) && L.side("F2", z, angle + kPi, -half);
+      L.check_hand(false);
+      break;
+    }
+    case GraspType::spherical:
+      L.side("thumb", z, angle, 0.0) && L.side("F1", z, angle + kTwoPi / 3, 0.0) &&
+          L.side("F2", z, angle + 2 * kTwoPi / 3, 0.0);
+      L.check_hand(false);
+      break;
+    case GraspType::thumb_supported_pinch:
+      L.side("thumb", z, angle + kPi / 2, 0.0) && L.side("F1", z, angle, 0.0) && L.side("F2", z, angle + kPi, 0.0);
+      L.check_hand(false);
+      break;
+    case GraspType::palm_supported_pinch: {
+      const Primitive& p = grasp.primitive;
+      const double H = 2 * top_z(p);
+      const double half = parameters[2] / 2;
+      if (p.kind == PrimitiveKind::cone) {
+        const double across = angle + kPi;
+        const double rho = parameters[3];
+        const bool ok = L.side("F1", z, across, half) && L.side("F2", z, across, -half);
+        if (ok) L.cap("thumb", Vector3d(rho * std::cos(across), rho * std::sin(across), -p.height / 2), Vector3d::UnitZ());
+        if (ok) L.palm(z, angle, std::min(grasp.hand.palm_width / 4, 0.1 * H));
+      } else {
+        const double wrap = parameters[3];
+        const bool ok = L.side("thumb", z, angle + kPi - wrap, 0.0) && L.side("F1", z + half, angle + kPi + wrap, 0.0) &&
+                        L.side("F2", z - half, angle + kPi + wrap, 0.0);
+        if (ok) L.palm(z, angle, std::min(grasp.hand.palm_width / 4, 0.15 * H));
+      }
+      L.check_hand(true);
+      break;
+    }
+  }
+  FingerPrints out = L.take();
+  // Thumb, F1, F2 first, then the palm, whatever order they were laid in.
+  std::stable_sort(out.prints.begin(), out.prints.end(), [](const FingerPrint& a, const FingerPrint& b) {
+    auto rank = [](const std::string& part) { return part == "thumb" ? 0 : part == "F1" ? 1 : part == "F2" ? 2 : 3; };
+    return rank(a.part) < rank(b.part);
+  });
+  if (!out.valid()) out.prints.clear();
+  return out;
+}
+
+}  // namespace graspsim

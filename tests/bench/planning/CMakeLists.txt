@@ -1,0 +1,1 @@
+graspsim_add_benchmark(bench_planning SOURCES bench_planning.cpp LIBS graspsim_planner graspsim_objects)
