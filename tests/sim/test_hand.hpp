@@ -108,13 +108,14 @@ inline TestHandJoints test_hand_joints(const RobotModel& m) {
 // A top grasp: palm normal pointing down (-z of the object frame), palm origin `height` above the object
 // origin; spread angles for F1 (F2 mirrored); proximal/distal start values.
 inline TrialGrasp top_grasp(const RobotModel& m, double height, double spread = 0.0, double proximal = 0.0,
-                            double distal = 0.0, double yaw = 0.0) {
+                            double distal = 0.0, double yaw = 0.0, double tilt = 0.0) {
   const TestHandJoints j = test_hand_joints(m);
   TrialGrasp g;
   g.palm_link = m.link_index("palm");
   g.X_OP = Eigen::Isometry3d::Identity();
   g.X_OP.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-                     Eigen::AngleAxisd(3.141592653589793, Eigen::Vector3d::UnitX())).toRotationMatrix();
+                     Eigen::AngleAxisd(3.141592653589793, Eigen::Vector3d::UnitX()) *
+                     Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY())).toRotationMatrix();
   g.X_OP.translation() = Eigen::Vector3d(0, 0, height);
   g.approach_P = Eigen::Vector3d::UnitZ();
   g.finger_q = {{j.f1_spread, spread}, {j.f2_spread, -spread}, {j.f1_proximal, proximal}, {j.f2_proximal, proximal},

@@ -7,6 +7,7 @@
 
 #include "test_hand.hpp"
 
+
 namespace graspsim {
 namespace {
 
@@ -27,8 +28,9 @@ ObjectModel sphere_object(double r, double mass = 0.2) {
 }
 
 std::shared_ptr<const WorldModel> floating_world(std::shared_ptr<const RobotModel> robot, const ObjectModel& object,
-                                                 double mu, const TrialGrasp& g) {
+                                                 double mu, const TrialGrasp& g, double table_friction = 1.0) {
   WorldModelOptions opt;
+  opt.table.friction = table_friction;
   opt.base_mode = BaseMode::floating;
   opt.object_friction = mu;
   opt.table.top_center_W = Eigen::Vector3d(0.6, 0, 0.0);
@@ -61,6 +63,71 @@ TEST(Trial, ForceClosurePinchOnABoxIsHeldThroughLiftGravityAndShake) {
   EXPECT_TRUE(r.held_after_shake);
   EXPECT_GT(r.object_lift_m, 0.13);
   EXPECT_LT(r.slip_m, 0.01);
+}
+
+TEST(Trial, SphericalGraspOnASphereIsHeldThroughLiftGravityAndShake) {
+  auto robot = std::make_shared<RobotModel>(testing::make_test_hand(0.045, 0.035));
+  const TrialGrasp g = testing::top_grasp(*robot, 0.07, 0.51, 0.0, 0.5);
+  auto model = floating_world(robot, sphere_object(0.04), 0.5, g);
+  const TrialResult r = run_trial(model, g, TrialSettings{});
+  print("spherical", r);
+  EXPECT_TRUE(r.held_after_lift);
+  EXPECT_TRUE(r.held_after_gravity);
+  EXPECT_TRUE(r.held_after_shake);
+  EXPECT_GT(r.object_lift_m, 0.13);
+}
+
+TEST(Trial, CrisscrossedPinchDropsOrTwistsOut) {
+  // The palm turned about the vertical over a long box: the thumb meets one face and the fingers the opposite
+  // face further along it, the line between them outside the friction cones (paper Table 1, first case).
+  auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
+  const TrialGrasp g = testing::top_grasp(*robot, 0.10, 0.0, 0.0, 0.0, 0.7);
+  // A grippy table keeps the box from turning into line with the fingers while they close on it.
+  auto model = floating_world(robot, box_object({0.025, 0.08, 0.05}), 0.5, g, 6.0);
+  const TrialResult r = run_trial(model, g, TrialSettings{});
+  print("crisscross", r);
+  EXPECT_FALSE(r.held_after_shake);
+  EXPECT_TRUE(r.drop_reason == "rotation" || r.drop_reason == "slip" || r.drop_reason == "table" ||
+              r.drop_reason == "contacts") << r.drop_reason;
+}
+
+TEST(Trial, LowFrictionPinchSlipsAndHighFrictionPinchHolds) {
+  auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
+  const TrialGrasp g = testing::top_grasp(*robot, 0.10);
+  const TrialResult slippery = run_trial(floating_world(robot, box_object({0.025, 0.04, 0.05}), 0.05, g), g, TrialSettings{});
+  print("mu 0.05", slippery);
+  EXPECT_FALSE(slippery.held_after_shake);
+  const TrialResult grippy = run_trial(floating_world(robot, box_object({0.025, 0.04, 0.05}), 1.0, g), g, TrialSettings{});
+  print("mu 1", grippy);
+  EXPECT_TRUE(grippy.held_after_shake);
+  EXPECT_LT(grippy.slip_m, 0.01);
+}
+
+TEST(Trial, LiftingTheEmptyHandLiftsNothing) {
+  auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
+  TrialGrasp g = testing::top_grasp(*robot, 0.10);
+  g.X_OP.translation().x() += 0.25;  // beside the object
+  auto model = floating_world(robot, box_object({0.025, 0.04, 0.05}), 0.5, g);
+  const TrialResult r = run_trial(model, g, TrialSettings{});
+  print("empty", r);
+  EXPECT_FALSE(r.held_after_lift);
+  EXPECT_EQ(r.drop_reason, "contacts");
+  EXPECT_LT(std::abs(r.object_lift_m), 0.002);
+}
+
+TEST(Trial, SameInputsGiveBitIdenticalResults) {
+  auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
+  const TrialGrasp g = testing::top_grasp(*robot, 0.10);
+  auto model = floating_world(robot, box_object({0.025, 0.04, 0.05}), 0.5, g);
+  TrialSettings ts;
+  ts.gravity_test = false;
+  ts.hold_s = 0.5;
+  const TrialResult a = run_trial(model, g, ts);
+  const TrialResult b = run_trial(model, g, ts);
+  EXPECT_EQ(a.slip_m, b.slip_m);
+  EXPECT_EQ(a.rotation_deg, b.rotation_deg);
+  EXPECT_EQ(a.max_penetration_m, b.max_penetration_m);
+  EXPECT_EQ(a.steps, b.steps);
 }
 
 }  // namespace
