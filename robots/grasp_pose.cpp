@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <numeric>
 #include <random>
@@ -310,7 +311,8 @@ struct Problem {
         const Eigen::Vector3d p = X[s.link] * s.p_L;
         double depth = object->depth(p);
         depth = std::max(depth, floor_z - p.z());
-        r[k++] = options.penetration_weight * std::max(0.0, depth);
+        // a dead zone of a quarter of the allowed depth: touching contacts are not pushed off their targets
+        r[k++] = options.penetration_weight * std::max(0.0, depth - 0.25 * options.max_penetration_m);
       }
     return r;
   }
@@ -610,8 +612,18 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
       const double t = 2 * kPi * k / 8;
       ring.push_back(std::cos(t) * b1 + std::sin(t) * b2);
     }
-    std::stable_sort(ring.begin(), ring.end(), [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-      return a.z() < b.z() - 1e-9;
+    // Preference: from above, then from the robot's side (the arm reaches over, not around the object).
+    Eigen::Vector3d toward = Eigen::Vector3d::Zero();
+    if (!desc.arm_joints.empty()) {
+      const Joint& first = model.joints[desc.arm_joints.front()];
+      const auto Xa = forward_kinematics(model, q_zero);
+      toward = centroid - (Xa[first.parent_link] * first.X_PJ).translation();
+      toward.z() = 0;
+      if (toward.norm() > 1e-9) toward.normalize();
+    }
+    auto score = [&](const Eigen::Vector3d& a) { return -a.z() + 0.7 * a.dot(toward); };
+    std::stable_sort(ring.begin(), ring.end(), [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+      return score(a) > score(b) + 1e-9;
     });
     for (const auto& a : ring) add(a);
   }
@@ -677,24 +689,26 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return solved[a].cost < solved[b].cost; });
   result.seeds_tried = static_cast<int>(seeds.size());
+  if (std::getenv("GP_DEBUG"))
+    for (std::size_t s = 0; s < seeds.size(); ++s)
+      std::fprintf(stderr, "seed %zu a=(%.2f %.2f %.2f) swapped %d cost0 %.3g cost1 %.3g\n", s,
+                   (seeds[s].X_WP.linear() * n_P).x(), (seeds[s].X_WP.linear() * n_P).y(),
+                   (seeds[s].X_WP.linear() * n_P).z(), int(seed_swapped[s]), problems[s].residual(seeds[s].X_WP, seeds[s].q).squaredNorm(), solved[s].cost);
 
   // ---- stage 2: with the penetration (and floor) penalty, for the best few
   const std::vector<Sample> coarse = sample_links(model, hand.links, 1.5 * options.sample_spacing_m);
   const std::vector<Sample> fine = sample_links(model, hand.links, 0.5 * options.sample_spacing_m);
-  const int refine = std::min<int>(3, static_cast<int>(order.size()));
-  struct Candidate {
-    std::size_t seed;
-    State state;
-    double cost;
-  };
-  std::vector<Candidate> candidates;
-  for (int k = 0; k < refine; ++k) {
-    Problem p = problems[order[k]];
+  auto refine = [&](std::size_t seed) {
+    Problem p = problems[seed];
     p.samples = &coarse;
-    State s = levenberg_marquardt(p, solved[order[k]], std::max(10, options.max_iterations / 3));
-    candidates.push_back({order[k], s, s.cost});
-  }
-  std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
+    State st = levenberg_marquardt(p, solved[seed], std::max(10, options.max_iterations / 3));
+    // polish: the pads onto their contacts, normals and posture only as tie-breakers
+    p.options.normal_weight_m *= 0.1;
+    p.options.posture_weight_m *= 0.1;
+    st = levenberg_marquardt(p, st, std::max(10, options.max_iterations / 5));
+    if (std::getenv("GP_DEBUG")) std::fprintf(stderr, "stage2 seed %zu cost %.3g\n", seed, st.cost);
+    return st;
+  };
 
   // ---- checks, arm IK; the first candidate passing everything wins, otherwise the best one is reported
   std::mt19937_64 rng(options.seed);
@@ -706,7 +720,13 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
     X_LT = Xz[desc.arm_tool_link].inverse() * Xz[hand.palm];
   }
   bool have_result = false;
-  for (const Candidate& cand : candidates) {
+  for (std::size_t seed_index : order) {
+    struct {
+      std::size_t seed;
+      State state;
+      double cost;
+    } cand{seed_index, refine(seed_index), 0.0};
+    cand.cost = cand.state.cost;
     GraspPose g;
     g.grasp_type = grasp_type;
     g.seeds_tried = result.seeds_tried;

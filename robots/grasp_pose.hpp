@@ -34,14 +34,14 @@ struct GraspPoseContact {
   Eigen::Vector3d n_W = Eigen::Vector3d::UnitZ(); // unit inward normal (into the object)
 };
 
-// Where the object stands: on a table in front of the robot. Our arm's shoulder is 0.85 m above the floor; a table
-// top at 0.70 m with the object 0.45 m ahead of the base lets the arm reach it from above and from the side with
-// the elbow comfortably bent.
+// Where the object stands: on a table in front of the robot. Our arm's shoulder is 1.00 m above the floor; a table
+// top at 0.70 m with the object 0.50 m ahead of the base lets the arm reach it from above and from its own side
+// with the elbow comfortably bent (as a person standing at a table).
 struct TablePlacement {
-  Eigen::Vector2d object_xy_W = Eigen::Vector2d(0.45, 0.0);  // object origin, horizontal position [m]
+  Eigen::Vector2d object_xy_W = Eigen::Vector2d(0.50, 0.0);  // object origin, horizontal position [m]
   double table_top_z = 0.70;                                 // height of the table's top face [m]
   Eigen::Vector3d table_half_extents = Eigen::Vector3d(0.30, 0.40, 0.35);  // table as a box under the top [m]
-  Eigen::Vector2d table_center_xy_W = Eigen::Vector2d(0.45, 0.0);
+  Eigen::Vector2d table_center_xy_W = Eigen::Vector2d(0.50, 0.0);
 };
 
 // The object's pose X_WO with orientation R_WO and its lowest point resting on the table top.
@@ -60,7 +60,8 @@ struct GraspPoseOptions {
   double posture_weight_m = 0.0005;   // pull of the hand joints toward the seed, metres per radian
   double penetration_weight = 3.0;    // stage 2: residual per metre of depth of a link sample inside the object
   int max_iterations = 150;           // per seed (stage 1); stage 2 uses a third of it
-  int max_seeds = 8;                  // palm orientations x finger starts tried
+  int max_seeds = 12;                 // palm orientations x 2 finger starts; refined in order of stage-1 cost until
+                                      // one passes every check
   double sample_spacing_m = 0.004;    // link surface samples for the penetration checks (final check: half)
   // A horizontal plane (e.g. the table top, TablePlacement::table_top_z) that no hand link may go below; -inf: none.
   double floor_z_W = -std::numeric_limits<double>::infinity();

@@ -8,9 +8,9 @@
   <material name="white"><color rgba="0.92 0.92 0.9 1"/></material>
   <link name="base_link">
     <inertial>
-      <origin xyz="0 0 0.3303066236" rpy="0 0 0"/>
-      <mass value="27.51870857"/>
-      <inertia ixx="1.551774005" ixy="0" ixz="0" iyy="1.551774005" iyz="0" izz="0.1705872497"/>
+      <origin xyz="0 0 0.4043539098" rpy="0 0 0"/>
+      <mass value="32.48085417"/>
+      <inertia ixx="2.55877913" ixy="0" ixz="0" iyy="2.55877913" iyz="0" izz="0.1906839394"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -18,8 +18,8 @@
       <material name="dark"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.375" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.09" length="0.73"/></geometry>
+      <origin xyz="0 0 0.45" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.09" length="0.88"/></geometry>
     </collision>
     <collision>
       <origin xyz="0 0 0.01" rpy="0 0 0"/>
@@ -187,9 +187,9 @@
   </link>
   <link name="f1_proximal_link">
     <inertial>
-      <origin xyz="0 0 0.03170076035" rpy="0 0 0"/>
-      <mass value="0.05329840614"/>
-      <inertia ixx="2.912055785e-05" ixy="0" ixz="0" iyy="2.865531562e-05" iyz="0" izz="3.834162535e-06"/>
+      <origin xyz="0 0 0.0294" rpy="0 0 0"/>
+      <mass value="0.04188790205"/>
+      <inertia ixx="2.241170311e-05" ixy="0" ixz="0" iyy="2.241170311e-05" iyz="0" izz="2.027374459e-06"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -197,19 +197,19 @@
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.01" length="0.022"/></geometry>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.01"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0 0.04" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.022 0.06"/></geometry>
+      <origin xyz="0 0 0.035" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.01" length="0.07"/></geometry>
     </collision>
   </link>
   <link name="f1_distal_link">
     <inertial>
-      <origin xyz="0 0 0.02555077287" rpy="0 0 0"/>
-      <mass value="0.03759801632"/>
-      <inertia ixx="1.281664435e-05" ixy="0" ixz="0" iyy="1.246859297e-05" iyz="0" izz="2.158483041e-06"/>
+      <origin xyz="0 0 0.02775862069" rpy="0 0 0"/>
+      <mass value="0.02361472366"/>
+      <inertia ixx="5.889941226e-06" ixy="0" ixz="0" iyy="5.889941226e-06" iyz="0" izz="9.168212885e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -217,16 +217,12 @@
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.009" length="0.02"/></geometry>
+      <origin xyz="0 0 0.023" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.009" length="0.046"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0 0.0275" rpy="0 0 0"/>
-      <geometry><box size="0.018 0.02 0.037"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0 0 0.046" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.009" length="0.02"/></geometry>
+      <origin xyz="0 0 0.046" rpy="0 0 0"/>
+      <geometry><sphere radius="0.009"/></geometry>
     </collision>
   </link>
   <link name="f1_pad">
@@ -263,9 +259,9 @@
   </link>
   <link name="f2_proximal_link">
     <inertial>
-      <origin xyz="0 0 0.03170076035" rpy="0 0 0"/>
-      <mass value="0.05329840614"/>
-      <inertia ixx="2.912055785e-05" ixy="0" ixz="0" iyy="2.865531562e-05" iyz="0" izz="3.834162535e-06"/>
+      <origin xyz="0 0 0.0294" rpy="0 0 0"/>
+      <mass value="0.04188790205"/>
+      <inertia ixx="2.241170311e-05" ixy="0" ixz="0" iyy="2.241170311e-05" iyz="0" izz="2.027374459e-06"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -273,19 +269,19 @@
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.01" length="0.022"/></geometry>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.01"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0 0.04" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.022 0.06"/></geometry>
+      <origin xyz="0 0 0.035" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.01" length="0.07"/></geometry>
     </collision>
   </link>
   <link name="f2_distal_link">
     <inertial>
-      <origin xyz="0 0 0.02555077287" rpy="0 0 0"/>
-      <mass value="0.03759801632"/>
-      <inertia ixx="1.281664435e-05" ixy="0" ixz="0" iyy="1.246859297e-05" iyz="0" izz="2.158483041e-06"/>
+      <origin xyz="0 0 0.02775862069" rpy="0 0 0"/>
+      <mass value="0.02361472366"/>
+      <inertia ixx="5.889941226e-06" ixy="0" ixz="0" iyy="5.889941226e-06" iyz="0" izz="9.168212885e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -293,16 +289,12 @@
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.009" length="0.02"/></geometry>
+      <origin xyz="0 0 0.023" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.009" length="0.046"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0 0.0275" rpy="0 0 0"/>
-      <geometry><box size="0.018 0.02 0.037"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0 0 0.046" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.009" length="0.02"/></geometry>
+      <origin xyz="0 0 0.046" rpy="0 0 0"/>
+      <geometry><sphere radius="0.009"/></geometry>
     </collision>
   </link>
   <link name="f2_pad">
@@ -339,9 +331,9 @@
   </link>
   <link name="thumb_proximal_link">
     <inertial>
-      <origin xyz="0 0 0.03170076035" rpy="0 0 0"/>
-      <mass value="0.05329840614"/>
-      <inertia ixx="2.912055785e-05" ixy="0" ixz="0" iyy="2.865531562e-05" iyz="0" izz="3.834162535e-06"/>
+      <origin xyz="0 0 0.0294" rpy="0 0 0"/>
+      <mass value="0.04188790205"/>
+      <inertia ixx="2.241170311e-05" ixy="0" ixz="0" iyy="2.241170311e-05" iyz="0" izz="2.027374459e-06"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -349,19 +341,19 @@
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.01" length="0.022"/></geometry>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.01"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0 0.04" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.022 0.06"/></geometry>
+      <origin xyz="0 0 0.035" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.01" length="0.07"/></geometry>
     </collision>
   </link>
   <link name="thumb_distal_link">
     <inertial>
-      <origin xyz="0 0 0.02555077287" rpy="0 0 0"/>
-      <mass value="0.03759801632"/>
-      <inertia ixx="1.281664435e-05" ixy="0" ixz="0" iyy="1.246859297e-05" iyz="0" izz="2.158483041e-06"/>
+      <origin xyz="0 0 0.02775862069" rpy="0 0 0"/>
+      <mass value="0.02361472366"/>
+      <inertia ixx="5.889941226e-06" ixy="0" ixz="0" iyy="5.889941226e-06" iyz="0" izz="9.168212885e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -369,16 +361,12 @@
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.009" length="0.02"/></geometry>
+      <origin xyz="0 0 0.023" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.009" length="0.046"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0 0.0275" rpy="0 0 0"/>
-      <geometry><box size="0.018 0.02 0.037"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0 0 0.046" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.009" length="0.02"/></geometry>
+      <origin xyz="0 0 0.046" rpy="0 0 0"/>
+      <geometry><sphere radius="0.009"/></geometry>
     </collision>
   </link>
   <link name="thumb_pad">
@@ -400,7 +388,7 @@
   <joint name="arm_shoulder_yaw" type="revolute">
     <parent link="base_link"/>
     <child link="shoulder_yaw_link"/>
-    <origin xyz="0 0 0.75" rpy="0 0 0"/>
+    <origin xyz="0 0 0.9" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.9" upper="2.9" effort="120" velocity="1.7"/>
     <dynamics damping="0.5" friction="0"/>

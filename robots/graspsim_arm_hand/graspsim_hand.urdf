@@ -55,9 +55,9 @@
   </link>
   <link name="f1_proximal_link">
     <inertial>
-      <origin xyz="0 0 0.03170076035" rpy="0 0 0"/>
-      <mass value="0.05329840614"/>
-      <inertia ixx="2.912055785e-05" ixy="0" ixz="0" iyy="2.865531562e-05" iyz="0" izz="3.834162535e-06"/>
+      <origin xyz="0 0 0.0294" rpy="0 0 0"/>
+      <mass value="0.04188790205"/>
+      <inertia ixx="2.241170311e-05" ixy="0" ixz="0" iyy="2.241170311e-05" iyz="0" izz="2.027374459e-06"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -65,19 +65,19 @@
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.01" length="0.022"/></geometry>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.01"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0 0.04" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.022 0.06"/></geometry>
+      <origin xyz="0 0 0.035" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.01" length="0.07"/></geometry>
     </collision>
   </link>
   <link name="f1_distal_link">
     <inertial>
-      <origin xyz="0 0 0.02555077287" rpy="0 0 0"/>
-      <mass value="0.03759801632"/>
-      <inertia ixx="1.281664435e-05" ixy="0" ixz="0" iyy="1.246859297e-05" iyz="0" izz="2.158483041e-06"/>
+      <origin xyz="0 0 0.02775862069" rpy="0 0 0"/>
+      <mass value="0.02361472366"/>
+      <inertia ixx="5.889941226e-06" ixy="0" ixz="0" iyy="5.889941226e-06" iyz="0" izz="9.168212885e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -85,16 +85,12 @@
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.009" length="0.02"/></geometry>
+      <origin xyz="0 0 0.023" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.009" length="0.046"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0 0.0275" rpy="0 0 0"/>
-      <geometry><box size="0.018 0.02 0.037"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0 0 0.046" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.009" length="0.02"/></geometry>
+      <origin xyz="0 0 0.046" rpy="0 0 0"/>
+      <geometry><sphere radius="0.009"/></geometry>
     </collision>
   </link>
   <link name="f1_pad">
@@ -131,9 +127,9 @@
   </link>
   <link name="f2_proximal_link">
     <inertial>
-      <origin xyz="0 0 0.03170076035" rpy="0 0 0"/>
-      <mass value="0.05329840614"/>
-      <inertia ixx="2.912055785e-05" ixy="0" ixz="0" iyy="2.865531562e-05" iyz="0" izz="3.834162535e-06"/>
+      <origin xyz="0 0 0.0294" rpy="0 0 0"/>
+      <mass value="0.04188790205"/>
+      <inertia ixx="2.241170311e-05" ixy="0" ixz="0" iyy="2.241170311e-05" iyz="0" izz="2.027374459e-06"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -141,19 +137,19 @@
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.01" length="0.022"/></geometry>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.01"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0 0.04" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.022 0.06"/></geometry>
+      <origin xyz="0 0 0.035" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.01" length="0.07"/></geometry>
     </collision>
   </link>
   <link name="f2_distal_link">
     <inertial>
-      <origin xyz="0 0 0.02555077287" rpy="0 0 0"/>
-      <mass value="0.03759801632"/>
-      <inertia ixx="1.281664435e-05" ixy="0" ixz="0" iyy="1.246859297e-05" iyz="0" izz="2.158483041e-06"/>
+      <origin xyz="0 0 0.02775862069" rpy="0 0 0"/>
+      <mass value="0.02361472366"/>
+      <inertia ixx="5.889941226e-06" ixy="0" ixz="0" iyy="5.889941226e-06" iyz="0" izz="9.168212885e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -161,16 +157,12 @@
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.009" length="0.02"/></geometry>
+      <origin xyz="0 0 0.023" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.009" length="0.046"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0 0.0275" rpy="0 0 0"/>
-      <geometry><box size="0.018 0.02 0.037"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0 0 0.046" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.009" length="0.02"/></geometry>
+      <origin xyz="0 0 0.046" rpy="0 0 0"/>
+      <geometry><sphere radius="0.009"/></geometry>
     </collision>
   </link>
   <link name="f2_pad">
@@ -207,9 +199,9 @@
   </link>
   <link name="thumb_proximal_link">
     <inertial>
-      <origin xyz="0 0 0.03170076035" rpy="0 0 0"/>
-      <mass value="0.05329840614"/>
-      <inertia ixx="2.912055785e-05" ixy="0" ixz="0" iyy="2.865531562e-05" iyz="0" izz="3.834162535e-06"/>
+      <origin xyz="0 0 0.0294" rpy="0 0 0"/>
+      <mass value="0.04188790205"/>
+      <inertia ixx="2.241170311e-05" ixy="0" ixz="0" iyy="2.241170311e-05" iyz="0" izz="2.027374459e-06"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -217,19 +209,19 @@
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.01" length="0.022"/></geometry>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.01"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0 0.04" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.022 0.06"/></geometry>
+      <origin xyz="0 0 0.035" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.01" length="0.07"/></geometry>
     </collision>
   </link>
   <link name="thumb_distal_link">
     <inertial>
-      <origin xyz="0 0 0.02555077287" rpy="0 0 0"/>
-      <mass value="0.03759801632"/>
-      <inertia ixx="1.281664435e-05" ixy="0" ixz="0" iyy="1.246859297e-05" iyz="0" izz="2.158483041e-06"/>
+      <origin xyz="0 0 0.02775862069" rpy="0 0 0"/>
+      <mass value="0.02361472366"/>
+      <inertia ixx="5.889941226e-06" ixy="0" ixz="0" iyy="5.889941226e-06" iyz="0" izz="9.168212885e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -237,16 +229,12 @@
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.009" length="0.02"/></geometry>
+      <origin xyz="0 0 0.023" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.009" length="0.046"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0 0.0275" rpy="0 0 0"/>
-      <geometry><box size="0.018 0.02 0.037"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0 0 0.046" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.009" length="0.02"/></geometry>
+      <origin xyz="0 0 0.046" rpy="0 0 0"/>
+      <geometry><sphere radius="0.009"/></geometry>
     </collision>
   </link>
   <link name="thumb_pad">

@@ -1,1 +1,234 @@
+// Grasp pose solver on graspsim's own robot: planner-like pinch and spherical grasps reach their contacts, respect
+// the joint limits and do not penetrate; unreachable grasps are rejected with the reason.
+#include "robots/grasp_pose.hpp"
+
 #include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "robots/kinematics.hpp"
+
+namespace graspsim {
+namespace {
+
+const std::string kDir = std::string(GRASPSIM_SOURCE_DIR) + "/robots/graspsim_arm_hand/";
+
+const RobotDescription& robot() {
+  static const RobotDescription desc = load_robot_description(kDir + "graspsim_arm_hand.yaml");
+  return desc;
+}
+
+// Contact given in the object frame (inward normal), moved to W.
+GraspPoseContact contact(const std::string& part, const Eigen::Isometry3d& X_WO, const Eigen::Vector3d& p_O,
+                         const Eigen::Vector3d& n_O) {
+  return {part, X_WO * p_O, X_WO.linear() * n_O.normalized()};
+}
+
+// Pinch as the planner lays it on a box: the thumb on one face, F1 and F2 side by side on the opposite face, all at
+// one depth (here the box's mid height).
+std::vector<GraspPoseContact> box_pinch(const Eigen::Isometry3d& X_WO, double half, double spacing, double depth) {
+  return {contact("thumb", X_WO, {0, half, depth}, {0, -1, 0}),
+          contact("F1", X_WO, {-0.5 * spacing, -half, depth}, {0, 1, 0}),
+          contact("F2", X_WO, {0.5 * spacing, -half, depth}, {0, 1, 0})};
+}
+
+// Spherical as the planner lays it on a cylinder: three fingertips 120 degrees apart around the axis at one depth.
+std::vector<GraspPoseContact> cylinder_spherical(const Eigen::Isometry3d& X_WO, double radius, double depth,
+                                                 double phase = 0.0) {
+  std::vector<GraspPoseContact> out;
+  const char* parts[] = {"thumb", "F1", "F2"};
+  for (int k = 0; k < 3; ++k) {
+    const double t = phase + M_PI / 2 + 2 * M_PI * k / 3;
+    const Eigen::Vector3d r(std::cos(t), std::sin(t), 0);
+    out.push_back(contact(parts[k], X_WO, radius * r + Eigen::Vector3d(0, 0, depth), -r));
+  }
+  return out;
+}
+
+void expect_good_grasp(const GraspPose& g, const RobotDescription& d, std::span<const GraspPoseContact> contacts,
+                       bool with_arm) {
+  EXPECT_TRUE(g.feasible) << g.reason;
+  ASSERT_EQ(g.residuals.size(), contacts.size());
+  for (const ContactResidual& r : g.residuals) {
+    EXPECT_LE(r.distance_m, 0.002) << r.part;
+    EXPECT_LT(r.normal_error_rad, 0.6) << r.part;  // the pads face their contacts (within ~35 degrees)
+  }
+  EXPECT_TRUE(within_limits(d.model, g.q, 1e-9));
+  EXPECT_TRUE(within_limits(d.model, g.q_pre_grasp, 1e-9));
+  EXPECT_GE(g.min_margin, 0.0);
+  EXPECT_LE(g.penetration_m, 0.002) << g.deepest_link;
+  EXPECT_EQ(g.arm_solved, with_arm);
+  // The pads computed from the returned configuration agree with the residuals.
+  const auto X = forward_kinematics(d.model, g.q);
+  if (with_arm) {
+    EXPECT_LT((X[d.palm.link].translation() - g.X_WP.translation()).norm(), 0.001);
+    EXPECT_LT(rotation_error(g.X_WP.linear(), X[d.palm.link].linear()).norm(), 0.5 * M_PI / 180 + 1e-9);
+    const auto Xpre = forward_kinematics(d.model, g.q_pre_grasp);
+    EXPECT_LT((Xpre[d.palm.link].translation() - g.pre_grasp_X_WP.translation()).norm(), 0.001);
+  }
+  // Pre-grasp: the palm backed off along the approach direction (the palm normal at the grasp).
+  EXPECT_NEAR((g.X_WP.translation() - g.pre_grasp_X_WP.translation()).dot(g.approach_W), 0.10, 1e-9);
+  EXPECT_LT((g.X_WP.linear() * d.palm.normal - g.approach_W).norm(), 1e-9);
+}
+
+TEST(GraspPose, PinchOnASixCentimetreBoxReachesEveryContact) {
+  const RobotDescription& d = robot();
+  const ObjectModel box = make_primitive_object(Primitive::box(Eigen::Vector3d(0.03, 0.03, 0.03)), "box");
+  const TablePlacement table;
+  const Eigen::Isometry3d X_WO = place_object_on_table(box, table);
+  EXPECT_NEAR(X_WO.translation().z(), table.table_top_z + 0.03, 1e-9);
+  const auto contacts = box_pinch(X_WO, 0.03, 0.03, 0.0);
+  GraspPoseOptions options;
+  options.floor_z_W = table.table_top_z;
+  const GraspPose g = solve_grasp_pose(d, "pinch", contacts, box, X_WO, options);
+  expect_good_grasp(g, d, contacts, true);
+  // Approached from above or the side, never from under the table.
+  EXPECT_LT(g.approach_W.z(), 0.3);
+}
+
+TEST(GraspPose, SphericalOnACylinderReachesEveryContact) {
+  const RobotDescription& d = robot();
+  const ObjectModel can = make_primitive_object(Primitive::cylinder(0.035, 0.10), "can");
+  const TablePlacement table;
+  const Eigen::Isometry3d X_WO = place_object_on_table(can, table);
+  const auto contacts = cylinder_spherical(X_WO, 0.035, 0.02);
+  GraspPoseOptions options;
+  options.floor_z_W = table.table_top_z;
+  const GraspPose g = solve_grasp_pose(d, "spherical", contacts, can, X_WO, options);
+  expect_good_grasp(g, d, contacts, true);
+  // The palm normal runs along the cylinder's axis, down onto its top.
+  EXPECT_LT(g.approach_W.z(), -0.95);
+}
+
+TEST(GraspPose, PinchOnACylinderSideways) {
+  const RobotDescription& d = robot();
+  const ObjectModel can = make_primitive_object(Primitive::cylinder(0.035, 0.10), "can");
+  const TablePlacement table;
+  const Eigen::Isometry3d X_WO = place_object_on_table(can, table);
+  // thumb at +y, F1/F2 at -y one above the other (the planner's pinch on a cylinder's side)
+  const double r = 0.035;
+  const std::vector<GraspPoseContact> contacts = {contact("thumb", X_WO, {0, r, 0.0}, {0, -1, 0}),
+                                                  contact("F1", X_WO, {0, -r, 0.015}, {0, 1, 0}),
+                                                  contact("F2", X_WO, {0, -r, -0.015}, {0, 1, 0})};
+  GraspPoseOptions options;
+  options.floor_z_W = table.table_top_z;
+  const GraspPose g = solve_grasp_pose(d, "pinch", contacts, can, X_WO, options);
+  expect_good_grasp(g, d, contacts, true);
+}
+
+TEST(GraspPose, HandOnlyModeNeedsOnlyThePalmPose) {
+  const RobotDescription& d = robot();
+  const ObjectModel box = make_primitive_object(Primitive::box(Eigen::Vector3d(0.03, 0.03, 0.03)), "box");
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  X_WO.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X_WO.translation() << 2.0, -1.0, 0.5;  // far out of the arm's reach: the hand floats
+  const auto contacts = box_pinch(X_WO, 0.03, 0.03, 0.0);
+  GraspPoseOptions options;
+  options.solve_arm = false;
+  const GraspPose g = solve_grasp_pose(d, "pinch", contacts, box, X_WO, options);
+  expect_good_grasp(g, d, contacts, false);
+}
+
+TEST(GraspPose, ContactsThirtyCentimetresApartAreRejectedAsUnreachable) {
+  const RobotDescription& d = robot();
+  const ObjectModel big = make_primitive_object(Primitive::box(Eigen::Vector3d(0.15, 0.15, 0.05)), "big");
+  const TablePlacement table;
+  const Eigen::Isometry3d X_WO = place_object_on_table(big, table);
+  const auto contacts = box_pinch(X_WO, 0.15, 0.03, 0.0);
+  GraspPoseOptions options;
+  options.floor_z_W = table.table_top_z;
+  const GraspPose g = solve_grasp_pose(d, "pinch", contacts, big, X_WO, options);
+  EXPECT_FALSE(g.feasible);
+  EXPECT_NE(g.reason.find("contact"), std::string::npos) << g.reason;
+  EXPECT_TRUE(g.reason.rfind("unreachable contact", 0) == 0 || g.reason.rfind("joint limit", 0) == 0) << g.reason;
+  EXPECT_GT(g.max_residual_m, 0.05);
+}
+
+TEST(GraspPose, ArmOutOfReachIsRejectedByTheArmIk) {
+  const RobotDescription& d = robot();
+  const ObjectModel box = make_primitive_object(Primitive::box(Eigen::Vector3d(0.03, 0.03, 0.03)), "box");
+  TablePlacement far;
+  far.object_xy_W = Eigen::Vector2d(1.5, 0.0);  // 1.5 m ahead: the arm reaches about 0.75 m
+  const Eigen::Isometry3d X_WO = place_object_on_table(box, far);
+  const auto contacts = box_pinch(X_WO, 0.03, 0.03, 0.0);
+  GraspPoseOptions options;
+  options.floor_z_W = far.table_top_z;
+  options.arm_ik.max_restarts = 5;
+  const GraspPose g = solve_grasp_pose(d, "pinch", contacts, box, X_WO, options);
+  EXPECT_FALSE(g.feasible);
+  EXPECT_EQ(g.reason.rfind("arm IK failed", 0), 0u) << g.reason;
+  EXPECT_LE(g.max_residual_m, 0.002);  // the hand itself was fine
+}
+
+TEST(GraspPose, PenetratingGraspIsRejected) {
+  // Contacts inside the box's faces by 1.5 cm: the pads can reach them only by sinking the fingers into the box.
+  const RobotDescription& d = robot();
+  const ObjectModel box = make_primitive_object(Primitive::box(Eigen::Vector3d(0.03, 0.03, 0.03)), "box");
+  const Eigen::Isometry3d X_WO = place_object_on_table(box);
+  const auto contacts = box_pinch(X_WO, 0.015, 0.03, 0.0);
+  GraspPoseOptions options;
+  options.solve_arm = false;
+  const GraspPose g = solve_grasp_pose(d, "pinch", contacts, box, X_WO, options);
+  EXPECT_FALSE(g.feasible);
+  EXPECT_TRUE(g.reason.rfind("penetration", 0) == 0 || g.reason.rfind("unreachable", 0) == 0) << g.reason;
+}
+
+TEST(GraspPose, IsDeterministic) {
+  const RobotDescription& d = robot();
+  const ObjectModel can = make_primitive_object(Primitive::cylinder(0.035, 0.10), "can");
+  const Eigen::Isometry3d X_WO = place_object_on_table(can);
+  const auto contacts = cylinder_spherical(X_WO, 0.035, 0.02, 0.3);
+  const GraspPose a = solve_grasp_pose(d, "spherical", contacts, can, X_WO);
+  const GraspPose b = solve_grasp_pose(d, "spherical", contacts, can, X_WO);
+  EXPECT_EQ(a.q, b.q);
+  EXPECT_EQ(a.X_WP.matrix(), b.X_WP.matrix());
+  EXPECT_EQ(a.reason, b.reason);
+}
+
+TEST(GraspPose, UnknownPartsAndTypesAreErrors) {
+  const RobotDescription& d = robot();
+  const ObjectModel box = make_primitive_object(Primitive::box(Eigen::Vector3d(0.03, 0.03, 0.03)), "box");
+  const Eigen::Isometry3d X_WO = place_object_on_table(box);
+  auto contacts = box_pinch(X_WO, 0.03, 0.03, 0.0);
+  EXPECT_THROW(solve_grasp_pose(d, "power", contacts, box, X_WO), std::invalid_argument);
+  contacts[1].part = "F7";
+  try {
+    solve_grasp_pose(d, "pinch", contacts, box, X_WO);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'F7'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(GraspPose, SignedDistanceOfPrimitives) {
+  const Eigen::Isometry3d X_WO(Eigen::Translation3d(1, 2, 3));
+  const ObjectModel box = make_primitive_object(Primitive::box(Eigen::Vector3d(0.1, 0.2, 0.3)));
+  EXPECT_NEAR(object_signed_distance(box, X_WO, {1.15, 2, 3}), 0.05, 1e-12);
+  EXPECT_NEAR(object_signed_distance(box, X_WO, {1.05, 2, 3}), -0.05, 1e-12);
+  const ObjectModel cyl = make_primitive_object(Primitive::cylinder(0.1, 0.4));
+  EXPECT_NEAR(object_signed_distance(cyl, X_WO, {1.0, 2.0, 3.25}), 0.05, 1e-12);
+  EXPECT_NEAR(object_signed_distance(cyl, X_WO, {1.08, 2.0, 3.0}), -0.02, 1e-12);
+  const ObjectModel cone = make_primitive_object(Primitive::cone(0.1, 0.2));
+  EXPECT_NEAR(object_signed_distance(cone, X_WO, {1.0, 2.0, 3.0 - 0.12}), 0.02, 1e-12);  // below the base
+  EXPECT_LT(object_signed_distance(cone, X_WO, {1.0, 2.0, 3.0}), 0.0);                    // on the axis
+  EXPECT_GT(object_signed_distance(cone, X_WO, {1.09, 2.0, 3.05}), 0.0);                  // beside the slant
+  // a mesh of the same box agrees in sign
+  const ObjectModel mesh = make_mesh_object(std::make_shared<TriangleMesh>(primitive_mesh(*box.primitive)));
+  EXPECT_GT(object_signed_distance(mesh, X_WO, {1.15, 2, 3}), 0.0);
+  EXPECT_NEAR(object_signed_distance(mesh, X_WO, {1.05, 2, 3}), -0.05, 1e-9);
+}
+
+TEST(GraspPose, PlacementRestsTheObjectOnTheTable) {
+  const ObjectModel cone = make_primitive_object(Primitive::cone(0.05, 0.14));
+  const Eigen::Isometry3d X_WO = place_object_on_table(cone);
+  EXPECT_NEAR(X_WO.translation().z(), 0.70 + 0.07, 1e-9);
+  const Eigen::Matrix3d lying = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const ObjectModel can = make_primitive_object(Primitive::cylinder(0.035, 0.10));
+  EXPECT_NEAR(place_object_on_table(can, {}, lying).translation().z(), 0.70 + 0.035, 1e-6);
+}
+
+}  // namespace
+}  // namespace graspsim

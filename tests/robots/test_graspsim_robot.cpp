@@ -70,7 +70,7 @@ TEST(GraspsimRobot, ArmLinksAreHumanLike) {
   EXPECT_NEAR((p("elbow_link") - p("upper_arm_link")).norm(), 0.30, 1e-9);   // upper arm
   EXPECT_NEAR((p("wrist_pitch_link") - p("elbow_link")).norm(), 0.28, 1e-9);  // forearm
   EXPECT_EQ(m.links[m.root_link].name, "base_link");
-  EXPECT_GT(p("upper_arm_link").z(), 0.8);  // shoulder above a 0.70 m table top
+  EXPECT_NEAR(p("upper_arm_link").z(), 1.0, 1e-9);  // shoulder 0.30 m above a 0.70 m table top
 }
 
 TEST(GraspsimRobot, FingersAreTwelveToFourteenCentimetresAndPalmNineAcross) {

@@ -21,8 +21,8 @@ Frames and conventions
   normal (F1 about -z, F2 about +z, both 0..pi): positive spread swings F1 and F2 toward each other; at 0 both
   oppose the thumb side by side, at pi/3 the three closing directions are 120 degrees apart, at pi/2 F1 and F2
   face each other. The thumb sits on a fixed base opposite F1/F2.
-- The pad of each finger is on the inner (closing-side) face of the distal link near its tip; its outward
-  normal is +x of the distal link.
+- The pad of each finger is on the inner (closing-side) surface of the distal link near its tip; its outward
+  normal is +x of the distal link. Phalanges are round (cylinder + sphere colliders, capsule visuals).
 """
 import argparse
 import math
@@ -30,7 +30,7 @@ import os
 import struct
 
 # ----------------------------------------------------------------------------------------------- dimensions [m]
-PEDESTAL_HEIGHT = 0.75
+PEDESTAL_HEIGHT = 0.90
 PEDESTAL_RADIUS = 0.09
 SHOULDER_OFFSET = 0.10       # shoulder yaw axis to the shoulder pitch/roll centre
 UPPER_ARM = 0.30             # shoulder centre to elbow
@@ -43,9 +43,9 @@ FINGER_BASE_Y = 0.025        # |y| of F1 / F2
 KNUCKLE_RADIUS = 0.011
 KNUCKLE_HEIGHT = 0.011       # palm face to the proximal flexion axis
 PROXIMAL_LENGTH = 0.070      # proximal axis to distal axis
-PROXIMAL_THICK, PROXIMAL_WIDTH = 0.020, 0.022   # along x (closing direction), along y
+PROXIMAL_THICK = 0.020      # diameter
 DISTAL_LENGTH = 0.055        # distal axis to the fingertip end
-DISTAL_THICK, DISTAL_WIDTH = 0.018, 0.020
+DISTAL_THICK = 0.018        # diameter
 PAD_HEIGHT = 0.042           # pad point along the distal link
 
 ARM_DENSITY = 1300.0         # effective density of the arm links (shells + motors) [kg/m^3]
@@ -321,18 +321,16 @@ def build_hand(links, joints, meshes, prefix_parent=None):
     knuckle_shapes = [Shape("cylinder", (0, 0, (KNUCKLE_HEIGHT - 0.010) / 2), radius=KNUCKLE_RADIUS,
                             length=KNUCKLE_HEIGHT + 0.010)]
     meshes["knuckle.stl"] = rounded_cylinder(KNUCKLE_RADIUS, -0.010, KNUCKLE_HEIGHT, 0.002)
-    prox_shapes = [Shape("cylinder", (0, 0, 0), (PI / 2, 0, 0), radius=PROXIMAL_THICK / 2, length=PROXIMAL_WIDTH),
-                   Shape("box", (0, 0, (PROXIMAL_THICK / 2 + PROXIMAL_LENGTH) / 2),
-                         size=(PROXIMAL_THICK, PROXIMAL_WIDTH, PROXIMAL_LENGTH - PROXIMAL_THICK / 2))]
-    meshes["proximal.stl"] = merge(
-        superellipsoid(PROXIMAL_THICK / 2 * 0.98, PROXIMAL_WIDTH / 2 * 0.98, (PROXIMAL_LENGTH + PROXIMAL_THICK / 2) / 2,
-                       6, (0, 0, (PROXIMAL_LENGTH - PROXIMAL_THICK / 2) / 2)))
+    # Phalanges are round (cylinders along the link with a sphere at the pivot / the tip): a fingertip touching a
+    # face while swung about its own axis by the spread then neither digs an edge in nor changes its contact.
+    r_p = PROXIMAL_THICK / 2
+    prox_shapes = [Shape("sphere", (0, 0, 0), radius=r_p),
+                   Shape("cylinder", (0, 0, PROXIMAL_LENGTH / 2), radius=r_p, length=PROXIMAL_LENGTH)]
+    meshes["proximal.stl"] = capsule(r_p * 0.98, -r_p * 0.98, PROXIMAL_LENGTH + 0.002)
     r_d = DISTAL_THICK / 2
-    dist_shapes = [Shape("cylinder", (0, 0, 0), (PI / 2, 0, 0), radius=r_d, length=DISTAL_WIDTH),
-                   Shape("box", (0, 0, DISTAL_LENGTH / 2), size=(DISTAL_THICK, DISTAL_WIDTH, DISTAL_LENGTH - 2 * r_d)),
-                   Shape("cylinder", (0, 0, DISTAL_LENGTH - r_d), (PI / 2, 0, 0), radius=r_d, length=DISTAL_WIDTH)]
-    meshes["distal.stl"] = merge(
-        superellipsoid(r_d * 0.98, DISTAL_WIDTH / 2 * 0.98, DISTAL_LENGTH / 2, 4, (0, 0, DISTAL_LENGTH / 2 - 0.0)))
+    dist_shapes = [Shape("cylinder", (0, 0, (DISTAL_LENGTH - r_d) / 2), radius=r_d, length=DISTAL_LENGTH - r_d),
+                   Shape("sphere", (0, 0, DISTAL_LENGTH - r_d), radius=r_d)]
+    meshes["distal.stl"] = capsule(r_d * 0.98, -r_d * 0.5, DISTAL_LENGTH - r_d * 0.02)
     meshes["pad.stl"] = superellipsoid(0.008, 0.008, 0.0006, 4, (0, 0, -0.0005))
 
     fingers = [("f1", (-FINGER_BASE_X, FINGER_BASE_Y, face), (0, 0, 0), (0, 0, -1), 1.0),
