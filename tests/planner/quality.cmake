@@ -3,6 +3,6 @@ graspsim_add_test(test_contact SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_contact.cp
 graspsim_add_test(test_quality SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_quality.cpp LIBS graspsim_planner)
 if(EXISTS ${CMAKE_CURRENT_LIST_DIR}/test_cli_quality.cpp)
   graspsim_add_test(test_cli_quality SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_cli_quality.cpp
-    LIBS nlohmann_json::nlohmann_json)
+    LIBS graspsim_planner nlohmann_json::nlohmann_json)
   add_dependencies(test_cli_quality graspsim)
 endif()
