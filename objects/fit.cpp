@@ -41,7 +41,8 @@ struct HullFace {
 
 struct ConvexHull {
   std::vector<Vector3d> vertices;
-  std::vector<HullFace> faces;  // merged coplanar facets
+  std::vector<HullFace> faces;  // hull facets (triangles: Qhull runs with joggled input)
+  double volume = 0.0;          // [m^3], 0 when the hull is degenerate
   // At most kSearchPoints of the vertices, evenly strided: orientation searches run on these (a finely tessellated
   // round object has tens of thousands of hull vertices), final fits on all vertices, so fits always enclose.
   std::vector<Vector3d> search;
@@ -67,6 +68,7 @@ ConvexHull convex_hull(const std::vector<Vector3d>& points) {
                                       nullptr, sink);
     if (exitcode == 0) {
       qh_getarea(qh, qh->facet_list);
+      hull.volume = qh->totvol;
       facetT* facet;
       vertexT* vertex;
       FORALLfacets {
@@ -82,7 +84,14 @@ ConvexHull convex_hull(const std::vector<Vector3d>& points) {
     qh_memfreeshort(qh, &curlong, &totlong);
     if (exitcode != 0) hull = ConvexHull{};
   }
-  if (hull.vertices.size() < 4) hull = ConvexHull{points, {}, {}};
+  if (hull.vertices.size() < 4) hull = ConvexHull{points, {}, 0.0, {}};
+  // A flat mesh comes back as a sliver of joggle-sized volume: call it flat.
+  Vector3d lo = Vector3d::Constant(kInf), hi = Vector3d::Constant(-kInf);
+  for (const Vector3d& p : points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  if (!points.empty() && !(hull.volume > 1e-9 * std::pow((hi - lo).norm(), 3))) hull.volume = 0.0;
   // Qhull's vertex list order depends only on the input, but sort anyway so that fits never depend on it.
   std::sort(hull.vertices.begin(), hull.vertices.end(), [](const Vector3d& a, const Vector3d& b) {
     return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
@@ -544,26 +553,30 @@ AxisFit fit_axial(const ConvexHull& hull, const std::vector<Vector3d>& axes, boo
   return best;
 }
 
-PrimitiveFit score(const TriangleMesh& mesh, const Primitive& primitive) {
+PrimitiveFit score(const TriangleMesh& mesh, const ConvexHull& hull, const Primitive& primitive) {
   const double primitive_volume = volume(primitive);
-  const double ratio = primitive_volume > 0 ? mesh_volume(mesh) / primitive_volume : 0.0;
-  return {primitive, std::clamp(ratio, 0.0, 1.0)};
+  auto ratio = [&](double v) { return primitive_volume > 0 ? std::clamp(v / primitive_volume, 0.0, 1.0) : 0.0; };
+  PrimitiveFit fit;
+  fit.primitive = primitive;
+  fit.score = ratio(hull.volume);
+  fit.volume_ratio = ratio(mesh_volume(mesh));
+  return fit;
 }
 
 PrimitiveFit fit_with_hull(const TriangleMesh& mesh, const ConvexHull& hull, const std::vector<Vector3d>& axes,
                            PrimitiveKind kind) {
   switch (kind) {
-    case PrimitiveKind::box: return score(mesh, fit_box(mesh, hull, axes));
+    case PrimitiveKind::box: return score(mesh, hull, fit_box(mesh, hull, axes));
     case PrimitiveKind::sphere: {
       const Ball ball = min_enclosing_ball(hull.vertices);
       Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // mesh axes: a sphere has no axis of its own
       pose.translation() = ball.centre;
-      return score(mesh, Primitive::sphere(std::max(ball.radius, kMinDimension), pose));
+      return score(mesh, hull, Primitive::sphere(std::max(ball.radius, kMinDimension), pose));
     }
     case PrimitiveKind::cylinder:
-      return score(mesh, make_axial(kind, fit_axial(hull, axes, false, cylinder_for_axis)));
+      return score(mesh, hull, make_axial(kind, fit_axial(hull, axes, false, cylinder_for_axis)));
     case PrimitiveKind::cone:
-      return score(mesh, make_axial(kind, fit_axial(hull, axes, true, cone_for_axis)));
+      return score(mesh, hull, make_axial(kind, fit_axial(hull, axes, true, cone_for_axis)));
   }
   return {};
 }

@@ -208,7 +208,7 @@ ObjectModel make_primitive_object(const Primitive& primitive, std::string name) 
   ObjectModel object;
   object.name = std::move(name);
   object.primitive = primitive;
-  object.virtual_primitive = PrimitiveFit{primitive, 1.0};
+  object.virtual_primitive = PrimitiveFit{primitive, 1.0, 1.0};
   return object;
 }
 

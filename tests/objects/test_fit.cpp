@@ -83,7 +83,9 @@ TEST(Fit, EveryKindEnclosesTheMeshAndScoresBelowOne) {
     for (const Vector3d& v : mesh.vertices) ASSERT_TRUE(contains(f.primitive, v, 1e-9)) << v.transpose();
     EXPECT_GT(f.score, 0.0);
     EXPECT_LE(f.score, 1.0);
-    EXPECT_NEAR(f.score, mesh_volume(mesh) / volume(f.primitive), 1e-12);
+    EXPECT_NEAR(f.volume_ratio, mesh_volume(mesh) / volume(f.primitive), 1e-12);
+    // The blob is convex, so its hull is itself: both ratios agree (to Qhull's joggle).
+    EXPECT_NEAR(f.score, f.volume_ratio, 1e-6);
     best = std::max(best, f.score);
   }
   EXPECT_EQ(fit.best.score, best);
@@ -151,6 +153,20 @@ TEST(Fit, FlatMeshStillGivesValidPrimitives) {
   }
 }
 
+TEST(Fit, OpenMeshesAreScoredByTheirHull) {
+  // A tube without caps encloses no volume of its own, but its envelope is a perfect cylinder.
+  TriangleMesh tube = primitive_mesh(Primitive::cylinder(0.03, 0.1), 64);
+  std::erase_if(tube.triangles, [&](const Eigen::Vector3i& t) {
+    return std::abs(tube.vertices[t[0]].z() - tube.vertices[t[1]].z()) < 1e-12 &&
+           std::abs(tube.vertices[t[1]].z() - tube.vertices[t[2]].z()) < 1e-12;
+  });
+  ASSERT_EQ(tube.triangles.size(), 128u);
+  const BestFit fit = fit_best_primitive(tube);
+  EXPECT_EQ(fit.best.primitive.kind, PrimitiveKind::cylinder);
+  EXPECT_GT(fit.best.score, 0.99);
+  EXPECT_LT(fit.best.volume_ratio, 0.9);  // a number, but not a measure of fit for an open mesh
+}
+
 struct YcbCase {
   const char* id;
   const char* name;
@@ -170,7 +186,7 @@ TEST(Fit, ChoosesTheExpectedKindForYcbObjects) {
     EXPECT_EQ(fit.best.primitive.kind, c.expected)
         << c.name << ": box " << fit.all[0].score << " sphere " << fit.all[1].score << " cylinder "
         << fit.all[2].score << " cone " << fit.all[3].score;
-    EXPECT_GT(fit.best.score, 0.6) << c.name;
+    EXPECT_GT(fit.best.score, 0.9) << c.name;
   }
 }
 
