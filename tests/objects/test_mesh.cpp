@@ -180,7 +180,8 @@ end_header
   EXPECT_NEAR(signed_volume(mesh), 8.0 / 6, 1e-12);
 }
 
-std::string collada_triangle(const std::string& unit_metres, const std::string& up_axis) {
+std::string collada_triangle(const std::string& unit_metres, const std::string& up_axis,
+                             const std::string& node_transform = "") {
   return R"(<?xml version="1.0" encoding="utf-8"?>
 <COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
   <asset><unit name="unit" meter=")" + unit_metres + R"("/><up_axis>)" + up_axis + R"(</up_axis></asset>
@@ -202,7 +203,7 @@ std::string collada_triangle(const std::string& unit_metres, const std::string& 
   </library_geometries>
   <library_visual_scenes>
     <visual_scene id="scene">
-      <node id="node"><instance_geometry url="#tri"/></node>
+      <node id="node">)" + node_transform + R"(<instance_geometry url="#tri"/></node>
     </visual_scene>
   </library_visual_scenes>
   <scene><instance_visual_scene url="#scene"/></scene>
@@ -222,6 +223,16 @@ TEST(Mesh, ColladaUnitIsAppliedAndUpAxisIgnoredAsInRos) {
         if (v.isApprox(expected, 1e-9) || (v.norm() < 1e-12 && expected.norm() == 0)) ++found;
     EXPECT_EQ(found, 3);
   }
+}
+
+TEST(Mesh, ColladaNodeTransformsApply) {
+  // A node translated by (1, 2, 3) cm and turned 90 degrees about z: (100, 0, 0) cm lands at (0.01, 1.02, 0.03) m.
+  const TriangleMesh mesh = load_mesh(write_file(
+      "tri_node.dae", collada_triangle("0.01", "Z_UP", "<translate>1 2 3</translate><rotate>0 0 1 90</rotate>")));
+  ASSERT_EQ(mesh.vertices.size(), 3u);
+  bool found = false;
+  for (const Vector3d& v : mesh.vertices) found = found || v.isApprox(Vector3d(0.01, 1.02, 0.03), 1e-6);
+  EXPECT_TRUE(found);
 }
 
 TEST(Mesh, WamColladaVisualMatchesItsCollisionStl) {

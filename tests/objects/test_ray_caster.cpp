@@ -139,5 +139,26 @@ TEST(MeshRayCaster, ConcurrentQueriesMatchSerialOnes) {
   EXPECT_EQ(serial, parallel);
 }
 
+TEST(MeshRayCaster, ConcurrentBuildsGiveIdenticalCasters) {
+  // Casters built on several threads at once (parallel trials each loading an object) must work and agree.
+  const auto mesh = shared(primitive_mesh(Primitive::sphere(0.05), 96));
+  const Ray ray = ray_from(Vector3d(0.3, 0.1, -0.2), Vector3d(0.001, 0.002, 0.003));
+  const MeshRayCaster reference(mesh);
+  const auto expected = reference.intersect(ray);
+  ASSERT_TRUE(expected);
+  std::vector<double> distances(8, -1);
+  std::vector<std::thread> threads;
+  for (size_t t = 0; t < distances.size(); ++t)
+    threads.emplace_back([&, t] {
+      for (int round = 0; round < 5; ++round) {
+        const MeshRayCaster caster(mesh);
+        const auto hit = caster.intersect(ray);
+        distances[t] = hit ? hit->distance : -2;
+      }
+    });
+  for (auto& t : threads) t.join();
+  for (double d : distances) EXPECT_EQ(d, expected->distance);
+}
+
 }  // namespace
 }  // namespace graspsim
