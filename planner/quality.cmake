@@ -3,4 +3,5 @@ target_sources(graspsim_planner PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/quality.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ray_shooting.cpp
   ${CMAKE_CURRENT_LIST_DIR}/hull.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/fast_hull.cpp
 )

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <tuple>
 
+#include "planner/fast_hull.hpp"
 #include "planner/hull.hpp"
 #include "planner/ray_shooting.hpp"
 
@@ -20,6 +21,17 @@ int wrench_rank(const Eigen::Ref<const Matrix6X>& wrenches, double rel_tolerance
   return static_cast<int>(qr.rank());
 }
 
+namespace {
+
+// Distance from O to the nearest hull facet: the fast 6-D hull, or Qhull when it declines (more than 64 points,
+// or numerical trouble it detects).
+std::optional<double> nearest_facet_distance(const Eigen::Ref<const Matrix6X>& W) {
+  if (std::optional<double> fast = fast_hull_min_facet_distance(W, Wrench::Zero())) return fast;
+  return hull_min_facet_distance(W, Wrench::Zero());
+}
+
+}  // namespace
+
 Quality evaluate_wrenches(const Eigen::Ref<const Matrix6X>& W, const QualityOptions& options) {
   Quality q;
   q.wrench_count = static_cast<int>(W.cols());
@@ -35,7 +47,7 @@ Quality evaluate_wrenches(const Eigen::Ref<const Matrix6X>& W, const QualityOpti
   if (q.PO <= tolerance) {
     // P == O: no ray direction. O is the centroid of a full-dimensional hull, hence interior; confirm with the
     // distance to the nearest facet, which is also the shortest |PQ| over all directions.
-    const std::optional<double> nearest = hull_min_facet_distance(W, Wrench::Zero());
+    const std::optional<double> nearest = nearest_facet_distance(W);
     if (!nearest) return q;
     q.PQ = *nearest;
     q.force_closure = q.rank == 6 && *nearest > tolerance;
@@ -53,7 +65,7 @@ Quality evaluate_wrenches(const Eigen::Ref<const Matrix6X>& W, const QualityOpti
   if (!q.force_closure) return q;
   q.J = (shot->distance - q.PO) / q.PO;
   if (options.compute_epsilon) {
-    const std::optional<double> nearest = hull_min_facet_distance(W, Wrench::Zero());
+    const std::optional<double> nearest = nearest_facet_distance(W);
     if (nearest) q.epsilon = *nearest;
   }
   return q;
