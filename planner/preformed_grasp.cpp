@@ -158,7 +158,8 @@ void make_palm_supported(PreformedGrasp& g) {
   const double tip = hand.fingertip_width;
   const double H = 2 * top_z(p);
   if (p.kind == PrimitiveKind::cone) {
-    const DepthRange d{std::max(0.3 * H, p.height * (tip / 2 / kMaxOffsetFraction) / p.radius), 0.85 * H};
+    // Near the wide base (the flask held low, thumb under it), where F1 and F2 fit side by side at every depth.
+    const DepthRange d{std::max(0.5 * H, p.height * (tip / 2 / kMaxOffsetFraction) / p.radius), 0.85 * H};
     if (d.lo > d.hi) {
       g.unfit_reason = "too slender for F1 and F2 side by side on its side near the base";
       return;
@@ -168,7 +169,7 @@ void make_palm_supported(PreformedGrasp& g) {
                        metres(hand.max_aperture);
       return;
     }
-    const double s_hi = std::min(hand.finger_spacing, 2 * kMaxOffsetFraction * room_min(p, d.hi));
+    const double s_hi = std::min(hand.finger_spacing, 2 * kMaxOffsetFraction * room_min(p, d.lo));
     g.parameters = {angle_range(), length_range("depth", d.lo, d.hi), length_range("spacing", tip, s_hi, 0.15),
                     length_range("thumb_offset", 0.0, 0.7 * p.radius)};
     return;
@@ -218,7 +219,7 @@ class Layout {
     const Vector3d u(std::cos(angle), std::sin(angle), 0.0);
     const Vector3d t(-std::sin(angle), std::cos(angle), 0.0);
     if (offset != 0.0 && std::abs(offset) > kMaxOffsetFraction * room(z, offset > 0 ? t : Vector3d(-t))) {
-      fail(part + " would fall off the object's side (lateral offset " + metres(std::abs(offset)) + ")");
+      fail(part + " would fall off the object's side (lateral offset too large here)");
       return false;
     }
     const Vector3d start = Vector3d(0, 0, z) + offset * t;
@@ -254,8 +255,7 @@ class Layout {
         if (out_.prints[i].part != "palm" && out_.prints[j].part != "palm")
           widest_pair = std::max(widest_pair, (out_.prints[i].point - out_.prints[j].point).norm());
     if (widest_pair > g_.hand.max_aperture) {
-      fail("fingers " + metres(widest_pair) + " apart, wider than the hand opens (" + metres(g_.hand.max_aperture) +
-           ")");
+      fail("fingers wider apart than the hand opens (" + metres(g_.hand.max_aperture) + ")");
       return;
     }
     if (!palm) return;
