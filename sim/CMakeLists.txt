@@ -4,8 +4,9 @@ add_library(graspsim_sim
   shapes.cpp
   world.cpp
   trial.cpp
+  scenario.cpp
 )
 target_include_directories(graspsim_sim PUBLIC ${GRASPSIM_INCLUDE_ROOT})
 target_link_libraries(graspsim_sim
   PUBLIC graspsim_objects graspsim_robots Eigen3::Eigen
-  PRIVATE graspsim_warnings PkgConfig::BULLET ${BULLET_HACD_LIBRARY} Threads::Threads)
+  PRIVATE graspsim_warnings yaml-cpp PkgConfig::BULLET ${BULLET_HACD_LIBRARY} Threads::Threads)

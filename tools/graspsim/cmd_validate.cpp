@@ -1,13 +1,387 @@
-// PLACEHOLDER until the 'validate' sub-command lands: registers it and reports that it is unavailable.
+// graspsim validate SCENARIO|OBJECT: plans grasps, executes each in Bullet (sim/), and compares the planner's
+// force-closure prediction with what physics shows. Writes DIR/results.jsonl (one trial per line, in trial
+// order) and DIR/summary.json (keys below are a contract).
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <random>
+#include <set>
+#include <sstream>
+#include <thread>
+
 #include "cli_common.hpp"
 #include "objects/error.hpp"
+#include "objects/object_model.hpp"
+#include "planner/planning.hpp"
+#include "planner/taxonomy.hpp"
+#include "robots/grasp_pose.hpp"
+#include "robots/hand_description.hpp"
+#include "robots/kinematics.hpp"
+#include "sim/scenario.hpp"
+#include "sim/shapes.hpp"
+#include "sim/trial.hpp"
+#include "sim/world.hpp"
 
 namespace graspsim::cli {
+namespace {
+
+using json = nlohmann::json;
+
+struct ValidateArgs {
+  std::string input;
+  std::string robot;
+  std::optional<int> grasps;
+  std::optional<unsigned long long> seed;
+  int jobs = 0;
+  bool floating_hand = false;
+  std::optional<double> rejected_fraction;
+  std::string out;
+};
+
+std::string default_robot_path() {
+  // The repository's robots/ folder, found from this source file's location (the build passes absolute paths);
+  // GRASPSIM_ROBOT overrides it.
+  if (const char* env = std::getenv("GRASPSIM_ROBOT")) return env;
+  const std::filesystem::path root = std::filesystem::path(__FILE__).parent_path().parent_path().parent_path();
+  return (root / "robots" / "graspsim_arm_hand" / "graspsim_arm_hand.yaml").string();
+}
+
+json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json optional_number(const std::optional<double>& v) { return v && std::isfinite(*v) ? json(*v) : json(nullptr); }
+
+// One trial to run: a planned (or rejected) grasp with its solved pose.
+struct TrialJob {
+  std::string source;  // "accepted" or "rejected"
+  GraspCandidate candidate;
+  Quality quality;
+  TrialGrasp grasp;
+  Eigen::Isometry3d X_WB0 = Eigen::Isometry3d::Identity();  // floating hand: initial base pose
+  unsigned long long seed = 0;
+};
+
+// The link just below the last arm joint: the hand's root in floating-hand mode (the model root without an arm).
+int hand_root_link(const RobotDescription& d) {
+  if (d.arm_joints.empty()) return d.model.root_link;
+  return d.model.joints[d.arm_joints.back()].child_link;
+}
+
+json contacts_json(const std::vector<Contact>& contacts) {
+  json a = json::array();
+  for (const Contact& c : contacts)
+    a.push_back({{"part", c.part},
+                 {"position", {c.position.x(), c.position.y(), c.position.z()}},
+                 {"normal", {c.normal.x(), c.normal.y(), c.normal.z()}},
+                 {"friction", c.friction}});
+  return a;
+}
+
+json physics_json(const PhysicsSettings& p) {
+  return {{"engine", "bullet 3.24 double precision, btMultiBodyDynamicsWorld"},
+          {"time_step_s", p.time_step_s},
+          {"solver_iterations", p.solver_iterations},
+          {"gravity_mps2", p.gravity_mps2},
+          {"friction_anchors", p.friction_anchors},
+          {"self_collision", p.self_collision}};
+}
+
+json trial_settings_json(const TrialSettings& t) {
+  return {{"grip_effort_fraction", t.grip_effort_fraction}, {"lift_m", t.lift_m}, {"hold_s", t.hold_s},
+          {"gravity_test", t.gravity_test}, {"gravity_phase_s", t.gravity_phase_s}, {"shake_test", t.shake_test},
+          {"shake_translation_m", t.shake_translation_m}, {"shake_translation_hz", t.shake_translation_hz},
+          {"shake_rotation_deg", t.shake_rotation_deg}, {"shake_rotation_hz", t.shake_rotation_hz},
+          {"shake_cycles", t.shake_cycles}, {"drop_distance_m", t.drop_distance_m},
+          {"drop_rotation_deg", t.drop_rotation_deg}, {"min_hand_links", t.min_hand_links},
+          {"approach_s", t.approach_s}, {"pregrasp_backoff_m", t.pregrasp_backoff_m},
+          {"home_to_pregrasp_s", t.home_to_pregrasp_s}};
+}
+
+int run_validate(const ValidateArgs& a) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  if (a.out.empty()) throw InputError("", "validate needs --out DIR");
+  Scenario sc;
+  if (is_scenario_file(a.input)) {
+    sc = load_scenario(a.input);
+  } else {
+    if (!std::filesystem::exists(a.input)) throw InputError(a.input, "no such file");
+    sc.object_path = a.input;
+    sc.name = std::filesystem::path(a.input).stem().string();
+  }
+  if (!a.robot.empty()) sc.robot_path = a.robot;
+  if (sc.robot_path.empty()) sc.robot_path = default_robot_path();
+  if (a.grasps) sc.grasps = *a.grasps;
+  if (a.seed) sc.seed = *a.seed;
+  if (a.floating_hand) sc.floating_hand = true;
+  if (a.rejected_fraction) sc.rejected_fraction = *a.rejected_fraction;
+  if (sc.grasps < 1) throw InputError("", "--grasps must be at least 1");
+  if (!(sc.rejected_fraction >= 0.0 && sc.rejected_fraction <= 1.0))
+    throw InputError("", "--rejected-fraction must be in [0, 1]");
+  const int jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+
+  const ObjectModel object = load_object(sc.object_path);
+  const RobotDescription desc = load_robot_description(sc.robot_path);
+  const bool floating = sc.floating_hand || desc.arm_joints.empty();
+  const double mu = sc.friction.value_or(object.friction.value_or(0.5));
+
+  // Where the object stands.
+  TablePlacement placement;
+  placement.object_xy_W = sc.object_xy_W;
+  placement.table_center_xy_W = sc.object_xy_W;
+  if (sc.table_top_z) placement.table_top_z = *sc.table_top_z;
+  const Eigen::Isometry3d X_WO = place_object_on_table(object, placement);
+
+  // Plan: the best force-closure grasps and the rejected samples, both in planner order.
+  const int n_rejected_wanted = static_cast<int>(std::lround(sc.grasps * sc.rejected_fraction));
+  const int n_accepted_wanted = sc.grasps - n_rejected_wanted;
+  PlanOptions popt;
+  popt.friction = mu;
+  popt.grasps = std::max(3 * n_accepted_wanted, 6);  // spares replace infeasible grasps
+  popt.trials = 60;
+  std::string types_joined;
+  for (const std::string& t : sc.types) types_joined += (types_joined.empty() ? "" : ",") + t;
+  if (!types_joined.empty()) popt.types = parse_grasp_types(types_joined, sc.file);
+  std::mt19937_64 plan_rng(sc.seed);
+  const PlanResult plan = plan_grasps(object, default_taxonomy(), popt, plan_rng);
+
+  // Solve grasp poses, in order, until enough feasible ones of each kind.
+  GraspPoseOptions gopt;
+  gopt.floor_z_W = placement.table_top_z;
+  gopt.solve_arm = !floating;
+  gopt.seed = sc.seed;
+  TrialSettings ts = sc.trial;
+  ts.pregrasp_backoff_m = gopt.pre_grasp_distance_m;
+  ts.finger_open_rad = gopt.pre_grasp_opening_rad;
+  json infeasible = json::array();
+  std::vector<TrialJob> trials;
+  const Eigen::VectorXd q_home = default_arm_posture(desc);
+  auto try_candidate = [&](const GraspCandidate& cand, const Quality& q, const std::string& source) -> bool {
+    std::vector<GraspPoseContact> contacts;
+    for (const Contact& c : cand.contacts) contacts.push_back({c.part, X_WO * c.position, X_WO.linear() * c.normal});
+    const std::string type(to_string(cand.type));
+    GraspPose pose;
+    try {
+      pose = solve_grasp_pose(desc, type, contacts, object, X_WO, gopt);
+    } catch (const std::invalid_argument& e) {
+      pose.feasible = false;
+      pose.reason = e.what();
+    }
+    if (pose.feasible && !floating && !pose.arm_solved) {
+      pose.feasible = false;
+      pose.reason = "arm IK did not converge";
+    }
+    if (!pose.feasible) {
+      infeasible.push_back({{"source", source}, {"grasp_type", type}, {"force_closure", q.force_closure},
+                            {"J", optional_number(q.J)}, {"reason", pose.reason}, {"contacts", contacts_json(cand.contacts)}});
+      return false;
+    }
+    TrialJob job;
+    job.source = source;
+    job.candidate = cand;
+    job.quality = q;
+    TrialGrasp& g = job.grasp;
+    g.palm_link = desc.palm.link;
+    g.X_OP = X_WO.inverse() * pose.X_WP;
+    g.approach_P = pose.X_WP.linear().transpose() * pose.approach_W;
+    for (const FingerDescription& f : desc.fingers) {
+      for (std::size_t k = 0; k < f.joints.size(); ++k) {
+        const int j = f.joints[k];
+        g.finger_q[j] = pose.q[desc.model.joints[j].q_index];
+        if (f.closing_sign[k] != 0) g.closing_sign[j] = f.closing_sign[k];
+      }
+    }
+    if (!floating) {
+      g.arm_joints = desc.arm_joints;
+      g.q_arm_home.resize(desc.arm_joints.size());
+      g.q_arm_pregrasp.resize(desc.arm_joints.size());
+      for (std::size_t i = 0; i < desc.arm_joints.size(); ++i) {
+        const int qi = desc.model.joints[desc.arm_joints[i]].q_index;
+        g.q_arm_home[i] = q_home.size() == desc.model.nq ? q_home[qi] : 0.0;
+        g.q_arm_pregrasp[i] = pose.q_pre_grasp[qi];
+      }
+    } else {
+      // The hand root starts at the pre-grasp: palm pose times the fixed palm-to-root transform.
+      const std::vector<Eigen::Isometry3d> X = forward_kinematics(desc.model, pose.q);
+      const int root = hand_root_link(desc);
+      job.X_WB0 = pose.pre_grasp_X_WP * X[desc.palm.link].inverse() * X[root];
+    }
+    trials.push_back(std::move(job));
+    return true;
+  };
+  int accepted_used = 0, rejected_used = 0;
+  for (const PlannedGrasp& pg : plan.grasps) {
+    if (accepted_used >= n_accepted_wanted) break;
+    if (try_candidate(pg.candidate, pg.quality, "accepted")) ++accepted_used;
+  }
+  for (const RejectedSample& rs : plan.rejected) {
+    if (rejected_used >= n_rejected_wanted) break;
+    if (rs.quality.force_closure) continue;  // below-threshold FC samples are not the other side of the prediction
+    if (try_candidate(rs.candidate, rs.quality, "rejected")) ++rejected_used;
+  }
+  for (std::size_t i = 0; i < trials.size(); ++i) trials[i].seed = sc.seed * 1000003ULL + i;
+
+  // The world description, shared read-only by every trial (floating mode: a copy per trial for its start pose).
+  WorldModelOptions wopt;
+  wopt.base_mode = floating ? BaseMode::floating : BaseMode::fixed;
+  wopt.floating_root_link = floating ? hand_root_link(desc) : -1;
+  wopt.hand_links = subtree_links(desc.model, hand_root_link(desc));
+  wopt.R_WO = X_WO.linear();
+  wopt.object_xy_W = X_WO.translation().head<2>();
+  wopt.table.top_center_W = Eigen::Vector3d(placement.table_center_xy_W.x(), placement.table_center_xy_W.y(), placement.table_top_z);
+  wopt.table.half_extents = placement.table_half_extents;
+  wopt.physics = sc.physics;
+  wopt.object_friction = mu;
+  auto base_model = std::make_shared<const WorldModel>(make_world_model(
+      std::make_shared<const RobotModel>(desc.model), object, wopt));
+
+  // Run the trials on `jobs` threads; results land by index, so the order never depends on scheduling.
+  std::vector<TrialResult> results(trials.size());
+  std::vector<double> wall(trials.size(), 0.0);
+  std::vector<std::string> errors(trials.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < trials.size(); i = next++) {
+      const auto t0 = std::chrono::steady_clock::now();
+      try {
+        std::shared_ptr<const WorldModel> model = base_model;
+        if (floating) {
+          auto copy = std::make_shared<WorldModel>(*base_model);
+          copy->X_WB0 = trials[i].X_WB0;
+          model = copy;
+        }
+        results[i] = run_trial(model, trials[i].grasp, ts);
+      } catch (const std::exception& e) {
+        errors[i] = e.what();
+      }
+      wall[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+  };
+  const auto sim_start = std::chrono::steady_clock::now();
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::min<int>(jobs, static_cast<int>(trials.size())); ++t) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  const double sim_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - sim_start).count();
+  for (std::size_t i = 0; i < trials.size(); ++i)
+    if (!errors[i].empty()) throw std::runtime_error("trial " + std::to_string(i) + ": " + errors[i]);
+
+  // results.jsonl
+  std::ostringstream lines;
+  int fc_held = 0, fc_dropped = 0, nfc_held = 0, nfc_dropped = 0;
+  double sim_total = 0.0, wall_total = 0.0;
+  struct Bin { double lo, hi; int n = 0, held = 0; };
+  std::vector<Bin> j_bins{{0.0, 0.5}, {0.5, 1.0}, {1.0, 2.0}, {2.0, 1e300}};
+  int j_unbounded_n = 0, j_unbounded_held = 0;
+  std::vector<Bin> eps_bins{{0.0, 0.01}, {0.01, 0.03}, {0.03, 0.1}, {0.1, 1e300}};
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    const TrialJob& t = trials[i];
+    const TrialResult& r = results[i];
+    const bool fc = t.quality.force_closure;
+    const bool held = r.held_after_shake;
+    (fc ? (held ? fc_held : fc_dropped) : (held ? nfc_held : nfc_dropped))++;
+    sim_total += r.sim_time_s;
+    wall_total += wall[i];
+    if (fc) {
+      if (t.quality.J_unbounded) {
+        ++j_unbounded_n;
+        j_unbounded_held += held;
+      } else if (t.quality.J) {
+        for (Bin& b : j_bins)
+          if (*t.quality.J >= b.lo && *t.quality.J < b.hi) ++b.n, b.held += held;
+      }
+      if (t.quality.epsilon)
+        for (Bin& b : eps_bins)
+          if (*t.quality.epsilon >= b.lo && *t.quality.epsilon < b.hi) ++b.n, b.held += held;
+    }
+    json phases = json::array();
+    for (const PhaseObservation& p : r.phases)
+      phases.push_back({{"name", p.name}, {"ran", p.ran}, {"held", p.held}, {"slip_m", p.slip_m},
+                        {"rotation_deg", p.rotation_deg}, {"contact_points", p.contact_points},
+                        {"hand_links_touching", p.hand_links_touching}, {"contact_force_n", p.contact_force_n},
+                        {"max_penetration_m", p.max_penetration_m}, {"end_time_s", p.end_time_s}});
+    json line = {
+        {"trial", i},
+        {"scenario", sc.name},
+        {"object", object.name},
+        {"grasp_type", std::string(to_string(t.candidate.type))},
+        {"source", t.source},
+        {"predicted",
+         {{"force_closure", fc}, {"J", optional_number(t.quality.J)}, {"J_unbounded", t.quality.J_unbounded},
+          {"epsilon", optional_number(t.quality.epsilon)}, {"contacts", contacts_json(t.candidate.contacts)}}},
+        {"observed",
+         {{"held_after_lift", r.held_after_lift}, {"held_after_gravity", r.held_after_gravity},
+          {"held_after_shake", r.held_after_shake}, {"slip_m", number_or_null(r.slip_m)},
+          {"rotation_deg", number_or_null(r.rotation_deg)}, {"max_penetration_m", number_or_null(r.max_penetration_m)},
+          {"drop_reason", r.drop_reason.empty() ? json(nullptr) : json(r.drop_reason)},
+          {"drop_time_s", r.drop_time_s < 0 ? json(nullptr) : json(r.drop_time_s)},
+          {"object_lift_m", r.object_lift_m}, {"phases", phases},
+          {"physics_trouble", {{"nan_steps", r.health.nan_steps}, {"deep_penetration_steps", r.health.deep_penetration_steps}}}}},
+        {"agrees", fc == held},
+        {"sim_time_s", r.sim_time_s},
+        {"steps", r.steps},
+        {"wall_time_s", wall[i]},
+        {"seed", t.seed}};
+    lines << line.dump() << "\n";
+  }
+  std::filesystem::create_directories(a.out);
+  write_text_atomically((std::filesystem::path(a.out) / "results.jsonl").string(), lines.str());
+
+  auto bins_json = [](const std::vector<Bin>& bins) {
+    json arr = json::array();
+    for (const Bin& b : bins)
+      arr.push_back({{"min", b.lo}, {"max", b.hi >= 1e299 ? json(nullptr) : json(b.hi)}, {"trials", b.n},
+                     {"held", b.held}, {"success_rate", b.n ? json(double(b.held) / b.n) : json(nullptr)}});
+    return arr;
+  };
+  const int n = static_cast<int>(trials.size());
+  const double total_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  json j_success = bins_json(j_bins);
+  j_success.push_back({{"J_unbounded", true}, {"trials", j_unbounded_n}, {"held", j_unbounded_held},
+                       {"success_rate", j_unbounded_n ? json(double(j_unbounded_held) / j_unbounded_n) : json(nullptr)}});
+  json summary = {
+      {"scenario", sc.name},
+      {"scenario_file", sc.file},
+      {"object", object.name},
+      {"object_file", sc.object_path},
+      {"robot", desc.name},
+      {"mode", floating ? "floating_hand" : "arm"},
+      {"friction", mu},
+      {"seed", sc.seed},
+      {"trials", n},
+      {"requested", {{"grasps", sc.grasps}, {"accepted", n_accepted_wanted}, {"rejected", n_rejected_wanted}}},
+      {"used", {{"accepted", accepted_used}, {"rejected", rejected_used}}},
+      {"planner", {{"accepted", plan.grasps.size()}, {"rejected_total", plan.rejected_total}, {"samples", plan.samples}}},
+      {"confusion",
+       {{"predicted_fc_held", fc_held}, {"predicted_fc_dropped", fc_dropped}, {"predicted_non_fc_held", nfc_held},
+        {"predicted_non_fc_dropped", nfc_dropped}}},
+      {"agreement_rate", n ? json(double(fc_held + nfc_dropped) / n) : json(nullptr)},
+      {"success_rate_by_J", j_success},
+      {"success_rate_by_epsilon", bins_json(eps_bins)},
+      {"infeasible", infeasible},
+      {"timing",
+       {{"wall_s", total_wall}, {"trials_wall_s", sim_wall}, {"trial_wall_sum_s", wall_total}, {"sim_time_s", sim_total},
+        {"real_time_factor_per_trial", wall_total > 0 ? json(sim_total / wall_total) : json(nullptr)}, {"jobs", jobs}}},
+      {"physics", physics_json(sc.physics)},
+      {"test", trial_settings_json(ts)}};
+  write_json(summary, (std::filesystem::path(a.out) / "summary.json").string());
+  return 0;
+}
+
+}  // namespace
 
 void add_validate_command(CLI::App& app, CommandRunner& runner) {
-  CLI::App* cmd = app.add_subcommand("validate", "(not available yet)");
-  cmd->allow_extras();
-  cmd->callback([&runner] { runner = [] () -> int { throw InputError("", "the 'validate' command is not available yet"); }; });
+  auto args = std::make_shared<ValidateArgs>();
+  CLI::App* cmd = app.add_subcommand("validate", "Plan grasps and test each one in physics (Bullet)");
+  cmd->add_option("SCENARIO", args->input, "scenario file (YAML with an 'object' key) or object/mesh file")->required();
+  cmd->add_option("--robot", args->robot, "robot description YAML (default: graspsim's arm and hand)");
+  cmd->add_option("--grasps", args->grasps, "trials K (default 6, or the scenario's)");
+  cmd->add_option("--seed", args->seed, "random seed (default 1, or the scenario's)");
+  cmd->add_option("--jobs", args->jobs, "parallel worlds (default: all cores)");
+  cmd->add_flag("--floating-hand", args->floating_hand, "drive the hand's base directly, no arm");
+  cmd->add_option("--rejected-fraction", args->rejected_fraction,
+                  "share of trials from samples the planner rejected as not force closure (default 1/3)");
+  cmd->add_option("--out", args->out, "output folder for results.jsonl and summary.json")->required();
+  cmd->callback([args, &runner] { runner = [args] { return run_validate(*args); }; });
 }
 
 }  // namespace graspsim::cli

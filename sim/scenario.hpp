@@ -1,0 +1,56 @@
+#pragma once
+// Scenario files (YAML): what `graspsim validate` runs. Paths are relative to the scenario file.
+//
+//   name: box_pinch               # optional, default: the file stem
+//   object: ../../objects/examples/box.yaml   # object file or mesh file (required)
+//   robot: ../../robots/graspsim_arm_hand/graspsim_arm_hand.yaml   # optional: default our robot
+//   mode: arm                     # arm | floating_hand
+//   grasps: 6                     # K trials
+//   seed: 1
+//   rejected_fraction: 0.33       # share of the K trials taken from the planner's rejected (non-FC) samples
+//   friction: 0.5                 # the planner's mu, also the object's friction in physics (default: object's)
+//   types: [pinch, spherical]     # optional grasp types (default: the taxonomy's)
+//   placement: {object_xy: [0.45, 0.0], table_top_z: 0.70}
+//   physics: {time_step: 0.001, solver_iterations: 20, gravity: 9.81, friction_anchors: true}
+//   test:                         # trial parameters (sim/trial.hpp TrialSettings), all optional
+//     grip_effort_fraction: 0.5
+//     lift: 0.15                  # m
+//     hold: 2.0                   # s
+//     gravity_phase: 1.0          # s per direction; gravity_test: true
+//     shake: {translation: 0.03, translation_hz: 2.0, rotation_deg: 15, rotation_hz: 1.0, cycles: 1}
+//     drop: {distance: 0.02, rotation_deg: 15, min_hand_links: 2}
+// Unknown keys are errors (a typo must not silently change an experiment).
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/physics_settings.hpp"
+#include "sim/trial.hpp"
+
+namespace graspsim {
+
+struct Scenario {
+  std::string name;
+  std::string file;         // the scenario file ("" when made from an object on the command line)
+  std::string object_path;  // resolved
+  std::string robot_path;   // resolved; empty: the default robot
+  bool floating_hand = false;
+  int grasps = 6;
+  unsigned long long seed = 1;
+  double rejected_fraction = 1.0 / 3.0;
+  std::optional<double> friction;
+  std::vector<std::string> types;
+  Eigen::Vector2d object_xy_W = Eigen::Vector2d(0.45, 0.0);
+  std::optional<double> table_top_z;  // default: the grasp pose solver's placement
+  PhysicsSettings physics;
+  TrialSettings trial;
+};
+
+// Whether a YAML file is a scenario (a top-level map with an `object` key) rather than an object file.
+bool is_scenario_file(const std::string& path);
+
+// Loads a scenario. Throws InputError(file, what, line) on a bad key or value.
+Scenario load_scenario(const std::string& path);
+
+}  // namespace graspsim

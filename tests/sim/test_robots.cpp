@@ -1,0 +1,90 @@
+// Real robot descriptions in Bullet: the Barrett WAM + BarrettHand from ../shared/testdata and graspsim's own arm
+// and hand load and stand still under their own motors; mimic joints follow their leaders.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <numbers>
+
+#include "robots/hand_description.hpp"
+#include "sim/shapes.hpp"
+#include "sim/world.hpp"
+
+namespace graspsim {
+namespace {
+
+const std::string kWam = std::string(GRASPSIM_SOURCE_DIR) + "/tests/data/robots/wam_bh282.yaml";
+const std::string kOurs = std::string(GRASPSIM_SOURCE_DIR) + "/robots/graspsim_arm_hand/graspsim_arm_hand.yaml";
+
+ObjectModel small_box() {
+  ObjectModel o;
+  o.name = "box";
+  o.primitive = Primitive::box(Eigen::Vector3d(0.03, 0.03, 0.05));
+  o.mass_kg = 0.3;
+  return o;
+}
+
+// Holds the arm at q for `seconds`; returns the largest displacement of the palm from its start [m].
+double palm_drift(const RobotDescription& d, const std::map<int, double>& q, double seconds, double effort_scale,
+                  double* max_follower_error = nullptr) {
+  WorldModelOptions opt;
+  opt.table.top_center_W = Eigen::Vector3d(1.5, 0, 0.0);  // out of reach
+  opt.object_xy_W = Eigen::Vector2d(1.5, 0);
+  opt.effort_scale = effort_scale;
+  opt.hand_links = subtree_links(d.model, d.palm.link);
+  auto model = std::make_shared<WorldModel>(make_world_model(std::make_shared<RobotModel>(d.model), small_box(), opt));
+  World world(model);
+  for (const auto& [j, v] : q) {
+    world.reset_joint(j, v);
+    world.set_position_target(j, v, 0.0, 0.1);
+  }
+  const Eigen::Vector3d p0 = world.link_pose(d.palm.link).translation();
+  double drift = 0.0, follower = 0.0;
+  const int steps = static_cast<int>(seconds / model->physics.time_step_s);
+  for (int i = 0; i < steps; ++i) {
+    world.step();
+    if (i % 50 == 0) drift = std::max(drift, (world.link_pose(d.palm.link).translation() - p0).norm());
+    for (std::size_t j = 0; j < d.model.joints.size(); ++j) {
+      const Joint& joint = d.model.joints[j];
+      if (!joint.mimic || !world.simulated(static_cast<int>(j))) continue;
+      const double expect = joint.mimic->multiplier * world.joint_position(joint.mimic->joint) + joint.mimic->offset;
+      follower = std::max(follower, std::abs(world.joint_position(static_cast<int>(j)) - expect));
+    }
+  }
+  EXPECT_EQ(world.health().nan_steps, 0);
+  if (max_follower_error) *max_follower_error = follower;
+  return drift;
+}
+
+TEST(Robots, WamAndBarrettHandStandStillUnderTheirOwnMotors) {
+  if (!std::filesystem::exists(std::string(GRASPSIM_TESTDATA_DIR) + "/robots/barrett_wam_bh282/wam_bh282.urdf"))
+    GTEST_SKIP() << "testdata absent";
+  const RobotDescription d = load_robot_description(kWam);
+  std::map<int, double> q;
+  // A reaching posture (shoulder and elbow bent, so gravity loads the motors), the hand half closed.
+  const double arm[7] = {std::numbers::pi, 0.6, 0.0, 1.6, 0.0, 0.6, 0.0};
+  for (int i = 0; i < 7; ++i) q[d.arm_joints[i]] = arm[i];
+  q[d.model.joint_index("/j01")] = 0.8;
+  q[d.model.joint_index("/j11")] = 0.8;
+  q[d.model.joint_index("/j21")] = 0.8;
+  q[d.model.joint_index("/j00")] = 0.5;
+  double follower = 0.0;
+  // The URDF's arm efforts (1.8 N m and less) cannot carry the arm bent; the real WAM's are tens of N m.
+  const double drift = palm_drift(d, q, 5.0, 40.0, &follower);
+  EXPECT_LT(drift, 1e-3);
+  EXPECT_LT(follower, 0.01);  // spread /j10 and the distal joints follow their leaders through the gears
+  RecordProperty("drift_m", std::to_string(drift));
+  RecordProperty("follower_error_rad", std::to_string(follower));
+  RecordProperty("drift_with_urdf_efforts_m", std::to_string(palm_drift(d, q, 1.0, 1.0)));
+}
+
+TEST(Robots, GraspsimArmAndHandStandStillUnderTheirOwnMotors) {
+  const RobotDescription d = load_robot_description(kOurs);
+  std::map<int, double> q;
+  const double arm[7] = {0.0, 0.6, 0.0, 1.6, 0.0, 0.9, 0.0};
+  for (std::size_t i = 0; i < d.arm_joints.size() && i < 7; ++i) q[d.arm_joints[i]] = arm[i];
+  const double drift = palm_drift(d, q, 5.0, 1.0);
+  EXPECT_LT(drift, 1e-3);
+}
+
+}  // namespace
+}  // namespace graspsim
