@@ -35,14 +35,14 @@ double primitive_signed_distance(const Primitive& prim, const Eigen::Vector3d& p
       return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
     }
     case PrimitiveKind::cylinder: {
-      const Eigen::Vector2d d(std::hypot(p.x(), p.y()) - prim.radius, std::abs(p.z()) - 0.5 * prim.height);
+      const Eigen::Vector2d d(std::sqrt(p.x() * p.x() + p.y() * p.y()) - prim.radius, std::abs(p.z()) - 0.5 * prim.height);
       return d.cwiseMax(0.0).norm() + std::min(d.maxCoeff(), 0.0);
     }
     case PrimitiveKind::cone: {
       // In the (rho, z) half plane the cone is the triangle (0, -h/2), (R, -h/2), (0, h/2); its surface is the
       // base segment and the slanted segment (the axis edge is interior).
       const double h = prim.height, R = prim.radius;
-      const Eigen::Vector2d x(std::hypot(p.x(), p.y()), p.z());
+      const Eigen::Vector2d x(std::sqrt(p.x() * p.x() + p.y() * p.y()), p.z());
       const Eigen::Vector2d a(0, -0.5 * h), b(R, -0.5 * h), c(0, 0.5 * h);
       auto segment = [&](const Eigen::Vector2d& s0, const Eigen::Vector2d& s1) {
         const Eigen::Vector2d e = s1 - s0;
@@ -192,6 +192,32 @@ std::vector<Sample> sample_links(const RobotModel& model, const std::vector<int>
   return out;
 }
 
+// Samples grouped by link, with a bounding sphere per group (link frame), to skip links far from the object.
+struct SampleGroup {
+  int link = -1;
+  std::size_t begin = 0, end = 0;
+  Eigen::Vector3d center_L = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+};
+
+std::vector<SampleGroup> group_samples(const std::vector<Sample>& samples) {
+  std::vector<SampleGroup> groups;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (groups.empty() || groups.back().link != samples[i].link) groups.push_back({samples[i].link, i, i});
+    groups.back().end = i + 1;
+  }
+  for (SampleGroup& g : groups) {
+    Eigen::Vector3d lo = samples[g.begin].p_L, hi = lo;
+    for (std::size_t i = g.begin; i < g.end; ++i) {
+      lo = lo.cwiseMin(samples[i].p_L);
+      hi = hi.cwiseMax(samples[i].p_L);
+    }
+    g.center_L = 0.5 * (lo + hi);
+    for (std::size_t i = g.begin; i < g.end; ++i) g.radius = std::max(g.radius, (samples[i].p_L - g.center_L).norm());
+  }
+  return groups;
+}
+
 // ---------------------------------------------------------------------------------------------- hand setup
 
 bool is_ancestor_link(const RobotModel& model, int ancestor, int link) {
@@ -265,19 +291,51 @@ struct Problem {
   std::span<const GraspPoseContact> contacts;
   const ObjectGeometry* object = nullptr;
   const std::vector<Sample>* samples = nullptr;  // stage 2 only
+  const std::vector<SampleGroup>* groups = nullptr;
   double floor_z = -kInf;
   Eigen::VectorXd q_ref;                        // posture reference (the seed)
   GraspPoseOptions options;
 
-  int size() const {
+  int size(const std::vector<int>* active = nullptr) const {
+    const int n_samples = samples ? static_cast<int>(active ? active->size() : samples->size()) : 0;
     return static_cast<int>(fingers.size()) * 6 + static_cast<int>(palm_contacts.size()) * 6 +
-           static_cast<int>(hand->free_q.size()) + (samples ? static_cast<int>(samples->size()) : 0);
+           static_cast<int>(hand->free_q.size()) + n_samples;
   }
 
-  Eigen::VectorXd residual(const Eigen::Isometry3d& X_WP, const Eigen::VectorXd& q) const {
+  double dead_zone() const { return 0.25 * options.max_penetration_m; }  // contacts touching are not pushed off
+
+  // Samples near the object's surface or the floor (within 3 mm of being penalised): the rows the Jacobian needs.
+  std::vector<int> active_samples(const Eigen::Isometry3d& X_WP, const Eigen::VectorXd& q) const {
+    std::vector<int> active;
+    if (!samples) return active;
+    const auto X = hand_poses(*hand, q, X_WP);
+    const double margin = 0.003 - dead_zone();
+    for (const SampleGroup& grp : *groups) {
+      const Eigen::Vector3d c = X[grp.link] * grp.center_L;
+      const bool near_object = (c - object->center_W).norm() <= grp.radius + object->radius + 0.003;
+      const bool near_floor = c.z() - grp.radius <= floor_z + 0.003;
+      if (!near_object && !near_floor) continue;
+      for (std::size_t i = grp.begin; i < grp.end; ++i) {
+        const Eigen::Vector3d p = X[grp.link] * (*samples)[i].p_L;
+        const bool in_sphere = (p - object->center_W).squaredNorm() <= std::pow(object->radius + 0.003, 2);
+        if ((in_sphere && object->signed_distance(p) < margin) || p.z() - floor_z < margin)
+          active.push_back(static_cast<int>(i));
+      }
+    }
+    return active;
+  }
+
+  double sample_penalty(const Eigen::Vector3d& p) const {
+    double depth = object->depth(p);
+    depth = std::max(depth, floor_z - p.z());
+    return options.penetration_weight * std::max(0.0, depth - dead_zone());
+  }
+
+  Eigen::VectorXd residual(const Eigen::Isometry3d& X_WP, const Eigen::VectorXd& q,
+                           const std::vector<int>* active = nullptr) const {
     const RobotDescription& desc = *hand->desc;
     const auto X = hand_poses(*hand, q, X_WP);
-    Eigen::VectorXd r(size());
+    Eigen::VectorXd r(size(active));
     int k = 0;
     for (const FingerTarget& t : fingers) {
       Eigen::Vector3d p, n;
@@ -306,14 +364,20 @@ struct Problem {
     }
     for (std::size_t i = 0; i < hand->free_q.size(); ++i, ++k)
       r[k] = options.posture_weight_m * (q[hand->free_q[i]] - q_ref[hand->free_q[i]]);
-    if (samples)
-      for (const Sample& s : *samples) {
-        const Eigen::Vector3d p = X[s.link] * s.p_L;
-        double depth = object->depth(p);
-        depth = std::max(depth, floor_z - p.z());
-        // a dead zone of a quarter of the allowed depth: touching contacts are not pushed off their targets
-        r[k++] = options.penetration_weight * std::max(0.0, depth - 0.25 * options.max_penetration_m);
+    if (samples && active) {
+      for (int i : *active) r[k++] = sample_penalty(X[(*samples)[i].link] * (*samples)[i].p_L);
+    } else if (samples) {
+      for (const SampleGroup& grp : *groups) {
+        const Eigen::Vector3d c = X[grp.link] * grp.center_L;
+        const bool near_object = (c - object->center_W).norm() <= grp.radius + object->radius;
+        const bool near_floor = c.z() - grp.radius <= floor_z;
+        for (std::size_t i = grp.begin; i < grp.end; ++i, ++k) {
+          r[k] = 0.0;
+          if (!near_object && !near_floor) continue;
+          r[k] = sample_penalty(X[grp.link] * (*samples)[i].p_L);
+        }
       }
+    }
     return r;
   }
 };
@@ -343,23 +407,29 @@ State levenberg_marquardt(const Problem& problem, State s, int iterations) {
   const int nh = static_cast<int>(hand.free_q.size());
   const int n = 6 + nh;
   s.q = expand_mimic(model, s.q);
-  Eigen::VectorXd r = problem.residual(s.X_WP, s.q);
-  s.cost = r.squaredNorm();
+  s.cost = problem.residual(s.X_WP, s.q).squaredNorm();
   double lambda = 1e-3;
-  Eigen::MatrixXd J(r.size(), n);
+  double previous = s.cost;
+  int stalls = 0;
   constexpr double h = 1e-6;
   for (int it = 0; it < iterations; ++it) {
+    // Jacobian rows: the contact terms and only the link samples near the surface (the others are zero and stay
+    // zero for a small perturbation); the cost of a trial step counts every sample.
+    const std::vector<int> active = problem.active_samples(s.X_WP, s.q);
+    const std::vector<int>* rows = problem.samples ? &active : nullptr;
+    const Eigen::VectorXd r = problem.residual(s.X_WP, s.q, rows);
+    Eigen::MatrixXd J(r.size(), n);
     for (int c = 0; c < 6; ++c) {
       Eigen::Matrix<double, 6, 1> d = Eigen::Matrix<double, 6, 1>::Zero();
       d[c] = h;
-      J.col(c) = (problem.residual(perturb(s.X_WP, d), s.q) - r) / h;
+      J.col(c) = (problem.residual(perturb(s.X_WP, d), s.q, rows) - r) / h;
     }
     for (int i = 0; i < nh; ++i) {
       const int qi = hand.free_q[i];
       const double step = s.q[qi] + h <= hand.upper[qi] ? h : -h;
       Eigen::VectorXd q2 = s.q;
       q2[qi] += step;
-      J.col(6 + i) = (problem.residual(s.X_WP, expand_mimic(model, q2)) - r) / step;
+      J.col(6 + i) = (problem.residual(s.X_WP, expand_mimic(model, q2), rows) - r) / step;
     }
     const Eigen::MatrixXd A = J.transpose() * J;
     const Eigen::VectorXd g = J.transpose() * r;
@@ -378,12 +448,10 @@ State levenberg_marquardt(const Problem& problem, State s, int iterations) {
       t.q = s.q;
       for (int i = 0; i < nh; ++i) t.q = set_free(hand, t.q, i, s.q[hand.free_q[i]] + step[6 + i]);
       t.q = expand_mimic(model, t.q);
-      const Eigen::VectorXd rt = problem.residual(t.X_WP, t.q);
-      t.cost = rt.squaredNorm();
+      t.cost = problem.residual(t.X_WP, t.q).squaredNorm();
       if (t.cost < s.cost) {
         const double decrease = s.cost - t.cost;
         s = t;
-        r = rt;
         lambda = std::max(1e-9, lambda / 3);
         improved = true;
         if (decrease < 1e-14 * std::max(1.0, s.cost)) return s;
@@ -392,6 +460,13 @@ State levenberg_marquardt(const Problem& problem, State s, int iterations) {
       }
     }
     if (!improved || s.cost < 1e-14) break;
+    // converged: the cost hardly moves any more
+    if (improved && previous - s.cost < 1e-6 * previous) {
+      if (++stalls >= 3) break;
+    } else {
+      stalls = 0;
+    }
+    previous = s.cost;
   }
   return s;
 }
@@ -697,10 +772,12 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
 
   // ---- stage 2: with the penetration (and floor) penalty, for the best few
   const std::vector<Sample> coarse = sample_links(model, hand.links, 1.5 * options.sample_spacing_m);
+  const std::vector<SampleGroup> coarse_groups = group_samples(coarse);
   const std::vector<Sample> fine = sample_links(model, hand.links, 0.5 * options.sample_spacing_m);
   auto refine = [&](std::size_t seed) {
     Problem p = problems[seed];
     p.samples = &coarse;
+    p.groups = &coarse_groups;
     State st = levenberg_marquardt(p, solved[seed], std::max(10, options.max_iterations / 3));
     // polish: the pads onto their contacts, normals and posture only as tie-breakers
     p.options.normal_weight_m *= 0.1;
@@ -720,7 +797,20 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
     X_LT = Xz[desc.arm_tool_link].inverse() * Xz[hand.palm];
   }
   bool have_result = false;
-  for (std::size_t seed_index : order) {
+  // A seed whose pads stay far from their contacts without any penetration penalty cannot pass: not refined
+  // (unless no seed is better, so that the result still says why).
+  auto pad_error = [&](std::size_t seed) {
+    const Eigen::VectorXd r = problems[seed].residual(solved[seed].X_WP, solved[seed].q);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < problems[seed].fingers.size(); ++i) worst = std::max(worst, r.segment<3>(6 * i).norm());
+    return worst;
+  };
+  std::vector<std::size_t> promising;
+  for (std::size_t seed : order)
+    if (pad_error(seed) <= 2.0 * options.max_residual_m) promising.push_back(seed);
+  if (promising.empty()) promising.push_back(order.front());
+  if (static_cast<int>(promising.size()) > std::max(1, options.max_refined)) promising.resize(std::max(1, options.max_refined));
+  for (std::size_t seed_index : promising) {
     struct {
       std::size_t seed;
       State state;

@@ -62,6 +62,7 @@ struct GraspPoseOptions {
   int max_iterations = 150;           // per seed (stage 1); stage 2 uses a third of it
   int max_seeds = 12;                 // palm orientations x 2 finger starts; refined in order of stage-1 cost until
                                       // one passes every check
+  int max_refined = 4;                // seeds taken through the penetration stage and the checks, at most
   double sample_spacing_m = 0.004;    // link surface samples for the penetration checks (final check: half)
   // A horizontal plane (e.g. the table top, TablePlacement::table_top_z) that no hand link may go below; -inf: none.
   double floor_z_W = -std::numeric_limits<double>::infinity();

@@ -464,7 +464,7 @@
     <child link="f1_proximal_link"/>
     <origin xyz="0 0 0.011" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.6" upper="1.7" effort="2" velocity="2"/>
+    <limit lower="-1.2" upper="1.7" effort="2" velocity="2"/>
     <dynamics damping="0.02" friction="0"/>
   </joint>
   <joint name="f1_distal" type="revolute">
@@ -493,7 +493,7 @@
     <child link="f2_proximal_link"/>
     <origin xyz="0 0 0.011" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.6" upper="1.7" effort="2" velocity="2"/>
+    <limit lower="-1.2" upper="1.7" effort="2" velocity="2"/>
     <dynamics damping="0.02" friction="0"/>
   </joint>
   <joint name="f2_distal" type="revolute">
@@ -519,7 +519,7 @@
     <child link="thumb_proximal_link"/>
     <origin xyz="0 0 0.011" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.6" upper="1.7" effort="4" velocity="2"/>
+    <limit lower="-1.2" upper="1.7" effort="4" velocity="2"/>
     <dynamics damping="0.02" friction="0"/>
   </joint>
   <joint name="thumb_distal" type="revolute">
