@@ -281,10 +281,14 @@ RobotDescription load_robot_description(const std::string& path, const std::vect
       if (!is_ancestor(model, a.child_link, b.parent_link))
         r.fail(joints[k + 1], fkey + ": joints do not form a chain: '" + b.name + "' does not follow '" + a.name +
                                   "' (list them base to tip)");
-      for (int j : joint_path(model, a.child_link, b.parent_link))
-        if (model.joints[j].type != JointType::fixed)
-          r.fail(joints[k + 1], fkey + ": moving joint '" + model.joints[j].name + "' between '" + a.name +
-                                    "' and '" + b.name + "' is not listed");
+      for (int j : joint_path(model, a.child_link, b.parent_link)) {
+        if (model.joints[j].type == JointType::fixed) continue;
+        if (std::find(finger.joints.begin(), finger.joints.end(), j) != finger.joints.end())
+          r.fail(joints[k + 1], fkey + ": joints do not form a chain in order: '" + model.joints[j].name +
+                                    "' lies between '" + a.name + "' and '" + b.name + "' (list them base to tip)");
+        r.fail(joints[k + 1], fkey + ": moving joint '" + model.joints[j].name + "' between '" + a.name +
+                                  "' and '" + b.name + "' is not listed");
+      }
     }
     const Joint& first = model.joints[finger.joints.front()];
     const Joint& last = model.joints[finger.joints.back()];

@@ -154,9 +154,9 @@ Attempt run_attempt(const ArmChain& chain, const Eigen::Isometry3d& X_target, Ar
     } else if (since_improvement > 8) {
       break;  // stalled (a joint limit or a singularity): let a restart try elsewhere
     }
-    // Levenberg-Marquardt (Sugihara's damping: lambda = |e|^2 + bias) in the task-space form
+    // Levenberg-Marquardt (Sugihara-style damping: lambda = c |e|^2 + bias) in the task-space form
     // dq = J^T (J J^T + lambda I)^-1 e, plus a posture pull projected into the (damped) null space.
-    const double lambda = e.squaredNorm() + o.damping;
+    const double lambda = o.error_damping * e.squaredNorm() + o.damping;
     Mat6 A = J * J.transpose();
     A.diagonal().array() += lambda;
     const Eigen::LLT<Mat6> llt(A);

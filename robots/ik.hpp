@@ -19,8 +19,12 @@ struct ArmIkOptions {
   // Optional wall-clock budget [s] (<= 0: none). It can only cut restarts short (checked between attempts,
   // never inside one), so a result may depend on machine speed only when it is set; IkResult says if it hit.
   double time_budget_s = 0.0;
-  double damping = 1e-3;          // Levenberg-Marquardt damping lambda^2 (scaled by the error, see ik.cpp)
-  double posture_gain = 0.05;     // null-space pull toward the posture (rad per iteration per rad of offset)
+  // Levenberg-Marquardt damping lambda = error_damping * |e|^2 + damping, e = [position error m; rotation rad].
+  double damping = 1e-3;
+  double error_damping = 0.1;
+  // Null-space pull toward the posture (fraction of the offset per iteration). It keeps solutions away from
+  // the limits but costs convergence when large (0.05 lowered WAM success from the seed), hence small.
+  double posture_gain = 0.01;
   // Posture for the null-space term, size nq (only arm entries used); empty: the middle of each joint's range.
   Eigen::VectorXd q_posture;
 };

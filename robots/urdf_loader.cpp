@@ -413,6 +413,8 @@ RobotModel parse_urdf(const std::string& xml, const std::string& file, const Urd
       what += ": ";
       for (std::size_t i = 0; i < messages.size(); ++i) what += (i ? "; " : "") + messages[i];
     }
+    if (what.find("No root link") != std::string::npos)
+      what += " (every link is some joint's child: the joints form a cycle)";
     throw InputError(file, what);
   }
   return Builder(file, options).build(*urdf_model);

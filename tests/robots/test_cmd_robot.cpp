@@ -1,0 +1,109 @@
+// The `graspsim robot` command line (a contract): status, JSON keys, bad input -> status 2.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "robot_test_util.hpp"
+
+namespace graspsim {
+namespace {
+
+struct CommandRun {
+  int status = -1;
+  std::string out, err;
+};
+
+CommandRun run(const std::string& arguments) {
+  const auto dir = test::temp_dir();
+  const std::string err_file = (dir / "stderr.txt").string();
+  const std::string command = std::string(GRASPSIM_BINARY) + " robot " + arguments + " 2>" + err_file;
+  CommandRun r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return r;
+  char buffer[4096];
+  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) r.out.append(buffer, n);
+  const int raw = pclose(pipe);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  std::ifstream in(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return r;
+}
+
+void check_common(const nlohmann::json& j) {
+  for (const char* key : {"robot", "links", "joints", "arm", "fingers", "dof", "preshapes", "ik_self_test"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  ASSERT_EQ(j["fingers"].size(), 3u);
+  for (const auto& f : j["fingers"])
+    for (const char* key : {"name", "role", "joints", "pad_link", "dof"}) EXPECT_TRUE(f.contains(key)) << key;
+  for (const auto& joint : j["joints"])
+    for (const char* key : {"name", "type", "limits", "mimic"}) EXPECT_TRUE(joint.contains(key)) << key;
+  const auto& ik = j["ik_self_test"];
+  for (const char* key : {"trials", "success_rate"}) EXPECT_TRUE(ik.contains(key)) << key;
+  EXPECT_TRUE(ik["position_error_m"].contains("median") && ik["position_error_m"].contains("max"));
+  EXPECT_TRUE(ik["orientation_error_rad"].contains("median") && ik["orientation_error_rad"].contains("max"));
+  EXPECT_TRUE(ik["solve_time_us"].contains("median") && ik["solve_time_us"].contains("p99"));
+  EXPECT_GE(ik["success_rate"].get<double>(), 0.995);
+  EXPECT_LE(ik["position_error_m"]["median"].get<double>(), 1e-3);
+}
+
+TEST(CmdRobot, Wam) {
+  GRASPSIM_REQUIRE_WAM();
+  const CommandRun r = run(test::wam_yaml() + " --ik-trials 100 --seed 3");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  check_common(j);
+  EXPECT_EQ(j["links"].size(), 18u);
+  EXPECT_EQ(j["joints"].size(), 17u);
+  EXPECT_EQ(j["dof"]["arm"], 7);
+  EXPECT_EQ(j["dof"]["hand"], 4);  // spread + three flexions; the other four hand joints are mimics
+  EXPECT_EQ(j["dof"]["hand_joints"], 8);
+  EXPECT_EQ(j["dof"]["total"], 11);
+  EXPECT_EQ(j["arm"]["joints"][0], "/j1");
+  EXPECT_EQ(j["ik_self_test"]["trials"], 100);
+  bool found = false;
+  for (const auto& joint : j["joints"])
+    if (joint["name"] == "/j02") {
+      found = true;
+      EXPECT_EQ(joint["mimic"]["joint"], "/j01");
+      EXPECT_EQ(joint["limits"]["effort"], 1.5);  // the description's override
+    }
+  EXPECT_TRUE(found);
+}
+
+TEST(CmdRobot, TestRobotSameSeedSameOutput) {
+  const std::string yaml = test::robots_data("test_arm_hand.yaml");
+  const CommandRun a = run(yaml + " --ik-trials 30 --seed 5");
+  ASSERT_EQ(a.status, 0) << a.err;
+  check_common(nlohmann::json::parse(a.out));
+  nlohmann::json ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(run(yaml + " --ik-trials 30 --seed 5").out);
+  ja["ik_self_test"].erase("solve_time_us");
+  jb["ik_self_test"].erase("solve_time_us");
+  EXPECT_EQ(ja, jb);
+}
+
+TEST(CmdRobot, BadInputIsStatus2) {
+  const auto dir = test::temp_dir();
+  const std::string missing = (dir / "missing.yaml").string();
+  CommandRun r = run(missing);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("graspsim: error: " + missing), std::string::npos) << r.err;
+
+  const std::string bad = test::write_file(dir / "bad.yaml", "name: x\nurdf: bad.urdf\n");
+  test::write_file(dir / "bad.urdf", "<robot name='x'><link name='a'>");
+  r = run(bad);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("bad.urdf: malformed URDF"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+
+  r = run(test::robots_data("test_arm_hand.yaml") + " --ik-trials -1");
+  EXPECT_EQ(r.status, 2);
+  r = run(test::robots_data("test_arm_hand.yaml") + " --no-such-flag");
+  EXPECT_EQ(r.status, 2);
+}
+
+}  // namespace
+}  // namespace graspsim
