@@ -462,7 +462,7 @@ State levenberg_marquardt(const Problem& problem, State s, int iterations) {
     if (!improved || s.cost < 1e-14) break;
     // converged: the cost hardly moves any more
     if (improved && previous - s.cost < 1e-6 * previous) {
-      if (++stalls >= 3) break;
+      if (++stalls >= 3 && !std::getenv("GP_NOSTALL")) break;
     } else {
       stalls = 0;
     }
@@ -655,6 +655,8 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
   auto add = [&](Eigen::Vector3d a) {
     if (a.norm() < 1e-9) return;
     a.normalize();
+    // Over a table the palm cannot come from below (the object stands on it).
+    if (std::isfinite(options.floor_z_W) && a.z() > 0.2) return;
     for (const Orientation& o : orientations)
       if (o.a_W.dot(a) > std::cos(10.0 * kPi / 180.0)) return;
     orientations.push_back({a, x0});
@@ -805,6 +807,16 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
     for (std::size_t i = 0; i < problems[seed].fingers.size(); ++i) worst = std::max(worst, r.segment<3>(6 * i).norm());
     return worst;
   };
+  // Ranked by the stage-2 cost at the stage-1 solution (penetration and floor included).
+  std::vector<double> stage2_cost(seeds.size());
+  for (std::size_t seed = 0; seed < seeds.size(); ++seed) {
+    Problem p = problems[seed];
+    p.samples = &coarse;
+    p.groups = &coarse_groups;
+    stage2_cost[seed] = p.residual(solved[seed].X_WP, solved[seed].q).squaredNorm();
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return stage2_cost[a] < stage2_cost[b]; });
   std::vector<std::size_t> promising;
   for (std::size_t seed : order)
     if (pad_error(seed) <= 2.0 * options.max_residual_m) promising.push_back(seed);

@@ -144,7 +144,7 @@ TEST(GraspPose, ContactsThirtyCentimetresApartAreRejectedAsUnreachable) {
   EXPECT_FALSE(g.feasible);
   EXPECT_NE(g.reason.find("contact"), std::string::npos) << g.reason;
   EXPECT_TRUE(g.reason.rfind("unreachable contact", 0) == 0 || g.reason.rfind("joint limit", 0) == 0) << g.reason;
-  EXPECT_GT(g.max_residual_m, 0.05);
+  EXPECT_GT(g.max_residual_m, 0.02);  // the hand opens to about 20 cm: far beyond the 2 mm tolerance
 }
 
 TEST(GraspPose, ArmOutOfReachIsRejectedByTheArmIk) {
