@@ -400,5 +400,33 @@ TEST(UrdfLoaderWam, MimicFollowersTrackLeaders) {
   }
 }
 
+
+// The COLLADA visuals declare Y_UP, yet their coordinates are Z-up like the collision STLs (ROS tools take them
+// as written): the loaded visual and collision meshes of a link must occupy the same box in the link frame.
+TEST(UrdfLoaderWam, YUpColladaVisualsLineUpWithCollisionMeshes) {
+  GRASPSIM_REQUIRE_WAM();
+  const RobotModel m = load_urdf(test::wam_dir() + "/wam_bh282.urdf", wam_options());
+  auto box = [](const Geometry& g) {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+    for (const auto& v : g.mesh->vertices) {
+      const Eigen::Vector3d p = g.X_LG * v;
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    return std::make_pair(lo, hi);
+  };
+  for (const char* name : {"/finger0_1", "/finger1_2", "/finger2_1", "/wam2", "/wam7"}) {
+    const Link& link = m.links[m.link_index(name)];
+    ASSERT_FALSE(link.visuals.empty() || link.collisions.empty()) << name;
+    ASSERT_TRUE(link.visuals[0].mesh && link.collisions[0].mesh) << name;
+    EXPECT_NE(link.visuals[0].mesh_path.find(".dae"), std::string::npos);
+    const auto [vlo, vhi] = box(link.visuals[0]);
+    const auto [clo, chi] = box(link.collisions[0]);
+    const Eigen::Vector3d vc = 0.5 * (vlo + vhi), cc = 0.5 * (clo + chi);
+    EXPECT_LT((vc - cc).norm(), 0.01) << name << ": visual centre " << vc.transpose() << " collision " << cc.transpose();
+    EXPECT_LT(((vhi - vlo) - (chi - clo)).cwiseAbs().maxCoeff(), 0.02) << name;
+  }
+}
+
 }  // namespace
 }  // namespace graspsim
