@@ -49,7 +49,10 @@ struct PalmDescription {
   int link = -1;
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();       // unit, out of the palm toward the object, palm frame
   Eigen::Vector3d patch_center = Eigen::Vector3d::Zero();  // palm link frame [m]
-  Eigen::Vector2d patch_half_size = Eigen::Vector2d::Zero();  // half extents in the patch plane [m]
+  // Half extents [m] of the rectangular patch, in the plane through patch_center normal to `normal`, along
+  // ex = the palm link's x axis projected onto that plane (its y axis when x is parallel to the normal) and
+  // ey = normal x ex.
+  Eigen::Vector2d patch_half_size = Eigen::Vector2d::Zero();
   double approach_offset = 0.0;  // [m] stand-off of the palm surface along normal (YAML palm.approach_offset)
 };
 

@@ -54,8 +54,9 @@ IkResult solve_arm_ik(const RobotDescription& desc, const Eigen::Isometry3d& X_W
 // the pad's outward normal in W and n_W_target (0 = facing the contact squarely, pi = facing away).
 struct FingerIkOptions {
   double position_tolerance_m = 1e-3;  // reachable: pad point within this of the target
-  // Weight of the normal in the least squares, in metres per unit of normal difference: position comes first;
-  // 0.01 trades 1 cm of position for a unit vector difference (about 57 degrees).
+  // Weight of the normal in the least squares, in metres per unit of normal difference |n_pad - n_target|:
+  // the cost is |p_pad - p_target|^2 + w^2 |n_pad - n_target|^2, so position comes first; 0.005 weighs 5 mm
+  // of position like a unit difference (60 degrees).
   double normal_weight_m = 0.005;
   int max_iterations = 100;   // per start
   int starts = 4;             // deterministic starts: the given q, then spread over the joint ranges
