@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "planner/contact.hpp"
+#include "planner/fast_hull.hpp"
 #include "planner/hull.hpp"
 #include "planner/quality.hpp"
 #include "planner/ray_shooting.hpp"
@@ -108,6 +109,19 @@ void BM_QhullEpsilon(benchmark::State& state, std::string options) {
   for (auto _ : state)
     benchmark::DoNotOptimize(hull_min_facet_distance(sets[i++ % sets.size()], Wrench6::Zero(), options));
 }
+void BM_FastHullEpsilon(benchmark::State& state) {
+  const auto sets = wrench_sets();
+  std::size_t i = 0;
+  double facets = 0;
+  for (auto _ : state) {
+    FastHullStats stats;
+    benchmark::DoNotOptimize(fast_hull_min_facet_distance(sets[i++ % sets.size()], Wrench6::Zero(), 1e-11, &stats));
+    facets += stats.facets;
+  }
+  state.counters["facets"] = facets / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_FastHullEpsilon)->Unit(benchmark::kMicrosecond);
+
 BENCHMARK_CAPTURE(BM_QhullEpsilon, Qt, std::string("Qt"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_QhullEpsilon, default, std::string(""))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_QhullEpsilon, QJ, std::string("QJ"))->Unit(benchmark::kMicrosecond);
