@@ -298,7 +298,7 @@ struct Problem {
 
   int size(const std::vector<int>* active = nullptr) const {
     const int n_samples = samples ? static_cast<int>(active ? active->size() : samples->size()) : 0;
-    return static_cast<int>(fingers.size()) * 6 + static_cast<int>(palm_contacts.size()) * 6 +
+    return static_cast<int>(fingers.size()) * 6 + (palm_contacts.empty() ? 0 : 6) +
            static_cast<int>(hand->free_q.size()) + n_samples;
   }
 
@@ -347,19 +347,28 @@ struct Problem {
     const Eigen::Isometry3d& X_WPalm = X[hand->palm];
     const Eigen::Vector3d n_palm = X_WPalm.linear() * desc.palm.normal;
     const Eigen::Vector3d c_palm = X_WPalm * desc.palm.patch_center;
-    for (int i : palm_contacts) {
-      const GraspPoseContact& c = contacts[i];
-      const Eigen::Vector3d d = c.p_W - c_palm;
-      r[k] = n_palm.dot(d);
+    if (!palm_contacts.empty()) {
+      // The palm touches the object where the palm contacts rise highest above the patch plane (a curved object
+      // touches at one of them, a flat face at all): that gap is driven to zero; the contacts' centroid must lie
+      // over the patch and the palm normal face their mean normal.
+      double gap = kInf;
+      Eigen::Vector3d centroid = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
+      for (int i : palm_contacts) {
+        gap = std::min(gap, n_palm.dot(contacts[i].p_W - c_palm));
+        centroid += contacts[i].p_W;
+        normal += contacts[i].n_W;
+      }
+      centroid /= static_cast<double>(palm_contacts.size());
+      const Eigen::Vector3d d = centroid - c_palm;
       const Eigen::Vector3d lateral = d - n_palm.dot(d) * n_palm;
-      // outside the patch: measured in the patch's own axes (palm x, y projected)
       Eigen::Vector3d ex = X_WPalm.linear() * (Eigen::Vector3d::UnitX() - desc.palm.normal.x() * desc.palm.normal);
       if (ex.norm() < 1e-6) ex = X_WPalm.linear() * (Eigen::Vector3d::UnitY() - desc.palm.normal.y() * desc.palm.normal);
       ex.normalize();
       const Eigen::Vector3d ey = n_palm.cross(ex);
+      r[k] = gap;
       r[k + 1] = std::max(0.0, std::abs(lateral.dot(ex)) - desc.palm.patch_half_size.x());
       r[k + 2] = std::max(0.0, std::abs(lateral.dot(ey)) - desc.palm.patch_half_size.y());
-      r.segment<3>(k + 3) = options.normal_weight_m * (n_palm - c.n_W);
+      r.segment<3>(k + 3) = options.normal_weight_m * (n_palm - normal.normalized());
       k += 6;
     }
     for (std::size_t i = 0; i < hand->free_q.size(); ++i, ++k)
@@ -708,14 +717,14 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
   // ---- seeds: orientations x finger starts
   std::vector<State> seeds;
   std::vector<bool> seed_swapped;
-  const int finger_starts = 2;
+  const int finger_starts = problem.palm_contacts.empty() ? 2 : 3;  // palm grasps: also fingers wrapped
   for (const Orientation& o : orientations) {
     for (int start = 0; start < finger_starts; ++start) {
       if (static_cast<int>(seeds.size()) >= std::max(1, options.max_seeds)) break;
       State s;
       s.q = q_preshape;
       for (std::size_t i = 0; i < hand.free_q.size(); ++i)
-        if (hand.closing[i] != 0) s.q = set_free(hand, s.q, static_cast<int>(i), hand.closing[i] * 0.4 * start);
+        if (hand.closing[i] != 0) s.q = set_free(hand, s.q, static_cast<int>(i), hand.closing[i] * (start == 2 ? 1.0 : 0.4 * start));
       s.q = expand_mimic(model, s.q);
       const Eigen::Matrix3d R_WP = palm_rotation(n_P, u_P, o.a_W, o.x_W);
       // palm placed so that the pads' mean maps onto the contacts' centroid
@@ -857,7 +866,7 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
       const Eigen::Vector3d c = X_WPalm * desc.palm.patch_center;
       const Eigen::Vector3d d = contacts[i].p_W - c;
       cr.part = "palm";
-      cr.distance_m = std::abs(n_palm.dot(d));
+      cr.distance_m = n_palm.dot(d);  // signed: > 0 a gap between the patch and this palm contact
       cr.normal_error_rad = std::acos(std::clamp(n_palm.dot(contacts[i].n_W.normalized()), -1.0, 1.0));
       cr.p_W_pad = contacts[i].p_W - n_palm.dot(d) * n_palm;
     }
@@ -887,15 +896,13 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
       break;
     }
     // 2. palm contacts
-    if (reason.empty())
-      for (int i : p.palm_contacts) {
-        const double gap = g.residuals[i].distance_m;
-        if (gap > options.palm_gap_tolerance_m) {
-          reason = "palm contact: the palm patch is " + mm(gap) + " from the palm contact (max " +
-                   mm(options.palm_gap_tolerance_m) + ")";
-          break;
-        }
-      }
+    if (reason.empty() && !p.palm_contacts.empty()) {
+      double gap = kInf;
+      for (int i : p.palm_contacts) gap = std::min(gap, g.residuals[i].distance_m);
+      if (std::abs(gap) > options.palm_gap_tolerance_m)
+        reason = "palm contact: the palm patch is " + mm(gap) + " from the nearest palm contact (max " +
+                 mm(options.palm_gap_tolerance_m) + ")";
+    }
     // 3. penetration and the floor
     g.penetration_m = deepest(fine, X, geo, model, &g.deepest_link);
     if (reason.empty() && g.penetration_m > options.max_penetration_m)

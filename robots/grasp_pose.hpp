@@ -55,7 +55,7 @@ Eigen::VectorXd default_arm_posture(const RobotDescription& desc);
 struct GraspPoseOptions {
   double max_residual_m = 0.002;      // feasible: every finger pad within this of its contact
   double max_penetration_m = 0.002;   // feasible: no link surface sample deeper than this inside the object
-  double palm_gap_tolerance_m = 0.003;  // palm contacts: |distance of the contact from the patch plane| <= this
+  double palm_gap_tolerance_m = 0.003;  // palm contacts: the nearest one within this of the patch plane
   double normal_weight_m = 0.01;      // least-squares weight of a unit normal difference, in metres
   double posture_weight_m = 0.0005;   // pull of the hand joints toward the seed, metres per radian
   double penetration_weight = 3.0;    // stage 2: residual per metre of depth of a link sample inside the object
@@ -76,7 +76,8 @@ struct GraspPoseOptions {
 
 struct ContactResidual {
   std::string part;
-  double distance_m = 0.0;        // pad point (finger) or patch plane (palm) to the contact [m]
+  double distance_m = 0.0;        // finger: pad point to contact [m]; palm: signed height of the contact above
+                                  // the patch plane (0 touching, > 0 a gap; the nearest palm contact must touch)
   double normal_error_rad = 0.0;  // angle between the pad outward normal (palm normal) and n_W
   Eigen::Vector3d p_W_pad = Eigen::Vector3d::Zero();  // where the pad (patch point nearest the contact) is
 };

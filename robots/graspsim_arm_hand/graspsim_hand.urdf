@@ -279,7 +279,7 @@
     <child link="f1_distal_link"/>
     <origin xyz="0 0 0.07" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.6" upper="1.6" effort="1.2" velocity="2"/>
+    <limit lower="-0.6" upper="2" effort="1.2" velocity="2"/>
     <dynamics damping="0.02" friction="0"/>
   </joint>
   <joint name="f1_pad_joint" type="fixed">
@@ -308,7 +308,7 @@
     <child link="f2_distal_link"/>
     <origin xyz="0 0 0.07" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.6" upper="1.6" effort="1.2" velocity="2"/>
+    <limit lower="-0.6" upper="2" effort="1.2" velocity="2"/>
     <dynamics damping="0.02" friction="0"/>
   </joint>
   <joint name="f2_pad_joint" type="fixed">
@@ -334,7 +334,7 @@
     <child link="thumb_distal_link"/>
     <origin xyz="0 0 0.07" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.6" upper="1.6" effort="2.4" velocity="2"/>
+    <limit lower="-0.6" upper="2" effort="2.4" velocity="2"/>
     <dynamics damping="0.02" friction="0"/>
   </joint>
   <joint name="thumb_pad_joint" type="fixed">

@@ -349,7 +349,7 @@ def build_hand(links, joints, meshes, prefix_parent=None):
                             (0, 0, KNUCKLE_HEIGHT), (0, 0, 0), (0, 1, 0), -1.2, 1.7, 2.0 * strength, 2.0, 0.02))
         links.append(Link(name + "_distal_link", dist_shapes, HAND_DENSITY, mesh="distal.stl", color="grey"))
         joints.append(Joint(name + "_distal", "revolute", name + "_proximal_link", name + "_distal_link",
-                            (0, 0, PROXIMAL_LENGTH), (0, 0, 0), (0, 1, 0), -0.6, 1.6, 1.2 * strength, 2.0, 0.02))
+                            (0, 0, PROXIMAL_LENGTH), (0, 0, 0), (0, 1, 0), -0.6, 2.0, 1.2 * strength, 2.0, 0.02))
         links.append(frame_link(name + "_pad"))
         links[-1].mesh = "pad.stl"
         joints.append(Joint(name + "_pad_joint", "fixed", name + "_distal_link", name + "_pad",
