@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <random>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -117,6 +118,91 @@ TEST(GraspPose, PinchOnACylinderSideways) {
   options.floor_z_W = table.table_top_z;
   const GraspPose g = solve_grasp_pose(d, "pinch", contacts, can, X_WO, options);
   expect_good_grasp(g, d, contacts, true);
+}
+
+TEST(GraspPose, ThumbSupportedPinchOnABox) {
+  // F1 and F2 oppose each other across the box (faces -y, +y), the thumb presses on the face between (-x: the
+  // robot's side), all at one depth below the top.
+  const RobotDescription& d = robot();
+  const ObjectModel box = make_primitive_object(Primitive::box(Eigen::Vector3d(0.03, 0.03, 0.03)), "box");
+  const TablePlacement table;
+  const Eigen::Isometry3d X_WO = place_object_on_table(box, table);
+  const std::vector<GraspPoseContact> contacts = {contact("thumb", X_WO, {-0.03, 0, 0.005}, {1, 0, 0}),
+                                                  contact("F1", X_WO, {0, 0.03, 0.005}, {0, -1, 0}),
+                                                  contact("F2", X_WO, {0, -0.03, 0.005}, {0, 1, 0})};
+  GraspPoseOptions options;
+  options.floor_z_W = table.table_top_z;
+  const GraspPose g = solve_grasp_pose(d, "thumb_supported_pinch", contacts, box, X_WO, options);
+  expect_good_grasp(g, d, contacts, true);
+}
+
+// Palm-supported pinch as the planner lays it on a cylinder: the palm against the side in u (two palm contacts,
+// above and below the depth), the thumb at angle(u) + 180 deg - wrap, F1 and F2 at angle(u) + 180 deg + wrap one
+// above the other.
+std::vector<GraspPoseContact> cylinder_palm_pinch(const Eigen::Isometry3d& X_WO, double radius, double depth,
+                                                  double u_angle, double wrap, double spacing) {
+  auto side = [&](double angle, double z) {
+    const Eigen::Vector3d r(std::cos(angle), std::sin(angle), 0);
+    return std::pair<Eigen::Vector3d, Eigen::Vector3d>(radius * r + Eigen::Vector3d(0, 0, z), -r);
+  };
+  std::vector<GraspPoseContact> out;
+  const auto [pt, nt] = side(u_angle + M_PI - wrap, depth);
+  out.push_back(contact("thumb", X_WO, pt, nt));
+  const auto [p1, n1] = side(u_angle + M_PI + wrap, depth + 0.5 * spacing);
+  out.push_back(contact("F1", X_WO, p1, n1));
+  const auto [p2, n2] = side(u_angle + M_PI + wrap, depth - 0.5 * spacing);
+  out.push_back(contact("F2", X_WO, p2, n2));
+  for (double dz : {-0.01, 0.01}) {
+    const auto [pp, np] = side(u_angle, depth + dz);
+    out.push_back(contact("palm", X_WO, pp, np));
+  }
+  return out;
+}
+
+TEST(GraspPose, PalmSupportedPinchOnACylinderTouchesThePalm) {
+  const RobotDescription& d = robot();
+  const ObjectModel can = make_primitive_object(Primitive::cylinder(0.034, 0.102), "can");
+  const TablePlacement table;
+  const Eigen::Isometry3d X_WO = place_object_on_table(can, table);
+  // The palm on the side facing the robot (u = -x), the fingertips wrapping round to 145 degrees from it (wrap
+  // 35 degrees; on this 3.4 cm can the thumb's tip cannot curl back to the deepest wraps, 50-80 degrees).
+  const auto contacts = cylinder_palm_pinch(X_WO, 0.034, 0.0, M_PI, 35 * M_PI / 180, 0.03);
+  GraspPoseOptions options;
+  options.floor_z_W = table.table_top_z;
+  const GraspPose g = solve_grasp_pose(d, "palm_supported_pinch", contacts, can, X_WO, options);
+  expect_good_grasp(g, d, contacts, true);
+  ASSERT_EQ(g.residuals.size(), 5u);
+  EXPECT_EQ(g.residuals[3].part, "palm");
+  EXPECT_LE(std::min(std::abs(g.residuals[3].distance_m), std::abs(g.residuals[4].distance_m)), 0.003);
+  EXPECT_GT(g.approach_W.x(), 0.9);  // the palm comes from the robot's side, along +x
+}
+
+TEST(GraspPose, MostPlannerLikePinchesOfASmallBoxAreFeasible) {
+  // Pinch samples as the planner draws them on a 6 cm box: angle about the axis, depth below the top, F1-F2
+  // spacing in [2, 5] cm. The hand opens and reaches for every one.
+  const RobotDescription& d = robot();
+  const double half = 0.03;
+  const ObjectModel box = make_primitive_object(Primitive::box(Eigen::Vector3d(half, half, half)), "box");
+  const TablePlacement table;
+  const Eigen::Isometry3d X_WO0 = place_object_on_table(box, table);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> yaw(-M_PI, M_PI), spacing(0.02, 0.05), depth(0.01, 0.05);
+  int feasible = 0;
+  const int n = 12;
+  for (int i = 0; i < n; ++i) {
+    Eigen::Isometry3d X_WO = X_WO0;
+    X_WO.linear() = Eigen::AngleAxisd(yaw(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const auto contacts = box_pinch(X_WO, half, spacing(rng), half - depth(rng));
+    GraspPoseOptions options;
+    options.floor_z_W = table.table_top_z;
+    const GraspPose g = solve_grasp_pose(d, "pinch", contacts, box, X_WO, options);
+    feasible += g.feasible;
+    if (g.feasible) {
+      EXPECT_LE(g.max_residual_m, 0.002);
+      EXPECT_LE(g.penetration_m, 0.002);
+    }
+  }
+  EXPECT_GE(feasible, n - 1);
 }
 
 TEST(GraspPose, HandOnlyModeNeedsOnlyThePalmPose) {
