@@ -917,6 +917,7 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
     // pre-grasp: back off along the approach, open the fingers
     g.approach_W = n_palm;
     g.pre_grasp_X_WP = Eigen::Translation3d(-options.pre_grasp_distance_m * g.approach_W) * g.X_WP;
+    g.pre_grasp_distance_m = options.pre_grasp_distance_m;
     g.q_pre_grasp = g.q;
     for (std::size_t i = 0; i < hand.free_q.size(); ++i)
       if (hand.closing[i] != 0)
@@ -949,9 +950,21 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
         g.q = expand_mimic(model, g.q);
         Eigen::VectorXd pre_seed = g.q_pre_grasp;
         for (int qi : desc.arm_q_indices()) pre_seed[qi] = arm.q[qi];
-        const IkResult pre = solve_arm_ik(desc, g.pre_grasp_X_WP, expand_mimic(model, pre_seed), ik, rng);
+        // The pre-grasp backed off the full distance, or, where the arm cannot get there, 60% or 30% of it.
+        IkResult pre;
+        for (double fraction : {1.0, 0.6, 0.3}) {
+          const Eigen::Isometry3d X_pre =
+              Eigen::Translation3d(-fraction * options.pre_grasp_distance_m * g.approach_W) * g.X_WP;
+          pre = solve_arm_ik(desc, X_pre, expand_mimic(model, pre_seed), ik, rng);
+          if (pre.converged) {
+            g.pre_grasp_X_WP = X_pre;
+            g.pre_grasp_distance_m = fraction * options.pre_grasp_distance_m;
+            break;
+          }
+        }
         if (!pre.converged) {
-          reason = "arm IK failed for the pre-grasp pose (position error " + mm(pre.position_error_m) + ")";
+          reason = "arm IK failed for the pre-grasp pose, even backed off only " +
+                   mm(0.3 * options.pre_grasp_distance_m) + " (position error " + mm(pre.position_error_m) + ")";
         } else {
           for (int qi : desc.arm_q_indices()) g.q_pre_grasp[qi] = pre.q[qi];
           g.q_pre_grasp = expand_mimic(model, g.q_pre_grasp);

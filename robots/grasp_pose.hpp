@@ -96,6 +96,7 @@ struct GraspPose {
   Eigen::VectorXd q;                  // full configuration (nq): arm joints (if solved) and hand joints
   Eigen::Vector3d approach_W = Eigen::Vector3d::UnitZ();    // unit direction the palm moves in along the approach
   Eigen::Isometry3d pre_grasp_X_WP = Eigen::Isometry3d::Identity();  // X_WP moved by -pre_grasp_distance * approach
+  double pre_grasp_distance_m = 0.0;  // options.pre_grasp_distance_m, or 60% / 30% of it where the arm needs that
   Eigen::VectorXd q_pre_grasp;        // hand opened by pre_grasp_opening_rad, arm (if solved) for pre_grasp_X_WP
   std::vector<ContactResidual> residuals;  // one per input contact, in input order (palm contacts included)
   double max_residual_m = 0.0;        // over finger contacts
@@ -103,7 +104,7 @@ struct GraspPose {
   double min_margin = 0.0;            // smallest of margins
   double penetration_m = 0.0;         // deepest link surface sample inside the object at the grasp [m]
   std::string deepest_link;           // link of that sample (empty if none inside)
-  double approach_penetration_m = 0.0;  // same for the opened hand along the approach line (informative)
+  double approach_penetration_m = 0.0;  // same for the opened hand along the full approach line (informative)
   bool arm_solved = false;            // arm IK converged (always false without an arm or when not asked)
   double arm_position_error_m = 0.0, arm_orientation_error_rad = 0.0;
   double cost = 0.0;                  // final least-squares cost of the chosen seed

@@ -71,7 +71,9 @@ void expect_good_grasp(const GraspPose& g, const RobotDescription& d, std::span<
     EXPECT_LT((Xpre[d.palm.link].translation() - g.pre_grasp_X_WP.translation()).norm(), 0.001);
   }
   // Pre-grasp: the palm backed off along the approach direction (the palm normal at the grasp).
-  EXPECT_NEAR((g.X_WP.translation() - g.pre_grasp_X_WP.translation()).dot(g.approach_W), 0.10, 1e-9);
+  EXPECT_GE(g.pre_grasp_distance_m, 0.03 - 1e-12);
+  EXPECT_NEAR((g.X_WP.translation() - g.pre_grasp_X_WP.translation()).dot(g.approach_W), g.pre_grasp_distance_m, 1e-9);
+  EXPECT_NEAR((g.X_WP.translation() - g.pre_grasp_X_WP.translation()).norm(), g.pre_grasp_distance_m, 1e-9);
   EXPECT_LT((g.X_WP.linear() * d.palm.normal - g.approach_W).norm(), 1e-9);
 }
 
