@@ -99,6 +99,18 @@ TEST(CmdRobot, BadInputIsStatus2) {
   EXPECT_NE(r.err.find("bad.urdf: malformed URDF"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty());
 
+  // A description naming a joint the URDF lacks: the message names the YAML (with the line) and the joint.
+  std::ifstream yaml_in(test::robots_data("test_arm_hand.yaml"));
+  std::string yaml((std::istreambuf_iterator<char>(yaml_in)), std::istreambuf_iterator<char>());
+  yaml.replace(yaml.find("t_distal_joint]"), 15, "t_tip_joint]");
+  yaml.replace(yaml.find("urdf: test_arm_hand.urdf"), 24, "urdf: " + test::robots_data("test_arm_hand.urdf"));
+  yaml.replace(yaml.find("=meshes"), 7, "=" + test::robots_data("meshes"));
+  const std::string lacking = test::write_file(dir / "lacking.yaml", yaml);
+  r = run(lacking);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("graspsim: error: " + lacking + ":"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'t_tip_joint'"), std::string::npos) << r.err;
+
   r = run(test::robots_data("test_arm_hand.yaml") + " --ik-trials -1");
   EXPECT_EQ(r.status, 2);
   r = run(test::robots_data("test_arm_hand.yaml") + " --no-such-flag");
