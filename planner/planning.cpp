@@ -53,6 +53,9 @@ void validate(const PlanOptions& o) {
   if (!(std::isfinite(o.torsional_friction) && o.torsional_friction >= 0))
     throw InputError("", "torsional friction must be >= 0, got " + std::to_string(o.torsional_friction));
   if (o.max_rejected < 0) throw InputError("", "max_rejected must be >= 0");
+  if (o.rejected_wanted < 0 || o.rejected_wanted > o.max_rejected)
+    throw InputError("", "rejected_wanted must be between 0 and max_rejected, got " +
+                             std::to_string(o.rejected_wanted));
   for (std::size_t i = 0; i < o.types.size(); ++i)
     for (std::size_t j = i + 1; j < o.types.size(); ++j)
       if (o.types[i] == o.types[j])
@@ -142,8 +145,11 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
   const QualityOptions full{.compute_epsilon = options.compute_epsilon};
 
   int accepted_total = 0;
+  const auto done = [&] {
+    return accepted_total >= options.grasps && result.rejected_not_force_closure >= options.rejected_wanted;
+  };
   for (GraspType type : result.types) {
-    if (accepted_total >= options.grasps) break;  // later types are not needed (paper step 6)
+    if (done()) break;  // later types are not needed (paper step 6)
     TypeReport& report = result.reports.emplace_back();
     report.type = type;
     const PreformedGrasp pattern = make_preformed_grasp(type, vp, options.hand);
@@ -154,7 +160,7 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
     std::vector<double> params;
     bool fresh = true;
     int effort = 0;
-    for (int trial = 0; trial < options.trials && accepted_total < options.grasps; ++trial) {
+    for (int trial = 0; trial < options.trials && !done(); ++trial) {
       params = fresh ? sample_parameters(pattern, rng) : perturb_parameters(pattern, params, rng);
       fresh = false;
       ++effort;
@@ -187,13 +193,14 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
 
       Quality quality = evaluate_quality(candidate.contacts, result.settings, fast);
       if (accepted(quality, options.min_J)) {
+        fresh = true;
+        effort = 0;
+        if (accepted_total >= options.grasps) continue;  // only hunting rejected samples now
         if (options.compute_epsilon) quality = evaluate_quality(candidate.contacts, result.settings, full);
         result.grasps.push_back(PlannedGrasp{std::move(candidate), quality});
         ++report.accepted;
         ++accepted_total;
         if (!result.timing.first_grasp_s) result.timing.first_grasp_s = seconds_since(start);
-        fresh = true;
-        effort = 0;
       } else {
         ++report.rejected;
         ++result.rejected_total;
@@ -201,6 +208,7 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
           const RejectReason reason =
               quality.force_closure ? RejectReason::below_threshold : RejectReason::not_force_closure;
           result.rejected.push_back(RejectedSample{std::move(candidate), quality, reason});
+          result.rejected_not_force_closure += reason == RejectReason::not_force_closure;
         }
       }
     }

@@ -10,7 +10,8 @@
 //  5. not force closure, or J below min_J: re-sample by perturbing the previous parameters (small Gaussian steps
 //     in angle, depth, ...), as in paper Figs. 5 and 10; after an accepted grasp, a fresh uniform sample;
 //  6. after N trials of one grasp type, the next type of the taxonomy.
-// The loop ends when K grasps are accepted or every type has had its N trials. Accepted grasps come back ranked
+// The loop ends when K grasps are accepted (and, if asked, enough not-force-closure samples kept) or every type
+// has had its N trials. Accepted grasps come back ranked
 // (better_quality: force closure, unbounded J, then J descending); rejected samples (valid contacts, but not
 // force closure or below min_J) are kept, in sampling order, for physics to test both sides of the prediction.
 //
@@ -93,6 +94,9 @@ struct PlanOptions {
   RayTarget rays = RayTarget::origin;
   bool compute_epsilon = true;   // Ferrari-Canny epsilon of the accepted grasps
   int max_rejected = 1000;       // rejected samples kept (the rest only counted)
+  // Physics checks both sides of the prediction: keep sampling (within each type's N trials) until this many
+  // not-force-closure samples are kept as well; grasps accepted beyond K meanwhile are dropped.
+  int rejected_wanted = 0;
   HandGeometry hand;
 };
 
@@ -111,7 +115,8 @@ struct PlanResult {
   std::vector<GraspType> types;           // the types to try, in order (reports: the ones tried)
   std::vector<PlannedGrasp> grasps;       // accepted, best first
   std::vector<RejectedSample> rejected;   // in sampling order, at most max_rejected
-  int rejected_total = 0;
+  int rejected_total = 0;                 // rejected samples, kept or not
+  int rejected_not_force_closure = 0;     // of the kept ones, those not force closure
   std::vector<TypeReport> reports;        // one per type tried
   int samples = 0;
   int invalid_samples = 0;

@@ -20,6 +20,13 @@ struct RunResult {
   std::string out, err;
 };
 
+// 'text' for the shell (built piecewise: GCC 12 warns falsely, -Wrestrict, on chained operator+ here).
+std::string q(const std::string& text) {
+  std::string out = " '";
+  out.append(text).append("' ");
+  return out;
+}
+
 std::string slurp(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;
@@ -40,7 +47,7 @@ class CliPlan : public ::testing::Test {
   RunResult plan(const std::string& args) {
     const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
     const std::string command =
-        std::string("'") + GRASPSIM_BINARY + "' plan " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+        q(GRASPSIM_BINARY) + "plan " + args + " >" + q(out.string()) + "2>" + q(err.string());
     const int raw = std::system(command.c_str());
     RunResult r;
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -126,7 +133,7 @@ TEST_F(CliPlan, SameSeedSameOutputAndOutFile) {
   EXPECT_EQ(strip(json::parse(a.out)), strip(json::parse(b.out)));
   EXPECT_NE(strip(json::parse(a.out)), strip(json::parse(c.out)));
   const fs::path out = dir_ / "plan.json";
-  const RunResult d = plan(args + " --out '" + out.string() + "'");
+  const RunResult d = plan(args + " --out" + q(out.string()));
   ASSERT_EQ(d.status, 0) << d.err;
   EXPECT_TRUE(d.out.empty());
   EXPECT_EQ(strip(json::parse(slurp(out))), strip(json::parse(a.out)));
@@ -145,6 +152,19 @@ TEST_F(CliPlan, FlagsReachThePlanner) {
   EXPECT_LE(j["types"][0]["trials"].get<int>(), 7);
 }
 
+TEST_F(CliPlan, PrintsRejectedSamplesWhenAsked) {
+  const RunResult r = plan(example("box.yaml") + " --grasps 2 --rejected 3 --trials 200");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["grasps"].size(), 2u);
+  ASSERT_EQ(j["rejected"].size(), 3u);
+  for (const json& s : j["rejected"]) {
+    EXPECT_FALSE(s["force_closure"].get<bool>());
+    EXPECT_TRUE(s["J"].is_null());
+    EXPECT_EQ(s["contacts"].size(), 3u);
+  }
+}
+
 TEST_F(CliPlan, MeshFileAndUserTaxonomy) {
   // A 6 x 4 x 10 cm box as an OBJ in metres, planned with a taxonomy that allows only thumb-supported pinches.
   const fs::path mesh = write("brick.obj",
@@ -153,7 +173,7 @@ TEST_F(CliPlan, MeshFileAndUserTaxonomy) {
                               "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\n"
                               "f 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n");
   const fs::path taxonomy = write("mine.yaml", "box: [thumb-supported-pinch]\ncylinder: [thumb_supported_pinch]\n");
-  const RunResult r = plan("'" + mesh.string() + "' --taxonomy '" + taxonomy.string() + "' --grasps 2");
+  const RunResult r = plan(q(mesh.string()) + "--taxonomy" + q(taxonomy.string()) + "--grasps 2");
   ASSERT_EQ(r.status, 0) << r.err << r.out;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["object"]["surface"], "mesh");
@@ -181,18 +201,18 @@ TEST_F(CliPlan, BadInputExitsTwoWithTheDocumentedError) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("friction must be"), std::string::npos) << r.err;
 
-  r = plan("'" + (dir_ / "missing.yaml").string() + "'");
+  r = plan(q((dir_ / "missing.yaml").string()));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("missing.yaml"), std::string::npos) << r.err;
 
   const fs::path bad = write("bad.yaml", "box: [pinch]\nsphere: [spherical, grab]\n");
-  r = plan(example("can.yaml") + " --taxonomy '" + bad.string() + "'");
+  r = plan(example("can.yaml") + " --taxonomy" + q(bad.string()));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("graspsim: error: " + bad.string() + ":2: unknown grasp type 'grab'"), std::string::npos)
       << r.err;
 
   const fs::path malformed = write("malformed.yaml", "box: [pinch\n");
-  r = plan(example("can.yaml") + " --taxonomy '" + malformed.string() + "'");
+  r = plan(example("can.yaml") + " --taxonomy" + q(malformed.string()));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find(malformed.string() + ":"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("malformed YAML"), std::string::npos) << r.err;
@@ -212,7 +232,7 @@ TEST_F(CliPlan, EveryShippedExampleGetsAGrasp) {
   for (const auto& entry : fs::directory_iterator(std::string(GRASPSIM_SOURCE_DIR) + "/objects/examples")) {
     if (entry.path().extension() != ".yaml") continue;
     ++examples;
-    const RunResult r = plan("'" + entry.path().string() + "'");
+    const RunResult r = plan(q(entry.path().string()));
     EXPECT_EQ(r.status, 0) << entry.path() << ": " << r.err;
   }
   EXPECT_GE(examples, 4);

@@ -231,6 +231,28 @@ TEST(Planning, RankedBestFirstAndRejectedSamplesKept) {
   EXPECT_EQ(reported, r.rejected_total);
 }
 
+TEST(Planning, CollectsRejectedSamplesWhenAsked) {
+  // Physics tests both sides: K force-closure grasps and R samples that are not force closure.
+  const ObjectModel box = make_primitive_object(test_primitive(PrimitiveKind::box));
+  PlanOptions options;
+  options.grasps = 2;
+  options.rejected_wanted = 6;
+  options.trials = 200;
+  const PlanResult r = plan(box, options, 21);
+  EXPECT_EQ(r.grasps.size(), 2u);
+  EXPECT_GE(r.rejected_not_force_closure, 6);
+  int not_fc = 0;
+  for (const RejectedSample& s : r.rejected)
+    if (s.reason == RejectReason::not_force_closure) {
+      EXPECT_FALSE(s.quality.force_closure);
+      ++not_fc;
+    }
+  EXPECT_EQ(not_fc, r.rejected_not_force_closure);
+  // Without the request the loop stops at K: fewer samples drawn.
+  options.rejected_wanted = 0;
+  EXPECT_LE(plan(box, options, 21).samples, r.samples);
+}
+
 TEST(Planning, ReSamplingPerturbsThePreviousSample) {
   // Frictionless, three contacts are never force closure: consecutive rejected samples are small steps apart in depth,
   // much closer than independent uniform samples (mean |difference| = range / 3).
@@ -310,6 +332,9 @@ TEST(Planning, BadOptionsAreInputErrors) {
   o = {};
   o.types = {GraspType::pinch, GraspType::pinch};
   EXPECT_NE(message(o).find("twice"), std::string::npos);
+  o = {};
+  o.rejected_wanted = -1;
+  EXPECT_NE(message(o).find("rejected_wanted"), std::string::npos);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // graspsim plan OBJECT [--types a,b] [--seed N] [--trials N] [--grasps K] [--friction MU] [--cone-edges M]
-//                      [--taxonomy FILE] [--rays origin|axis] [--min-j J] [--out FILE]
+//                      [--taxonomy FILE] [--rays origin|axis] [--min-j J] [--rejected R] [--out FILE]
 // Plans grasps for an object file (YAML) or a mesh file and prints them as JSON (keys below are a contract).
 // Exit status: 0 at least one force-closure grasp found, 1 none found, 2 bad input.
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -83,6 +84,7 @@ struct PlanArgs {
   std::string taxonomy;
   std::string rays = "origin";
   double min_J = 0.1;
+  int rejected = 0;
   std::string out;
 };
 
@@ -93,6 +95,9 @@ int run_plan(const PlanArgs& a) {
   options.friction = a.friction;
   options.cone_edges = a.cone_edges;
   options.min_J = a.min_J;
+  if (a.rejected < 0) throw InputError("", "--rejected must be >= 0, got " + std::to_string(a.rejected));
+  options.rejected_wanted = a.rejected;
+  options.max_rejected = std::max(options.max_rejected, a.rejected);
   const auto rays = ray_target_from_string(a.rays);
   if (!rays) throw InputError("", "--rays must be 'origin' or 'axis', got '" + a.rays + "'");
   options.rays = *rays;
@@ -127,8 +132,14 @@ int run_plan(const PlanArgs& a) {
   }
   json type_names = json::array();
   for (GraspType t : result.types) type_names.push_back(std::string(to_string(t)));
-  int not_fc = 0;
-  for (const RejectedSample& s : result.rejected) not_fc += s.reason == RejectReason::not_force_closure;
+  json rejected = json::array();
+  for (const RejectedSample& s : result.rejected) {
+    if (static_cast<int>(rejected.size()) >= a.rejected) break;
+    if (s.reason != RejectReason::not_force_closure) continue;
+    json entry = candidate_json(s.candidate);
+    entry.update(quality_json(s.quality));
+    rejected.push_back(entry);
+  }
 
   const json output = {
       {"object",
@@ -156,7 +167,8 @@ int run_plan(const PlanArgs& a) {
        {{"total", result.samples},
         {"invalid", result.invalid_samples},
         {"rejected", result.rejected_total},
-        {"rejected_not_force_closure_kept", not_fc}}},
+        {"rejected_not_force_closure", result.rejected_not_force_closure}}},
+      {"rejected", rejected},
       {"timing",
        {{"total_ms", 1e3 * result.timing.total_s},
         {"first_grasp_ms", result.timing.first_grasp_s ? json(1e3 * *result.timing.first_grasp_s) : json(nullptr)}}}};
@@ -181,6 +193,8 @@ void add_plan_command(CLI::App& app, CommandRunner& runner) {
   cmd->add_option("--taxonomy", args->taxonomy, "taxonomy YAML file (default: paper Table 2)");
   cmd->add_option("--rays", args->rays, "ray target: origin (default) or axis");
   cmd->add_option("--min-j", args->min_J, "J threshold below which a grasp is re-sampled (default 0.1)");
+  cmd->add_option("--rejected", args->rejected,
+                  "also collect and print this many samples that are not force closure (default 0)");
   cmd->add_option("--out", args->out, "write the JSON here instead of standard output");
   cmd->callback([&runner, args] { runner = [args] { return run_plan(*args); }; });
 }
