@@ -62,8 +62,9 @@ ConvexHull convex_hull(const std::vector<Vector3d>& points) {
     QHULL_LIB_CHECK
     qh_zero(qh, sink);
     // QJ (joggled input, simplicial output) instead of merging coplanar facets: merging is quadratic on the
-  // thousands of coplanar points of a finely tessellated cap; we cluster facet normals ourselves anyway.
-  char flags[] = "qhull QJ";
+    // thousands of coplanar points of a finely tessellated cap; we cluster facet normals ourselves anyway.
+    // The joggle draws from Qhull's own per-instance generator, seeded with 1 unless QRn is given: deterministic.
+    char flags[] = "qhull QJ";
     const int exitcode = qh_new_qhull(qh, 3, static_cast<int>(points.size()), coords.data(), False, flags,
                                       nullptr, sink);
     if (exitcode == 0) {

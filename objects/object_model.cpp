@@ -35,9 +35,9 @@ class ObjectFileReader {
     for (const auto& entry : map) {
       const std::string key = entry.first.as<std::string>();
       if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; })) {
-        std::string allowed;
-        for (const char* k : keys) allowed += std::string(allowed.empty() ? "" : ", ") + k;
-        fail(entry.first, "unknown key '" + key + "' in " + where + " (allowed: " + allowed + ")");
+        std::string message = "unknown key '" + key + "' in " + where + " (allowed:";
+        for (const char* k : keys) message.append(" ").append(k);
+        fail(entry.first, message + ")");
       }
     }
   }
