@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <numeric>
 #include <random>
@@ -471,7 +470,7 @@ State levenberg_marquardt(const Problem& problem, State s, int iterations) {
     if (!improved || s.cost < 1e-14) break;
     // converged: the cost hardly moves any more
     if (improved && previous - s.cost < 1e-6 * previous) {
-      if (++stalls >= 3 && !std::getenv("GP_NOSTALL")) break;
+      if (++stalls >= 3) break;
     } else {
       stalls = 0;
     }
@@ -716,7 +715,6 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
 
   // ---- seeds: orientations x finger starts
   std::vector<State> seeds;
-  std::vector<bool> seed_swapped;
   const int finger_starts = problem.palm_contacts.empty() ? 2 : 3;  // palm grasps: also fingers wrapped
   for (const Orientation& o : orientations) {
     for (int start = 0; start < finger_starts; ++start) {
@@ -739,7 +737,6 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
       s.X_WP.linear() = R_WP;
       s.X_WP.translation() = centroid - R_WP * pad_mean;
       seeds.push_back(s);
-      seed_swapped.push_back(false);
     }
   }
 
@@ -760,7 +757,6 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
         const double have = (p.fingers[i0].p_W - p.fingers[i1].p_W).dot(y_W);
         if (want * have < 0) {
           std::swap(p.fingers[i0].finger, p.fingers[i1].finger);
-          seed_swapped[s] = true;
         }
       }
     }
@@ -775,14 +771,9 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return solved[a].cost < solved[b].cost; });
   result.seeds_tried = static_cast<int>(seeds.size());
-  if (std::getenv("GP_DEBUG"))
-    for (std::size_t s = 0; s < seeds.size(); ++s)
-      std::fprintf(stderr, "seed %zu a=(%.2f %.2f %.2f) swapped %d cost0 %.3g cost1 %.3g\n", s,
-                   (seeds[s].X_WP.linear() * n_P).x(), (seeds[s].X_WP.linear() * n_P).y(),
-                   (seeds[s].X_WP.linear() * n_P).z(), int(seed_swapped[s]), problems[s].residual(seeds[s].X_WP, seeds[s].q).squaredNorm(), solved[s].cost);
 
   // ---- stage 2: with the penetration (and floor) penalty, for the best few
-  const std::vector<Sample> coarse = sample_links(model, hand.links, 1.5 * options.sample_spacing_m);
+  const std::vector<Sample> coarse = sample_links(model, hand.links, options.sample_spacing_m);
   const std::vector<SampleGroup> coarse_groups = group_samples(coarse);
   const std::vector<Sample> fine = sample_links(model, hand.links, 0.5 * options.sample_spacing_m);
   auto refine = [&](std::size_t seed) {
@@ -794,7 +785,6 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
     p.options.normal_weight_m *= 0.1;
     p.options.posture_weight_m *= 0.1;
     st = levenberg_marquardt(p, st, std::max(10, options.max_iterations / 5));
-    if (std::getenv("GP_DEBUG")) std::fprintf(stderr, "stage2 seed %zu cost %.3g\n", seed, st.cost);
     return st;
   };
 
@@ -995,7 +985,6 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
     }
     g.feasible = reason.empty();
     g.reason = reason;
-    (void)seed_swapped;
     if (!have_result || g.feasible) {
       result = g;
       have_result = true;
