@@ -577,6 +577,54 @@ double lowest_z(const std::vector<Sample>& samples, const std::vector<Eigen::Iso
 
 }  // namespace
 
+namespace {
+
+// Signed distance of a point (geometry frame) to a box, sphere or cylinder collision shape; +inf for meshes.
+double geometry_signed_distance(const Geometry& g, const Eigen::Vector3d& p) {
+  switch (g.type) {
+    case Geometry::Type::box: return primitive_signed_distance(Primitive::box(0.5 * g.box_size), p);
+    case Geometry::Type::sphere: return p.norm() - g.radius;
+    case Geometry::Type::cylinder: return primitive_signed_distance(Primitive::cylinder(g.radius, g.length), p);
+    case Geometry::Type::mesh: break;
+  }
+  return kInf;
+}
+
+// Deepest sample of one hand link inside the collision shapes of another, over all pairs of hand links that are
+// not parent and child (those touch by design). Both directions of every pair are checked.
+double self_collision(const Hand& hand, const RobotModel& model, const std::vector<Sample>& samples,
+                      const std::vector<SampleGroup>& groups, const std::vector<Eigen::Isometry3d>& X,
+                      std::string* pair_out) {
+  double worst = 0.0;
+  for (const SampleGroup& a : groups) {
+    const Eigen::Vector3d ca = X[a.link] * a.center_L;
+    for (int b : hand.links) {
+      if (b == a.link || model.links[b].collisions.empty()) continue;
+      const int pa = model.links[a.link].parent_joint, pb = model.links[b].parent_joint;
+      if ((pa >= 0 && model.joints[pa].parent_link == b) || (pb >= 0 && model.joints[pb].parent_link == a.link)) continue;
+      const Eigen::Isometry3d X_BW = X[b].inverse();
+      for (const Geometry& g : model.links[b].collisions) {
+        if (g.type == Geometry::Type::mesh) continue;
+        const Eigen::Isometry3d X_GW = g.X_LG.inverse() * X_BW;
+        const double reach = g.type == Geometry::Type::box ? 0.5 * g.box_size.norm()
+                             : g.type == Geometry::Type::sphere ? g.radius
+                                                                : std::hypot(g.radius, 0.5 * g.length);
+        if ((X_GW * ca).norm() > reach + a.radius) continue;
+        for (std::size_t i = a.begin; i < a.end; ++i) {
+          const double d = -geometry_signed_distance(g, X_GW * (X[a.link] * samples[i].p_L));
+          if (d > worst) {
+            worst = d;
+            if (pair_out) *pair_out = model.links[a.link].name + " inside " + model.links[b].name;
+          }
+        }
+      }
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
 double robot_penetration(const RobotDescription& desc, const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WP,
                          const ObjectModel& object, const Eigen::Isometry3d& X_WO, double sample_spacing_m,
                          std::string* link_out) {
@@ -584,6 +632,17 @@ double robot_penetration(const RobotDescription& desc, const Eigen::VectorXd& q,
   const std::vector<Sample> samples = sample_links(desc.model, hand.links, sample_spacing_m);
   const ObjectGeometry geo(object, X_WO);
   return deepest(samples, hand_poses(hand, expand_mimic(desc.model, q), X_WP), geo, desc.model, link_out);
+}
+
+double hand_self_collision(const RobotDescription& desc, const Eigen::VectorXd& q, double sample_spacing_m,
+                           std::string* links_out) {
+  const Hand hand = make_hand(desc);
+  const std::vector<Sample> samples = sample_links(desc.model, hand.links, sample_spacing_m);
+  const auto X = hand_poses(hand, expand_mimic(desc.model, q), Eigen::Isometry3d::Identity());
+  std::string links;
+  const double d = self_collision(hand, desc.model, samples, group_samples(samples), X, &links);
+  if (links_out) *links_out = d > 0 ? links : "";
+  return d;
 }
 
 GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& grasp_type,
@@ -776,6 +835,7 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
   const std::vector<Sample> coarse = sample_links(model, hand.links, options.sample_spacing_m);
   const std::vector<SampleGroup> coarse_groups = group_samples(coarse);
   const std::vector<Sample> fine = sample_links(model, hand.links, 0.5 * options.sample_spacing_m);
+  const std::vector<SampleGroup> fine_groups = group_samples(fine);
   auto refine = [&](std::size_t seed) {
     Problem p = problems[seed];
     p.samples = &coarse;
@@ -904,6 +964,11 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
       if (z < options.floor_z_W - options.max_penetration_m)
         reason = "table: " + model.links[link].name + " " + mm(options.floor_z_W - z) + " below the table top";
     }
+    // 4. the hand against itself (fingers crossing, a finger folded into the palm)
+    g.self_collision_m = self_collision(hand, model, fine, fine_groups, X, &g.self_collision_links);
+    if (reason.empty() && g.self_collision_m > options.max_penetration_m)
+      reason = "self-collision: " + g.self_collision_links + " by " + mm(g.self_collision_m) + " (max " +
+               mm(options.max_penetration_m) + ")";
     // pre-grasp: back off along the approach, open the fingers
     g.approach_W = n_palm;
     g.pre_grasp_X_WP = Eigen::Translation3d(-options.pre_grasp_distance_m * g.approach_W) * g.X_WP;
@@ -920,7 +985,7 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
       g.approach_penetration_m =
           std::max(g.approach_penetration_m, deepest(coarse, hand_poses(hand, g.q_pre_grasp, X_line), geo, model, nullptr));
     }
-    // 4. arm
+    // 5. arm
     if (reason.empty() && with_arm) {
       ArmIkOptions ik = options.arm_ik;
       ik.X_LT = X_LT;

@@ -104,6 +104,8 @@ struct GraspPose {
   double min_margin = 0.0;            // smallest of margins
   double penetration_m = 0.0;         // deepest link surface sample inside the object at the grasp [m]
   std::string deepest_link;           // link of that sample (empty if none inside)
+  double self_collision_m = 0.0;      // deepest hand link sample inside another hand link (not parent-child) [m]
+  std::string self_collision_links;   // "A inside B" for that sample
   double approach_penetration_m = 0.0;  // same for the opened hand along the full approach line (informative)
   bool arm_solved = false;            // arm IK converged (always false without an arm or when not asked)
   double arm_position_error_m = 0.0, arm_orientation_error_rad = 0.0;
@@ -124,6 +126,11 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
 double robot_penetration(const RobotDescription& desc, const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WP,
                          const ObjectModel& object, const Eigen::Isometry3d& X_WO, double sample_spacing_m,
                          std::string* link_out = nullptr);
+
+// Deepest surface sample of one hand link inside another hand link's box/sphere/cylinder colliders (pairs other
+// than parent and child), at hand joints q [m]; 0 when the hand is clear of itself. links_out: "A inside B".
+double hand_self_collision(const RobotDescription& desc, const Eigen::VectorXd& q, double sample_spacing_m = 0.002,
+                           std::string* links_out = nullptr);
 
 // Signed distance of a world point to the object's surface (negative inside) for primitive objects; for meshes
 // the depth estimate of ray casts (exact sign, distance an upper bound inside, +inf for outside points).

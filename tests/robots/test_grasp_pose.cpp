@@ -291,6 +291,24 @@ TEST(GraspPose, UnknownPartsAndTypesAreErrors) {
   }
 }
 
+TEST(GraspPose, FingersClosingIntoEachOtherCollide) {
+  const RobotDescription& d = robot();
+  const RobotModel& m = d.model;
+  auto q_of = [&](double spread, double flexion) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(m.nq);
+    for (const char* j : {"f1_spread", "f2_spread"}) q[m.joints[m.joint_index(j)].q_index] = spread;
+    for (const char* j : {"f1_proximal", "f2_proximal"}) q[m.joints[m.joint_index(j)].q_index] = flexion;
+    return q;
+  };
+  // Preshapes with straight fingers are clear of themselves.
+  for (const char* type : {"pinch", "spherical", "thumb_supported_pinch"})
+    EXPECT_EQ(hand_self_collision(d, d.apply_preshape(type, Eigen::VectorXd::Zero(m.nq))), 0.0) << type;
+  // F1 and F2 facing each other (spread pi/2), 5 cm apart, flexed 1 rad: their tips cross.
+  std::string links;
+  EXPECT_GT(hand_self_collision(d, q_of(M_PI / 2, 1.0), 0.002, &links), 0.005);
+  EXPECT_TRUE(links.find("f1_") != std::string::npos && links.find("f2_") != std::string::npos) << links;
+}
+
 TEST(GraspPose, SignedDistanceOfPrimitives) {
   const Eigen::Isometry3d X_WO(Eigen::Translation3d(1, 2, 3));
   const ObjectModel box = make_primitive_object(Primitive::box(Eigen::Vector3d(0.1, 0.2, 0.3)));
