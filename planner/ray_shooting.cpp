@@ -4,6 +4,10 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <vector>
+
+#include "planner/hull.hpp"
 
 namespace graspsim {
 
@@ -13,22 +17,17 @@ using Matrix6 = Eigen::Matrix<double, 6, 6>;
 using Matrix6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
 // Tolerances on the normalized problem (every |v_i| <= 1 after scaling).
-constexpr double kPivotTolerance = 1e-11;    // |alpha| below this is not a usable pivot
+constexpr double kPivotTolerance = 1e-9;     // |alpha| below this is not a usable pivot
 constexpr double kFeasibleTolerance = 1e-12; // lambda_k >= -this counts as non-negative
 constexpr int kRefactorEvery = 16;           // recompute the basis inverse from scratch this often
+constexpr double kCheckTolerance = 1e-9;     // accepted violation of a polar constraint at the end
 
-}  // namespace
+// Maximizes d^T y over { y : V^T y <= 1 } (|v_i| <= 1); returns the optimal vertex, or nullopt with `flat` set
+// when the polytope is unbounded (the hull is flat), or nullopt alone when pivoting failed.
+thread_local int last_pivots = 0;
 
-std::optional<RayShot> ray_exit_distance(const Eigen::Ref<const Matrix6X>& W, const Wrench6& P, const Wrench6& d_in) {
-  const int n = static_cast<int>(W.cols());
-  const double d_norm = d_in.norm();
-  if (n < 7 || !(d_norm > 0.0)) return std::nullopt;
-  const Wrench6 d = d_in / d_norm;
-
-  Matrix6X V = W.colwise() - P;
-  const double scale = V.colwise().norm().maxCoeff();
-  if (!(scale > 0.0) || !std::isfinite(scale)) return std::nullopt;
-  V /= scale;
+std::optional<Wrench6> solve_polar(const Matrix6X& V, const Wrench6& d, bool careful, bool& flat) {
+  const int n = static_cast<int>(V.cols());
 
   // Phase 1: from y = 0 (feasible: every slack is 1) move inside the polar polytope, keeping the constraints made
   // tight so far tight, until six independent constraints are tight (a vertex). Each move follows the part of d
@@ -58,7 +57,10 @@ std::optional<RayShot> ray_exit_distance(const Eigen::Ref<const Matrix6X>& W, co
       const double ratio = std::max(slack[j], 0.0) / rate;
       if (ratio < theta) theta = ratio, entering = j;
     }
-    if (entering < 0) return std::nullopt;  // polar unbounded: P is not interior to a full-dimensional hull
+    if (entering < 0) {  // polar unbounded: P is not interior to a full-dimensional hull
+      flat = true;
+      return std::nullopt;
+    }
     y += theta * p;
     slack.noalias() = Eigen::VectorXd::Ones(n) - V.transpose() * y;
     basis[static_cast<std::size_t>(k)] = entering;
@@ -76,7 +78,7 @@ std::optional<RayShot> ray_exit_distance(const Eigen::Ref<const Matrix6X>& W, co
   refactor();
   Matrix6 Binv = VB.inverse();
   const int max_pivots = 50 + 20 * n;
-  const int bland_after = 2 * n;  // Dantzig's most-negative rule first (fast), then Bland's (no cycling)
+  const int bland_after = careful ? 0 : 2 * n;  // Dantzig's most-negative rule first (fast), then Bland's
   int pivots = 0;
   Eigen::VectorXd alpha(n);
   for (;; ++pivots) {
@@ -95,12 +97,29 @@ std::optional<RayShot> ray_exit_distance(const Eigen::Ref<const Matrix6X>& W, co
     }
     if (leave < 0) break;  // optimal
     alpha.noalias() = V.transpose() * Binv.row(leave).transpose();
+    // Ratio test, Harris-style for stability: the largest bound theta_max allowing each slack to go
+    // kFeasibleTolerance negative, then among the candidates within it the largest |alpha| (the best-conditioned
+    // pivot). Under Bland's rule: the smallest ratio, ties to the lowest index.
     int entering = -1;
     double theta = std::numeric_limits<double>::infinity();
-    for (int j = 0; j < n; ++j) {
-      if (in_basis[static_cast<std::size_t>(j)] || alpha[j] >= -kPivotTolerance) continue;
-      const double ratio = std::max(slack[j], 0.0) / -alpha[j];
-      if (ratio < theta) theta = ratio, entering = j;  // strict: ties keep the lowest index (Bland)
+    if (pivots < bland_after) {
+      double theta_max = std::numeric_limits<double>::infinity();
+      for (int j = 0; j < n; ++j) {
+        if (in_basis[static_cast<std::size_t>(j)] || alpha[j] >= -kPivotTolerance) continue;
+        theta_max = std::min(theta_max, (std::max(slack[j], 0.0) + kFeasibleTolerance) / -alpha[j]);
+      }
+      double best_alpha = 0.0;
+      for (int j = 0; j < n; ++j) {
+        if (in_basis[static_cast<std::size_t>(j)] || alpha[j] >= -kPivotTolerance) continue;
+        const double ratio = std::max(slack[j], 0.0) / -alpha[j];
+        if (ratio <= theta_max && -alpha[j] > best_alpha) best_alpha = -alpha[j], theta = ratio, entering = j;
+      }
+    } else {
+      for (int j = 0; j < n; ++j) {
+        if (in_basis[static_cast<std::size_t>(j)] || alpha[j] >= -kPivotTolerance) continue;
+        const double ratio = std::max(slack[j], 0.0) / -alpha[j];
+        if (ratio < theta) theta = ratio, entering = j;  // strict: ties keep the lowest index (Bland)
+      }
     }
     if (entering < 0) return std::nullopt;  // dual unbounded: primal infeasible, d not in the cone of V
     // Move y off the leaving constraint: V_B^T q = -e_leave.
@@ -108,7 +127,7 @@ std::optional<RayShot> ray_exit_distance(const Eigen::Ref<const Matrix6X>& W, co
     in_basis[static_cast<std::size_t>(basis[static_cast<std::size_t>(leave)])] = 0;
     in_basis[static_cast<std::size_t>(entering)] = 1;
     basis[static_cast<std::size_t>(leave)] = entering;
-    if ((pivots + 1) % kRefactorEvery == 0) {
+    if (careful || (pivots + 1) % kRefactorEvery == 0) {
       refactor();
       Binv = VB.inverse();
       y = Binv.transpose() * Wrench6::Ones();
@@ -122,15 +141,58 @@ std::optional<RayShot> ray_exit_distance(const Eigen::Ref<const Matrix6X>& W, co
     slack.noalias() = Eigen::VectorXd::Ones(n) - V.transpose() * y;
   }
 
-  const double objective = d.dot(y);  // = 1 / t* in normalized units
-  if (!(objective > 0.0)) return std::nullopt;
+  last_pivots = pivots;
+  return y;
+}
+
+}  // namespace
+
+std::optional<RayShot> ray_exit_distance(const Eigen::Ref<const Matrix6X>& W, const Wrench6& P, const Wrench6& d_in) {
+  const int n = static_cast<int>(W.cols());
+  const double d_norm = d_in.norm();
+  if (n < 7 || !(d_norm > 0.0)) return std::nullopt;
+  const Wrench6 d = d_in / d_norm;
+
+  Matrix6X V = W.colwise() - P;
+  const double scale = V.colwise().norm().maxCoeff();
+  if (!(scale > 0.0) || !std::isfinite(scale)) return std::nullopt;
+  V /= scale;
+
+  // The fast pivoting rules first; if the result fails its check (a polar point violating a constraint, from an
+  // ill-conditioned basis), again with Bland's rule throughout and a fresh basis inverse at every pivot; if that
+  // fails too, the exit distance from Qhull's facets.
+  bool flat = false;
+  for (bool careful : {false, true}) {
+    std::optional<Wrench6> y = solve_polar(V, d, careful, flat);
+    if (flat) return std::nullopt;
+    if (!y) continue;
+    const double objective = d.dot(*y);  // = 1 / t* in normalized units
+    if (!(objective > 0.0) || (V.transpose() * *y).maxCoeff() > 1.0 + kCheckTolerance) continue;
+    RayShot shot;
+    shot.distance = scale / objective;
+    const Wrench6 y_unscaled = *y / scale;  // polar of the unscaled points: (w - P) . y_unscaled <= 1
+    const double y_norm = y_unscaled.norm();
+    shot.facet_normal = y_unscaled / y_norm;
+    shot.facet_offset = (1.0 + P.dot(y_unscaled)) / y_norm;
+    shot.pivots = last_pivots;
+    return shot;
+  }
+  const std::optional<HullFacets> facets = hull_facets(W);
+  if (!facets) return std::nullopt;
   RayShot shot;
-  shot.distance = scale / objective;
-  const Wrench6 y_unscaled = y / scale;  // polar of the unscaled points: (w - P) . y_unscaled <= 1
-  const double y_norm = y_unscaled.norm();
-  shot.facet_normal = y_unscaled / y_norm;
-  shot.facet_offset = (1.0 + P.dot(y_unscaled)) / y_norm;
-  shot.pivots = pivots;
+  shot.distance = std::numeric_limits<double>::infinity();
+  for (Eigen::Index f = 0; f < facets->offsets.size(); ++f) {
+    const double rate = facets->normals.col(f).dot(d);
+    if (rate <= 0.0) continue;
+    const double t = (facets->offsets[f] - facets->normals.col(f).dot(P)) / rate;
+    if (t < shot.distance) {
+      shot.distance = t;
+      shot.facet_normal = facets->normals.col(f);
+      shot.facet_offset = facets->offsets[f];
+    }
+  }
+  shot.pivots = -1;
+  if (!std::isfinite(shot.distance)) return std::nullopt;
   return shot;
 }
 

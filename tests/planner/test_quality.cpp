@@ -238,6 +238,35 @@ TEST(Quality, RayShootingLpAgreesWithQhullFacets) {
   EXPECT_GT(others, 30);
 }
 
+TEST(Quality, RayShootingAgreesWithQhullOnJitteredBoxPinches) {
+  // Nearly parallel faces and low friction make many degenerate pivots with tiny pivot elements (a case like
+  // these once ended at an infeasible polar point, 11% off, before the Harris ratio test).
+  std::mt19937 rng(5891);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto between = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  int checked = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    const double a = between(0.01, 0.04), mu = between(0.2, 1.0), spread = between(0.005, 0.03);
+    std::vector<Contact> contacts = {
+        point_contact({between(-0.03, 0.03), -a, between(-0.02, 0.02)},
+                      {between(-0.3, 0.3), 1.0, between(-0.3, 0.3)}, mu),
+        point_contact({-spread + between(-0.01, 0.01), a, between(-0.02, 0.02)},
+                      {between(-0.3, 0.3), -1.0, between(-0.3, 0.3)}, mu),
+        point_contact({spread + between(-0.01, 0.01), a, between(-0.02, 0.02)},
+                      {between(-0.3, 0.3), -1.0, between(-0.3, 0.3)}, mu)};
+    const Matrix6X W = primitive_wrenches(contacts, {8, Eigen::Vector3d::Zero(), 2 * a});
+    const Wrench P = W.rowwise().mean();
+    const std::optional<RayShot> shot = ray_exit_distance(W, P, -P);
+    const std::optional<HullFacets> facets = hull_facets(W);
+    ASSERT_TRUE(shot && facets) << trial;
+    const double reference = exit_distance_from_facets(*facets, P, -P.normalized());
+    EXPECT_NEAR(shot->distance, reference, 1e-9 * reference) << trial;
+    EXPECT_LE((shot->facet_normal.transpose() * W).maxCoeff(), shot->facet_offset + 1e-9) << trial;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 1500);
+}
+
 TEST(Quality, DegenerateSymmetricConesDoNotCycle) {
   // Many wrenches on one facet (the thumb's cone edges all have f_y = 1) and many ties: exact answers survive.
   for (int edges : {3, 4, 8, 16, 32}) {
