@@ -6,7 +6,7 @@ namespace graspsim {
 
 struct PhysicsSettings {
   double time_step_s = 0.001;   // fixed step; 1 kHz keeps finger penetration ~0.15 mm (see NOTES)
-  int solver_iterations = 20;
+  int solver_iterations = 10;   // with friction anchors 10 hold as well as 50 (NOTES); cost is linear in them
   double gravity_mps2 = 9.81;
   bool friction_anchors = true; // CF_HAS_FRICTION_ANCHOR on fingers and object: stops creeping slip
   bool self_collision = false;  // robot links colliding with each other (adjacent links never do)

@@ -69,7 +69,8 @@ class TrialRunner {
       command_arm(g_.q_arm_home, Eigen::VectorXd::Zero(g_.arm_joints.size()));
     }
 
-    // Settle the object on the table.
+    // Settle the object on the table, the robot not touching it until the approach.
+    world_.set_robot_object_collision(false);
     run_for(ts_.settle_s, [](double) {});
     const Eigen::Isometry3d X_WO_settled = world_.object_pose();
     X_WP_grasp = X_WO_settled * g_.X_OP;
@@ -79,6 +80,7 @@ class TrialRunner {
 
     if (!floating_) {
       // Home to pre-grasp on a smooth joint-space trajectory.
+      phase_name_ = "to_pregrasp";
       const Eigen::VectorXd q0 = g_.q_arm_home, q1 = g_.q_arm_pregrasp;
       const double T = std::max(ts_.home_to_pregrasp_s, dt_);
       run_for(T, [&](double t) {
@@ -92,6 +94,8 @@ class TrialRunner {
     }
 
     // Approach along a straight line.
+    phase_name_ = "approach";
+    world_.set_robot_object_collision(true);
     {
       const double T = std::max(ts_.approach_s, dt_);
       run_for(T, [&](double t) {
@@ -104,6 +108,7 @@ class TrialRunner {
 
     // Close until contact, then hold with the grip effort.
     PhaseObservation close{"close"};
+    phase_name_ = "close";
     for (const auto& [j, sign] : g_.closing_sign) {
       if (!world_.simulated(j) || robot_.joints[j].mimic || sign == 0) continue;
       world_.set_velocity_target(j, sign * ts_.close_speed_rad_s, grip_effort(j));
@@ -224,6 +229,7 @@ class TrialRunner {
   // Drives the palm toward X_WP (reached at the next step): the floating base directly, or the arm by
   // resolved-rate damped least squares on the commanded joint vector.
   void command_palm(const Eigen::Isometry3d& X_WP) {
+    X_cmd_ = X_WP;
     if (floating_) {
       world_.set_base_target(X_WP * X_PB_);
       return;
@@ -266,6 +272,7 @@ class TrialRunner {
 
   void step() {
     world_.step();
+    if (ts_.on_step) ts_.on_step(world_, phase_name_, X_cmd_);
     if (!monitoring_) return;
     const ObjectContacts c = world_.object_contacts();
     phase_.max_penetration_m = std::max(phase_.max_penetration_m, c.max_penetration_m);
@@ -310,6 +317,7 @@ class TrialRunner {
   }
 
   void begin_phase(const std::string& name) {
+    phase_name_ = name;
     phase_ = PhaseObservation{};
     phase_.name = name;
     phase_.ran = !(dropped_ && ts_.stop_after_drop);
@@ -334,6 +342,8 @@ class TrialRunner {
   double lost_since_ = -1.0;
   PhaseObservation phase_;
   TrialResult result_;
+  std::string phase_name_ = "settle";
+  Eigen::Isometry3d X_cmd_ = Eigen::Isometry3d::Identity();
 };
 
 }  // namespace

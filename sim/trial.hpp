@@ -6,6 +6,7 @@
 // arm joint values (what the robot's grasp pose solver returns) and reports observations as plain values. The
 // caller carries the prediction (force closure, J, epsilon) alongside.
 #include <Eigen/Geometry>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -48,6 +49,8 @@ struct TrialSettings {
   double contact_loss_grace_s = 0.1;  // fewer hand links than min for longer than this = dropped
   double arm_kp = 0.1, hand_kp = 0.05;  // motor position gains (dimensionless, see NOTES)
   bool stop_after_drop = true;      // skip the remaining phases once dropped
+  // Diagnostics: called after every step with the phase name and the palm's commanded pose (not serialised).
+  std::function<void(const World&, const std::string& phase, const Eigen::Isometry3d& X_WP_commanded)> on_step;
 };
 
 struct PhaseObservation {

@@ -205,29 +205,70 @@ WorldModel make_world_model(std::shared_ptr<const RobotModel> robot_ptr, const O
   }
   const std::vector<int> links = subtree_links(robot, root);
   const std::set<int> hand(options.hand_links.begin(), options.hand_links.end());
+  // Links on fixed joints are merged into their parent's body (fewer multibody links: the solver's cost grows
+  // with them); X_BL keeps each link's frame in its body's link frame.
   w.body_of_link.assign(robot.links.size(), -1);
+  w.X_BL.assign(robot.links.size(), Eigen::Isometry3d::Identity());
   for (int link_index : links) {
     const Link& link = robot.links[link_index];
+    const int pj = link_index == root ? -1 : link.parent_joint;
+    if (pj >= 0 && robot.joints[pj].type == JointType::fixed) {
+      const int parent_link = robot.joints[pj].parent_link;
+      w.body_of_link[link_index] = w.body_of_link[parent_link];
+      w.X_BL[link_index] = w.X_BL[parent_link] * robot.joints[pj].X_PJ;
+      continue;
+    }
     SimBody b;
     b.link = link_index;
-    b.joint = link_index == root ? -1 : link.parent_joint;
-    b.parent_body = b.joint < 0 ? -1 : w.body_of_link[robot.joints[b.joint].parent_link];
-    b.hand = hand.empty() || hand.count(link_index) > 0;
+    b.joint = pj;
+    b.parent_body = pj < 0 ? -1 : w.body_of_link[robot.joints[pj].parent_link];
+    w.body_of_link[link_index] = static_cast<int>(w.bodies.size());
+    w.bodies.push_back(std::move(b));
+  }
+  // Mass properties and shapes of each body from all its links.
+  std::vector<double> mass(w.bodies.size(), 0.0);
+  std::vector<Eigen::Vector3d> first(w.bodies.size(), Eigen::Vector3d::Zero());
+  for (int link_index : links) {
+    const Link& link = robot.links[link_index];
+    const int bi = w.body_of_link[link_index];
+    SimBody& b = w.bodies[bi];
+    if (hand.empty() || hand.count(link_index)) b.hand = true;
+    for (const Geometry& g : link.collisions) {
+      SimShape sh = shape_from_geometry(g, robot.urdf_path, link.name);
+      sh.X_FS = w.X_BL[link_index] * sh.X_FS;
+      b.shapes.push_back(std::move(sh));
+    }
     if (link.inertial && link.inertial->mass > 0.0) {
+      mass[bi] += link.inertial->mass;
+      first[bi] += link.inertial->mass * (w.X_BL[link_index] * link.inertial->X_LI.translation());
+    }
+  }
+  std::vector<Eigen::Matrix3d> inertia(w.bodies.size(), Eigen::Matrix3d::Zero());
+  for (int link_index : links) {
+    const Link& link = robot.links[link_index];
+    const int bi = w.body_of_link[link_index];
+    if (!(link.inertial && link.inertial->mass > 0.0)) continue;
+    const Eigen::Vector3d com = first[bi] / mass[bi];
+    const Eigen::Matrix3d R = w.X_BL[link_index].linear() * link.inertial->X_LI.linear();
+    const Eigen::Vector3d d = w.X_BL[link_index] * link.inertial->X_LI.translation() - com;
+    inertia[bi] += R * link.inertial->inertia * R.transpose() +
+                   link.inertial->mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  }
+  for (std::size_t bi = 0; bi < w.bodies.size(); ++bi) {
+    SimBody& b = w.bodies[bi];
+    if (mass[bi] > 0.0) {
       Eigen::Matrix3d R;
       Eigen::Vector3d d;
-      principal_axes(link.inertial->inertia, R, d);
-      b.mass = link.inertial->mass;
+      principal_axes(inertia[bi], R, d);
+      b.mass = mass[bi];
       b.principal_inertia = d.cwiseMax(kMinLinkInertia);
-      b.X_LC = link.inertial->X_LI;
-      b.X_LC.linear() = link.inertial->X_LI.linear() * R;
+      b.X_LC = Eigen::Isometry3d::Identity();
+      b.X_LC.linear() = R;
+      b.X_LC.translation() = first[bi] / mass[bi];
     } else {
       b.mass = kMinLinkMass;
       b.principal_inertia = Eigen::Vector3d::Constant(kMinLinkInertia);
     }
-    for (const Geometry& g : link.collisions) b.shapes.push_back(shape_from_geometry(g, robot.urdf_path, link.name));
-    w.body_of_link[link_index] = static_cast<int>(w.bodies.size());
-    w.bodies.push_back(std::move(b));
   }
   w.joint_effort.assign(robot.joints.size(), 0.0);
   for (std::size_t j = 0; j < robot.joints.size(); ++j) {
@@ -270,6 +311,13 @@ struct World::Impl {
   std::vector<btMultiBodyJointMotor*> motor_of_joint;  // per RobotModel joint, null if none
   std::vector<std::vector<int>> followers;             // per RobotModel joint: mimic followers
   std::unique_ptr<btMultiBodyFixedConstraint> base_constraint;
+  struct Limit {
+    std::unique_ptr<btMultiBodyJointLimitConstraint> c;
+    int link = 0;
+    double lower = 0.0, upper = 0.0;
+    bool active = false;
+  };
+  std::vector<Limit> limits;
   std::unique_ptr<btRigidBody> object;
   std::unique_ptr<btRigidBody> table;
   btAlignedObjectArray<btQuaternion> scratch_q;
@@ -317,6 +365,19 @@ struct World::Impl {
     return raw;
   }
 
+  // A joint limit constraint is in the solver while its joint is within kLimitMargin of a limit (or past it).
+  void update_limits() {
+    constexpr double kLimitMargin = 0.03;  // rad or m: > 10 steps at the fastest joint speeds used
+    for (Limit& l : limits) {
+      const double q = mb->getJointPos(l.link);
+      const bool near = q < l.lower + kLimitMargin || q > l.upper - kLimitMargin;
+      if (near == l.active) continue;
+      if (near) world->addMultiBodyConstraint(l.c.get());
+      else world->removeMultiBodyConstraint(l.c.get());
+      l.active = near;
+    }
+  }
+
   void update_link_transforms() {
     mb->forwardKinematics(scratch_q, scratch_v);
     mb->updateCollisionObjectWorldTransforms(scratch_q, scratch_v);
@@ -361,7 +422,7 @@ World::World(std::shared_ptr<const WorldModel> model) : model_(std::move(model))
     const SimBody& parent = m.bodies[body.parent_body];
     const Joint& joint = robot.joints[body.joint];
     // Parent COM frame Cp, joint frame J (= child link frame at q = 0), child COM frame C.
-    const Eigen::Isometry3d X_CpJ = parent.X_LC.inverse() * joint.X_PJ;
+    const Eigen::Isometry3d X_CpJ = parent.X_LC.inverse() * m.X_BL[joint.parent_link] * joint.X_PJ;
     const Eigen::Isometry3d X_CL = body.X_LC.inverse();
     const Eigen::Matrix3d R_CCp = X_CL.linear() * X_CpJ.linear().transpose();
     const btQuaternion rot_parent_to_this = btq(R_CCp);
@@ -397,6 +458,7 @@ World::World(std::shared_ptr<const WorldModel> model) : model_(std::move(model))
     const SimBody& body = m.bodies[b];
     auto collider = std::make_unique<btMultiBodyLinkCollider>(s.mb.get(), s.bt_link(static_cast<int>(b)));
     int group = kRobotGroup, mask = robot_mask;
+    if (b == 0 && fixed) mask = kObjectGroup;  // a fixed base standing in the table is harmless
     if (body.shapes.empty()) {
       // A link without a collider is left out of the solver: give it a tiny one that collides with nothing.
       SimShape tiny;
@@ -433,9 +495,13 @@ World::World(std::shared_ptr<const WorldModel> model) : model_(std::move(model))
     if (joint.type == JointType::fixed) continue;
     const int link = s.bt_link(static_cast<int>(b));
     if (joint.type != JointType::continuous && joint.lower < joint.upper) {
-      auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(s.mb.get(), link, joint.lower, joint.upper);
-      s.world->addMultiBodyConstraint(limit.get());
-      s.constraints.push_back(std::move(limit));
+      // Added to the world only near a limit (update_limits): two solver rows per joint saved elsewhere.
+      Impl::Limit limit;
+      limit.c = std::make_unique<btMultiBodyJointLimitConstraint>(s.mb.get(), link, joint.lower, joint.upper);
+      limit.link = link;
+      limit.lower = joint.lower;
+      limit.upper = joint.upper;
+      s.limits.push_back(std::move(limit));
     }
     if (joint.mimic && m.body_of_link[robot.joints[joint.mimic->joint].child_link] >= 0) {
       const int leader_body = m.body_of_link[robot.joints[joint.mimic->joint].child_link];
@@ -504,6 +570,8 @@ World::~World() {
   Impl& s = *impl_;
   if (s.base_constraint) s.world->removeMultiBodyConstraint(s.base_constraint.get());
   for (auto& c : s.constraints) s.world->removeMultiBodyConstraint(c.get());
+  for (auto& l : s.limits)
+    if (l.active) s.world->removeMultiBodyConstraint(l.c.get());
   for (auto& c : s.colliders) s.world->removeCollisionObject(c.get());
   s.world->removeMultiBody(s.mb.get());
   s.world->removeRigidBody(s.object.get());
@@ -515,6 +583,7 @@ long World::steps() const { return impl_->steps; }
 
 void World::step() {
   const double dt = model_->physics.time_step_s;
+  impl_->update_limits();
   impl_->world->stepSimulation(dt, 0, dt);
   ++impl_->steps;
   impl_->record_penetration();
@@ -590,11 +659,11 @@ Eigen::Isometry3d World::link_pose(int link) const {
   const int b = link >= 0 && link < static_cast<int>(model_->body_of_link.size()) ? model_->body_of_link[link] : -1;
   if (b < 0) throw std::out_of_range("World: link " + std::to_string(link) + " is not simulated");
   const Eigen::Isometry3d X_WC = eig(impl_->colliders[b]->getWorldTransform());
-  return X_WC * model_->bodies[b].X_LC.inverse();
+  return X_WC * model_->bodies[b].X_LC.inverse() * model_->X_BL[link];
 }
 
 Eigen::Isometry3d World::base_pose() const {
-  return eig(impl_->mb->getBaseWorldTransform()) * model_->bodies.front().X_LC.inverse();
+  return eig(impl_->mb->getBaseWorldTransform()) * model_->bodies.front().X_LC.inverse();  // the root link's frame
 }
 
 Eigen::Isometry3d World::object_pose() const {
@@ -608,6 +677,12 @@ void World::set_base_target(const Eigen::Isometry3d& X_WB) {
   const Eigen::Isometry3d X_WC = X_WB * model_->bodies.front().X_LC;
   impl_->base_constraint->setPivotInB(bt(Eigen::Vector3d(X_WC.translation())));
   impl_->base_constraint->setFrameInB(bt(Eigen::Matrix3d(X_WC.linear())));
+}
+
+void World::set_robot_object_collision(bool enabled) {
+  Impl& s = *impl_;
+  s.world->removeRigidBody(s.object.get());
+  s.world->addRigidBody(s.object.get(), kObjectGroup, kTableGroup | (enabled ? kRobotGroup : 0));
 }
 
 void World::set_gravity(const Eigen::Vector3d& g_W) {
@@ -649,6 +724,33 @@ ObjectContacts World::object_contacts() const {
     }
   }
   out.hand_links_touching = static_cast<int>(links.size());
+  return out;
+}
+
+std::vector<World::ContactPair> World::contact_pairs() const {
+  const Impl& s = *impl_;
+  auto name = [&](const btCollisionObject* o) -> std::string {
+    const int tag = o->getUserIndex();
+    if (tag == kObjectTag) return "object";
+    if (tag == kTableTag) return "table";
+    if (tag >= 0 && tag < static_cast<int>(model_->robot->links.size())) return model_->robot->links[tag].name;
+    return "?";
+  };
+  std::vector<ContactPair> out;
+  for (int i = 0; i < s.dispatcher.getNumManifolds(); ++i) {
+    const btPersistentManifold* pm = s.dispatcher.getManifoldByIndexInternal(i);
+    ContactPair p{name(pm->getBody0()), name(pm->getBody1()), -1e9, 0};
+    for (int k = 0; k < pm->getNumContacts(); ++k) {
+      const double d = pm->getContactPoint(k).getDistance();
+      if (d > kTouchDistance) continue;
+      ++p.points;
+      p.penetration_m = std::max(p.penetration_m, -d);
+    }
+    if (p.points > 0) out.push_back(p);
+  }
+  std::sort(out.begin(), out.end(), [](const ContactPair& x, const ContactPair& y) {
+    return x.penetration_m != y.penetration_m ? x.penetration_m > y.penetration_m : x.a + x.b < y.a + y.b;
+  });
   return out;
 }
 

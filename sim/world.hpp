@@ -29,15 +29,15 @@ struct SimShape {
   std::vector<Eigen::Vector3d> points;                     // convex: hull vertices in the shape frame [m]
 };
 
-// One link of the multibody, prepared from the RobotModel.
+// One link of the multibody, prepared from the RobotModel: a link and every link welded to it by fixed joints.
 struct SimBody {
   int link = -1;         // RobotModel link
   int parent_body = -1;  // index into WorldModel::bodies, -1 for the root
   int joint = -1;        // RobotModel joint from the parent (-1 for the root)
   double mass = 0.0;                                      // [kg]
   Eigen::Vector3d principal_inertia = Eigen::Vector3d::Zero();  // about the COM, principal axes [kg m^2]
-  Eigen::Isometry3d X_LC = Eigen::Isometry3d::Identity();  // COM frame (principal axes) in the link frame
-  std::vector<SimShape> shapes;                            // in the link frame
+  Eigen::Isometry3d X_LC = Eigen::Isometry3d::Identity();  // COM frame (principal axes) in the body link's frame
+  std::vector<SimShape> shapes;                            // in the body link's frame, merged links' included
   bool hand = false;     // part of the hand (contacts with the object count for "held")
 };
 
@@ -80,6 +80,7 @@ struct WorldModel {
   Eigen::Isometry3d X_WB0 = Eigen::Isometry3d::Identity();  // initial pose of the root link frame in W
   std::vector<SimBody> bodies;     // root first, parents before children
   std::vector<int> body_of_link;   // RobotModel link -> index into bodies, -1 when not simulated
+  std::vector<Eigen::Isometry3d> X_BL;  // RobotModel link frame in its body's link frame (fixed joints merged)
   std::vector<double> joint_effort;  // per RobotModel joint: effort limit used by the motors [N m or N]
   // Object: shapes in its COM frame C.
   std::string object_name;
@@ -159,7 +160,16 @@ class World {
   Eigen::Isometry3d base_pose() const;  // X_WB of the root link
 
   void set_gravity(const Eigen::Vector3d& g_W);
+  // Whether the robot collides with the object (off while the object settles and the arm moves in from home).
+  void set_robot_object_collision(bool enabled);
   ObjectContacts object_contacts() const;
+  // Every touching pair now, deepest first: names are link names, "object" or "table" (diagnostics).
+  struct ContactPair {
+    std::string a, b;
+    double penetration_m = 0.0;  // > 0: overlap
+    int points = 0;
+  };
+  std::vector<ContactPair> contact_pairs() const;
   const PhysicsHealth& health() const;
 
  private:

@@ -4,8 +4,10 @@
 
 #include <filesystem>
 #include <numbers>
+#include <random>
 
 #include "robots/hand_description.hpp"
+#include "robots/kinematics.hpp"
 #include "sim/shapes.hpp"
 #include "sim/world.hpp"
 
@@ -53,6 +55,35 @@ double palm_drift(const RobotDescription& d, const std::map<int, double>& q, dou
   EXPECT_EQ(world.health().nan_steps, 0);
   if (max_follower_error) *max_follower_error = follower;
   return drift;
+}
+
+// Bullet's link frames after reset_joint equal forward kinematics of the same q (every link, random q).
+double max_fk_mismatch(const RobotDescription& d) {
+  WorldModelOptions opt;
+  opt.table.top_center_W = Eigen::Vector3d(1.5, 0, 0.0);
+  opt.object_xy_W = Eigen::Vector2d(1.5, 0);
+  auto robot = std::make_shared<RobotModel>(d.model);
+  auto model = std::make_shared<WorldModel>(make_world_model(robot, small_box(), opt));
+  World world(model);
+  std::mt19937_64 rng(7);
+  const Eigen::VectorXd q = random_configuration(d.model, rng);
+  for (std::size_t j = 0; j < d.model.joints.size(); ++j)
+    if (world.simulated(static_cast<int>(j)) && !d.model.joints[j].mimic) world.reset_joint(static_cast<int>(j), q[d.model.joints[j].q_index]);
+  const std::vector<Eigen::Isometry3d> X = forward_kinematics(d.model, expand_mimic(d.model, q));
+  double worst = 0.0;
+  for (std::size_t l = 0; l < d.model.links.size(); ++l) {
+    const Eigen::Isometry3d Xb = world.link_pose(static_cast<int>(l));
+    worst = std::max(worst, (Xb.translation() - X[l].translation()).norm());
+    worst = std::max(worst, Eigen::AngleAxisd(Xb.linear().transpose() * X[l].linear()).angle() * 0.1);
+  }
+  return worst;
+}
+
+TEST(Robots, BulletLinkFramesMatchForwardKinematics) {
+  EXPECT_LT(max_fk_mismatch(load_robot_description(kOurs)), 1e-9);
+  if (std::filesystem::exists(std::string(GRASPSIM_TESTDATA_DIR) + "/robots/barrett_wam_bh282/wam_bh282.urdf")) {
+    EXPECT_LT(max_fk_mismatch(load_robot_description(kWam)), 1e-9);
+  }
 }
 
 TEST(Robots, WamAndBarrettHandStandStillUnderTheirOwnMotors) {

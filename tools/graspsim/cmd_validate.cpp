@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -250,7 +252,27 @@ int run_validate(const ValidateArgs& a) {
           copy->X_WB0 = trials[i].X_WB0;
           model = copy;
         }
-        results[i] = run_trial(model, trials[i].grasp, ts);
+        TrialSettings trial_settings = ts;
+        // GRASPSIM_TRACE=<trial index>: a line every 100 steps on stderr (diagnostics, never in results).
+        if (const char* trace = std::getenv("GRASPSIM_TRACE"); trace && std::to_string(i) == trace) {
+          const int palm = trials[i].grasp.palm_link;
+          const TrialGrasp* tg = &trials[i].grasp;
+          trial_settings.on_step = [palm, tg](const World& w, const std::string& phase, const Eigen::Isometry3d& X_cmd) {
+            if (w.steps() % 100 != 0) return;
+            std::string qs;
+            for (std::size_t k = 0; k < tg->arm_joints.size(); ++k)
+              qs += std::to_string(w.joint_position(tg->arm_joints[k]) - tg->q_arm_pregrasp[k]).substr(0, 6) + " ";
+            std::fprintf(stderr, "  dq_pre %s\n", qs.c_str());
+            const Eigen::Isometry3d X = w.link_pose(palm);
+            std::string pairs;
+            for (const World::ContactPair& p : w.contact_pairs())
+              pairs += " [" + p.a + "|" + p.b + " " + std::to_string(p.points) + " " + std::to_string(p.penetration_m * 1000) + "mm]";
+            std::fprintf(stderr, "t=%.2f %s palm err %.1f mm obj z %.3f%s\n", w.time(), phase.c_str(),
+                         (X.translation() - X_cmd.translation()).norm() * 1000, w.object_pose().translation().z(),
+                         pairs.c_str());
+          };
+        }
+        results[i] = run_trial(model, trials[i].grasp, trial_settings);
       } catch (const std::exception& e) {
         errors[i] = e.what();
       }
