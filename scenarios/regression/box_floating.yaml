@@ -1,0 +1,7 @@
+# Hand only, box, few trials, shortened tests: the floating-base path and both sides of the prediction.
+name: regression_box_floating
+object: ../../objects/examples/box.yaml
+mode: floating_hand
+grasps: 3
+seed: 2
+test: {hold: 0.5, gravity_phase: 0.3}

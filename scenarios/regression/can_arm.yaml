@@ -1,0 +1,7 @@
+# Arm and hand, can, few trials: the arm path (joint-space move, Cartesian approach and lift).
+name: regression_can_arm
+object: ../../objects/examples/can.yaml
+mode: arm
+grasps: 2
+seed: 3
+test: {hold: 0.5, gravity_phase: 0.3}

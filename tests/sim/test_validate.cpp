@@ -1,0 +1,72 @@
+// graspsim validate end to end: outputs, and byte-identical results (wall times aside) across runs and --jobs.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string without_wall_times(const std::string& text) {
+  return std::regex_replace(text, std::regex("\"wall_time_s\":[-0-9.eE+]+"), "\"wall_time_s\":0");
+}
+
+int run(const std::string& args) {
+  const std::string cmd = std::string(GRASPSIM_BINARY) + " validate " + args + " > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(Validate, ResultsAreIdenticalAcrossRunsAndJobs) {
+  const std::string scenario = std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/regression/box_floating.yaml";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("graspsim_validate_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(run(scenario + " --jobs 1 --out " + (dir / "a").string()), 0);
+  ASSERT_EQ(run(scenario + " --jobs 2 --out " + (dir / "b").string()), 0);
+  ASSERT_EQ(run(scenario + " --jobs 2 --out " + (dir / "c").string()), 0);
+  const std::string a = slurp(dir / "a" / "results.jsonl");
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(without_wall_times(a), without_wall_times(slurp(dir / "b" / "results.jsonl")));
+  EXPECT_EQ(without_wall_times(a), without_wall_times(slurp(dir / "c" / "results.jsonl")));
+  // One line per trial, in trial order, with the contract's keys.
+  std::istringstream lines(a);
+  std::string line;
+  int n = 0;
+  while (std::getline(lines, line)) {
+    EXPECT_NE(line.find("\"trial\":" + std::to_string(n)), std::string::npos);
+    for (const char* key : {"\"scenario\"", "\"object\"", "\"grasp_type\"", "\"predicted\"", "\"force_closure\"", "\"J\"",
+                            "\"epsilon\"", "\"observed\"", "\"held_after_lift\"", "\"held_after_gravity\"",
+                            "\"held_after_shake\"", "\"slip_m\"", "\"rotation_deg\"", "\"max_penetration_m\"",
+                            "\"agrees\"", "\"sim_time_s\"", "\"wall_time_s\"", "\"seed\""})
+      EXPECT_NE(line.find(key), std::string::npos) << key;
+    ++n;
+  }
+  EXPECT_GE(n, 1);
+  const std::string summary = slurp(dir / "a" / "summary.json");
+  for (const char* key : {"\"confusion\"", "\"agreement_rate\"", "\"timing\"", "\"physics\"", "\"infeasible\"",
+                          "\"success_rate_by_J\"", "\"solver_iterations\""})
+    EXPECT_NE(summary.find(key), std::string::npos) << key;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Validate, BadInputIsStatusTwo) {
+  EXPECT_EQ(run("/nonexistent/object.yaml --out /tmp/graspsim_never"), 2);
+  const std::filesystem::path bad = std::filesystem::temp_directory_path() / "graspsim_bad_scenario.yaml";
+  std::ofstream(bad) << "object: box.yaml\ngrasps: 0\n";
+  EXPECT_EQ(run(bad.string() + " --out /tmp/graspsim_never"), 2);
+  std::ofstream(bad) << "object: box.yaml\nshake_amplitude: 3\n";
+  EXPECT_EQ(run(bad.string() + " --out /tmp/graspsim_never"), 2);
+  std::filesystem::remove(bad);
+}
+
+}  // namespace
