@@ -265,6 +265,20 @@ TEST(Quality, RayShootingAgreesWithQhullOnJitteredBoxPinches) {
     ++checked;
   }
   EXPECT_EQ(checked, 1500);
+
+  // The case itself (case 5891 of `quality_reference.py generate --seed 1`).
+  const double mu = 0.22879692618303535;
+  const std::vector<Contact> contacts = {
+      point_contact({-0.016327198935357334, -0.028800320900555627, -0.00369972694967936},
+                    {0.08673738856938651, 1.0, -0.046334025867709516}, mu),
+      point_contact({-0.01885790452043038, 0.028800320900555627, 0.001201999581578031},
+                    {-0.10470446710921552, -1.0, 0.18054411628576772}, mu),
+      point_contact({0.028116377081731585, 0.028800320900555627, 0.019627507211901405},
+                    {0.24634950702257935, -1.0, -0.002708883741456891}, mu)};
+  const Matrix6X W = primitive_wrenches(contacts, {8, Eigen::Vector3d::Zero(), 0.057600641801111255});
+  const Wrench P = W.rowwise().mean();
+  const double reference = exit_distance_from_facets(*hull_facets(W), P, -P.normalized());
+  EXPECT_NEAR(ray_exit_distance(W, P, -P)->distance, reference, 1e-9 * reference);
 }
 
 TEST(Quality, DegenerateSymmetricConesDoNotCycle) {
