@@ -9,11 +9,24 @@
 // the finger pushes). A finger pad faces its contact when its outward pad normal equals n_W; the palm patch faces
 // a palm contact when the palm normal equals n_W.
 //
-// Method: least squares (Levenberg-Marquardt, forward-difference Jacobian) over the palm pose (6) and the hand's
-// free joints, started from the grasp type's preshape and palm orientations derived from the contacts (palm
-// normal along the palm contact's normal, perpendicular to the contacts' plane for spherical grasps, otherwise
-// perpendicular to the thumb's normal, top-down approaches first), several seeds; joint limits by projection.
-// A second stage adds a penalty on link surface samples inside the object. Deterministic.
+// Method:
+//  1. Seeds: palm orientations from the contacts (the palm normal along the palm contacts' mean normal; for
+//     spherical grasps perpendicular to the contacts' plane; otherwise round the thumb's normal, which sets the
+//     palm's finger-to-thumb axis), ranked top-down first, then from the arm's side; never from under the table
+//     (floor_z_W). The palm is placed so the pads' mean meets the contacts' centroid; fingers at the preshape,
+//     straight, half-closed (and wrapped for palm grasps). Symmetric fingers (F1, F2) swap contacts when the
+//     contacts lie mirrored to the hand.
+//  2. Stage 1: Levenberg-Marquardt (forward-difference Jacobian) over the palm pose (6) and the hand's free
+//     joints, joint limits by projection: pads onto contacts, pad normals facing n_W (weight normal_weight_m),
+//     palm onto the palm contacts, a weak pull to the seed posture.
+//  3. Stage 2, in order of cost, for seeds whose pads came within 2 x max_residual_m: a penalty on link surface
+//     samples inside the object or below the floor (with a dead zone of max_penetration_m / 4), then a polish
+//     with the normal and posture weights divided by 10.
+//  4. Checks, in this order, giving the reason of the first failure: pad residuals (with the joint at its limit,
+//     if one is), the palm touching, penetration, the table, self-collision of the hand, arm IK of the grasp
+//     and of the pre-grasp (backed off 100%, 60% or 30% of pre_grasp_distance_m), arm links in the object. The
+//     first seed passing every check wins; otherwise the first one refined is reported, infeasible.
+// Deterministic (the arm IK's restarts come from a generator seeded with options.seed).
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <limits>
