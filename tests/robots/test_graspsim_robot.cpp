@@ -3,6 +3,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 
 #include "robots/hand_description.hpp"
@@ -229,6 +230,17 @@ TEST(GraspsimRobot, HandOnlyUrdfIsTheSameHandOnAFreeBase) {
     finger_pad_in_world(full, f, Xf, pf, nf);
     EXPECT_LT((Xh[hand.palm.link].inverse() * ph - Xf[full.palm.link].inverse() * pf).norm(), 1e-12);
   }
+}
+
+TEST(GraspsimRobot, CommittedFilesAreTheGeneratorsOutput) {
+  // The URDFs, meshes and descriptions are generated: regenerate them and compare byte for byte.
+  if (std::system("python3 --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "python3 not available";
+  const std::string out = testing::TempDir() + "graspsim_robotgen";
+  const std::string generate = "python3 " + std::string(GRASPSIM_SOURCE_DIR) + "/tools/robotgen/robotgen.py --out " +
+                               out + " > /dev/null";
+  ASSERT_EQ(std::system(generate.c_str()), 0);
+  const std::string compare = "diff -r " + out + " " + kDir + " > /dev/null";
+  EXPECT_EQ(std::system(compare.c_str()), 0) << "robots/graspsim_arm_hand differs from tools/robotgen's output";
 }
 
 }  // namespace
