@@ -772,6 +772,8 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
     for (const auto& a : ring) add(a);
   }
 
+  if (orientations.empty()) orientations.push_back({-Eigen::Vector3d::UnitZ(), x0});
+
   // ---- seeds: orientations x finger starts
   std::vector<State> seeds;
   const int finger_starts = problem.palm_contacts.empty() ? 2 : 3;  // palm grasps: also fingers wrapped
