@@ -2,6 +2,7 @@
 
 #include <console_bridge/console.h>
 #include <urdf_model/model.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
@@ -404,7 +405,44 @@ std::string resolve_mesh_uri(const std::string& uri, const std::string& urdf_fil
   return fs::absolute(path).lexically_normal().string();
 }
 
+// The joint graph read straight from the XML, checked before urdfdom sees it: urdfdom keeps one parent of a link
+// with two silently, and on a loop it fails with "no root" and leaks the cyclic model it built. Returns quietly
+// when the XML does not parse (urdfdom reports that).
+static void check_joint_graph(const std::string& xml, const std::string& file) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error()) return;
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (!robot) return;
+  std::map<std::string, std::string> parent_of, joint_of;  // child link -> parent link, child link -> joint
+  std::vector<std::string> links;
+  for (const TiXmlElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link"))
+    if (const char* name = l->Attribute("name")) links.push_back(name);
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const TiXmlElement* parent = j->FirstChildElement("parent");
+    const TiXmlElement* child = j->FirstChildElement("child");
+    const char* name = j->Attribute("name");
+    if (!parent || !child || !name || !parent->Attribute("link") || !child->Attribute("link")) continue;
+    const std::string c = child->Attribute("link"), p = parent->Attribute("link");
+    if (c == p) throw InputError(file, "joint '" + std::string(name) + "' connects link '" + c + "' to itself (a cycle)");
+    const auto [it, inserted] = joint_of.emplace(c, name);
+    if (!inserted)
+      throw InputError(file, "link '" + c + "' has two parent joints ('" + it->second + "' and '" + name +
+                                 "'): the joints do not form a tree (a cycle)");
+    parent_of[c] = p;
+  }
+  for (const auto& [child, joint] : joint_of) {
+    std::string link = child;
+    for (std::size_t steps = 0; parent_of.count(link); ++steps) {
+      link = parent_of[link];
+      if (steps > parent_of.size())
+        throw InputError(file, "the joints form a cycle through link '" + child + "' (joint '" + joint + "')");
+    }
+  }
+}
+
 RobotModel parse_urdf(const std::string& xml, const std::string& file, const UrdfLoadOptions& options) {
+  check_joint_graph(xml, file);
   std::vector<std::string> messages;
   const urdf::ModelInterfaceSharedPtr urdf_model = parse_with_messages(xml, messages);
   if (!urdf_model) {
