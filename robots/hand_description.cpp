@@ -137,16 +137,10 @@ bool is_ancestor(const RobotModel& model, int ancestor, int link) {
 
 }  // namespace
 
-RobotDescription load_robot_description(const std::string& path, const std::vector<std::string>& package_paths,
-                                        const UrdfLoadOptions& urdf_options) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path, "cannot open robot description");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(path, "malformed YAML: " + e.msg, e.mark.line >= 0 ? e.mark.line + 1 : 0);
-  }
+namespace {
+
+RobotDescription load_description(const std::string& path, const YAML::Node& root,
+                                  const std::vector<std::string>& package_paths, const UrdfLoadOptions& urdf_options) {
   const Reader r(path);
   if (!root.IsMap()) throw InputError(path, "a robot description must be a YAML mapping");
   static const std::set<std::string> known_keys{"name", "urdf", "arm", "palm", "fingers", "preshapes",
@@ -334,6 +328,26 @@ RobotDescription load_robot_description(const std::string& path, const std::vect
     }
   }
   return desc;
+}
+
+}  // namespace
+
+RobotDescription load_robot_description(const std::string& path, const std::vector<std::string>& package_paths,
+                                        const UrdfLoadOptions& urdf_options) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError(path, "cannot open robot description");
+  } catch (const YAML::ParserException& e) {
+    throw InputError(path, "malformed YAML: " + e.msg, e.mark.line >= 0 ? e.mark.line + 1 : 0);
+  }
+  try {
+    const YAML::Node& const_root = root;  // const access: looking a key up never inserts it
+    return load_description(path, const_root, package_paths, urdf_options);
+  } catch (const YAML::Exception& e) {  // e.g. a list where a name was expected
+    throw InputError(path, "unexpected YAML content: " + e.msg, e.mark.line >= 0 ? e.mark.line + 1 : 0);
+  }
 }
 
 }  // namespace graspsim
