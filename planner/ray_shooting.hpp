@@ -6,8 +6,10 @@
 // Q where the ray leaves the hull (paper eq. 6). It solves the polar form of the problem: with v_i = w_i - P,
 //   1 / t* = max { d^T y : v_i^T y <= 1 for all i }
 // (the hull's facets are the vertices of the polar polytope, paper eq. 4-5), by walking from y = 0 to a vertex
-// and then pivoting (dual simplex on min 1^T lambda s.t. V lambda = d, lambda >= 0; Bland's rule after a few
-// Dantzig pivots, so degenerate inputs such as symmetric friction cones cannot cycle).
+// and then pivoting (dual simplex on min 1^T lambda s.t. V lambda = d, lambda >= 0: Dantzig's rule with a
+// Harris ratio test first, Bland's rule after 2N pivots, so degenerate inputs such as symmetric friction cones
+// cannot cycle). The answer is checked (the polar point must satisfy every constraint); on failure the LP is
+// solved again with Bland's rule and a fresh basis inverse per pivot, and as a last resort from Qhull's facets.
 #include <Eigen/Core>
 #include <optional>
 
