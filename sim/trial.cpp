@@ -114,12 +114,35 @@ class TrialRunner {
       world_.set_velocity_target(j, sign * ts_.close_speed_rad_s, grip_effort(j));
     }
     {
+      // A finger that touches the object stops closing: its joints hold where they are plus squeeze_rad, with the
+      // grip effort, so the grip force stays but the finger does not keep curling (which squeezes objects out).
+      std::vector<std::vector<int>> fingers = g_.fingers;
+      if (fingers.empty())
+        for (const auto& [j, sign] : g_.closing_sign) fingers.push_back({j});
+      std::vector<bool> holding(fingers.size(), false);
       double still_since = -1.0;
       const double t0 = world_.time();
       while (world_.time() - t0 < ts_.close_max_s) {
         command_palm(X_WP_grasp);
         step();
         const double t = world_.time() - t0;
+        const std::vector<int> touching = world_.object_contact_bodies();
+        for (std::size_t f = 0; f < fingers.size(); ++f) {
+          if (holding[f]) continue;
+          bool touch = false;
+          for (int j : fingers[f])
+            if (world_.simulated(j) &&
+                std::count(touching.begin(), touching.end(), model_->body_of_link[robot_.joints[j].child_link]))
+              touch = true;
+          if (!touch) continue;
+          holding[f] = true;
+          for (int j : fingers[f]) {
+            auto it = g_.closing_sign.find(j);
+            if (it == g_.closing_sign.end() || it->second == 0 || !world_.simulated(j) || robot_.joints[j].mimic) continue;
+            world_.set_position_target(j, world_.joint_position(j) + it->second * ts_.squeeze_rad, 0.0, ts_.hand_kp,
+                                       grip_effort(j));
+          }
+        }
         bool still = true;
         for (const auto& [j, sign] : g_.closing_sign)
           if (world_.simulated(j) && sign != 0 && std::abs(world_.joint_velocity(j)) > 0.02) still = false;
@@ -265,9 +288,22 @@ class TrialRunner {
     command_arm(q, qd);
   }
 
+  // Displacement of the object's origin relative to the palm since closing, and its rotation (only the part its
+  // shape shows: none for a sphere, the tilt of the axis for a cylinder or cone).
   std::pair<double, double> relative_motion() const {
     const Eigen::Isometry3d X_PO = world_.link_pose(g_.palm_link).inverse() * world_.object_pose();
-    return {(X_PO.translation() - X_PO_ref_.translation()).norm(), angle_deg(X_PO_ref_.linear().transpose() * X_PO.linear())};
+    const double slip = (X_PO.translation() - X_PO_ref_.translation()).norm();
+    switch (model_->object_symmetry) {
+      case WorldModel::Symmetry::full:
+        return {slip, 0.0};
+      case WorldModel::Symmetry::axial: {
+        const Eigen::Vector3d a0 = X_PO_ref_.linear() * model_->object_axis_O, a1 = X_PO.linear() * model_->object_axis_O;
+        return {slip, std::atan2(a0.cross(a1).norm(), a0.dot(a1)) * 180.0 / std::numbers::pi};
+      }
+      case WorldModel::Symmetry::none:
+        break;
+    }
+    return {slip, angle_deg(X_PO_ref_.linear().transpose() * X_PO.linear())};
   }
 
   void step() {

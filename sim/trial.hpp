@@ -23,6 +23,7 @@ struct TrialGrasp {
   Eigen::Vector3d approach_P = Eigen::Vector3d::UnitZ();   // unit: the palm moves along it to the object (palm frame)
   std::map<int, double> finger_q;   // finger joints at the grasp (spread joints are held at these values)
   std::map<int, int> closing_sign;  // closing finger joints: +1 / -1, the direction that closes
+  std::vector<std::vector<int>> fingers;  // joints of each finger (stops closing once it touches); empty: per joint
   // Fixed base (arm) only: the arm joints, base to tool, and their values at home and at the pre-grasp.
   std::vector<int> arm_joints;
   Eigen::VectorXd q_arm_home, q_arm_pregrasp;
@@ -37,6 +38,7 @@ struct TrialSettings {
   double close_speed_rad_s = 1.5;
   double close_min_s = 0.3, close_max_s = 1.5;
   double grip_effort_fraction = 0.5;  // of each closing joint's effort limit, held from closing on
+  double squeeze_rad = 0.1;         // a touching finger holds its joints this far past where they touched
   double lift_m = 0.15, lift_s = 1.0, hold_s = 2.0;
   bool gravity_test = true;
   double gravity_phase_s = 1.0;     // per direction: +x, -x, +y, -y, +z, -z of the palm frame
@@ -57,7 +59,7 @@ struct PhaseObservation {
   std::string name;  // "close", "lift", "gravity", "shake"
   bool held = false;
   double slip_m = 0.0;        // object displacement relative to the palm since closing, at the phase's end
-  double rotation_deg = 0.0;  // object rotation relative to the palm since closing
+  double rotation_deg = 0.0;  // object rotation relative to the palm since closing (shape symmetry ignored)
   int contact_points = 0;
   int hand_links_touching = 0;
   double contact_force_n = 0.0;

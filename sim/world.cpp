@@ -285,6 +285,13 @@ WorldModel make_world_model(std::shared_ptr<const RobotModel> robot_ptr, const O
   w.object_mass = op.mass;
   w.object_inertia = op.inertia;
   w.object_convex_pieces = op.convex_pieces;
+  if (object.primitive) {
+    const PrimitiveKind kind = object.primitive->kind;
+    w.object_symmetry = kind == PrimitiveKind::sphere ? WorldModel::Symmetry::full
+                        : kind == PrimitiveKind::box  ? WorldModel::Symmetry::none
+                                                      : WorldModel::Symmetry::axial;
+    w.object_axis_O = object.primitive->axis();
+  }
   // Rest the object on the table: its lowest point on the top face.
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
   X_WO.linear() = options.R_WO;
@@ -724,6 +731,26 @@ ObjectContacts World::object_contacts() const {
     }
   }
   out.hand_links_touching = static_cast<int>(links.size());
+  return out;
+}
+
+std::vector<int> World::object_contact_bodies() const {
+  const Impl& s = *impl_;
+  std::vector<int> out;
+  for (int i = 0; i < s.dispatcher.getNumManifolds(); ++i) {
+    const btPersistentManifold* pm = s.dispatcher.getManifoldByIndexInternal(i);
+    const btCollisionObject* other = pm->getBody0() == s.object.get()   ? pm->getBody1()
+                                     : pm->getBody1() == s.object.get() ? pm->getBody0()
+                                                                        : nullptr;
+    if (!other) continue;
+    const int link = other->getUserIndex();
+    if (link < 0 || link >= static_cast<int>(model_->body_of_link.size())) continue;
+    bool touching = false;
+    for (int k = 0; k < pm->getNumContacts(); ++k) touching = touching || pm->getContactPoint(k).getDistance() <= kTouchDistance;
+    if (touching) out.push_back(model_->body_of_link[link]);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
 }
 

@@ -89,6 +89,11 @@ struct WorldModel {
   double object_mass = 0.0;                                 // [kg]
   Eigen::Vector3d object_inertia = Eigen::Vector3d::Zero(); // principal, about the COM [kg m^2]
   int object_convex_pieces = 0;   // pieces of a concave mesh's decomposition (1 for convex)
+  // Symmetry of the object's shape: rotations it does not show are not counted as the object turning in the hand
+  // (a sphere rolling between the fingers is still held). none: meshes and boxes; axial: cylinder, cone.
+  enum class Symmetry { none, axial, full };
+  Symmetry object_symmetry = Symmetry::none;
+  Eigen::Vector3d object_axis_O = Eigen::Vector3d::UnitZ();  // unit, object frame (axial symmetry)
   Eigen::Isometry3d X_WO0 = Eigen::Isometry3d::Identity();  // initial object pose, resting on the table
   double object_friction = 0.5, finger_friction = 1.0, spinning_friction = 0.0, rolling_friction = 0.0;
   TableModel table;
@@ -163,6 +168,7 @@ class World {
   // Whether the robot collides with the object (off while the object settles and the arm moves in from home).
   void set_robot_object_collision(bool enabled);
   ObjectContacts object_contacts() const;
+  std::vector<int> object_contact_bodies() const;  // indices into WorldModel::bodies touching the object now
   // Every touching pair now, deepest first: names are link names, "object" or "table" (diagnostics).
   struct ContactPair {
     std::string a, b;

@@ -187,6 +187,7 @@ int run_validate(const ValidateArgs& a) {
     g.X_OP = X_WO.inverse() * pose.X_WP;
     g.approach_P = pose.X_WP.linear().transpose() * pose.approach_W;
     for (const FingerDescription& f : desc.fingers) {
+      g.fingers.push_back(f.joints);
       for (std::size_t k = 0; k < f.joints.size(); ++k) {
         const int j = f.joints[k];
         g.finger_q[j] = pose.q[desc.model.joints[j].q_index];
