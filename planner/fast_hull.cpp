@@ -108,6 +108,10 @@ std::optional<double> fast_hull_min_facet_distance(
   };
   int created = 0;
 
+  Eigen::Matrix<double, 6, 6> edges;
+  for (int k = 0; k < kDim; ++k) edges.col(k) = pts.col(simplex[static_cast<std::size_t>(k + 1)]) - pts.col(simplex[0]);
+  const Eigen::Matrix<double, 6, 6> simplex_inverse = edges.partialPivLu().inverse();
+
   // The simplex's facets: facet i omits simplex vertex i; its neighbour opposite vertex j is facet j.
   for (int i = 0; i <= kDim; ++i) {
     Facet f;
@@ -119,13 +123,12 @@ std::optional<double> fast_hull_min_facet_distance(
       f.mask |= std::uint64_t{1} << simplex[static_cast<std::size_t>(j)];
       ++slot;
     }
-    // Plane through the six vertices: null vector of the differences (full-pivot LU of a 5 x 6 system).
-    Eigen::Matrix<double, 5, 6> differences;
-    for (int r = 0; r < 5; ++r)
-      differences.row(r) = (pts.col(f.vertex[static_cast<std::size_t>(r + 1)]) - pts.col(f.vertex[0])).transpose();
-    Eigen::Matrix<double, 6, 6> square = Eigen::Matrix<double, 6, 6>::Zero();
-    square.topRows<5>() = differences;
-    Eigen::Matrix<double, 6, 1> normal = square.fullPivLu().kernel().col(0);
+    // Plane of the facet from the inverse of D = [s_1 - s_0, ..., s_6 - s_0]: row r of D^-1 is orthogonal to
+    // every edge s_j - s_0 but the r-th, so it is the normal of the facet omitting s_(r+1); the facet omitting
+    // s_0 has the sum of the rows (orthogonal to s_j - s_1 for all j >= 2).
+    Eigen::Matrix<double, 6, 1> normal =
+        i == 0 ? Eigen::Matrix<double, 6, 1>(simplex_inverse.colwise().sum().transpose())
+               : Eigen::Matrix<double, 6, 1>(simplex_inverse.row(i - 1).transpose());
     normal.normalize();
     double offset = normal.dot(pts.col(f.vertex[0]));
     if (normal.dot(inside) > offset) normal = -normal, offset = -offset;
