@@ -1,0 +1,1 @@
+graspsim_add_benchmark(bench_sim_trial SOURCES bench_trial.cpp LIBS graspsim_sim graspsim_robots graspsim_objects)

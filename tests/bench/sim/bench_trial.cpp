@@ -1,0 +1,144 @@
+// Speed of whole grasp trials (issue 4): real-time factor (simulated s / wall s) of one trial on one core, with
+// the arm and hand-only, and the speed-up of running trials on 2 threads over 1. Counters:
+//   rtf      simulated seconds per wall second;  rtf_cpu  per CPU second of this process (load-independent)
+//   speedup  wall time of 4 trials on 1 thread / on 2 threads (BM_TrialsOnTwoThreads)
+// A pinch on a can (graspsim's own robot), the grasp solved once by the robot's grasp pose solver.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <ctime>
+#include <thread>
+
+#include "objects/object_model.hpp"
+#include "robots/grasp_pose.hpp"
+#include "robots/hand_description.hpp"
+#include "robots/kinematics.hpp"
+#include "sim/shapes.hpp"
+#include "sim/trial.hpp"
+
+namespace graspsim {
+namespace {
+
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+struct Setup {
+  RobotDescription desc;
+  ObjectModel object;
+  std::shared_ptr<const WorldModel> model;
+  TrialGrasp grasp;
+  TrialSettings settings;
+};
+
+Setup make_setup(bool floating) {
+  Setup s;
+  s.desc = load_robot_description(std::string(GRASPSIM_SOURCE_DIR) + "/robots/graspsim_arm_hand/graspsim_arm_hand.yaml");
+  s.object.name = "can";
+  s.object.primitive = Primitive::cylinder(0.034, 0.102);
+  s.object.mass_kg = 0.35;
+  TablePlacement placement;
+  const Eigen::Isometry3d X_WO = place_object_on_table(s.object, placement);
+  const double r = 0.034;
+  std::vector<GraspPoseContact> contacts = {{"thumb", X_WO * Eigen::Vector3d(-r, 0, 0.01), Eigen::Vector3d::UnitX()},
+                                            {"F1", X_WO * Eigen::Vector3d(r * 0.94, 0.012, 0.01), -Eigen::Vector3d::UnitX()},
+                                            {"F2", X_WO * Eigen::Vector3d(r * 0.94, -0.012, 0.01), -Eigen::Vector3d::UnitX()}};
+  GraspPoseOptions gopt;
+  gopt.floor_z_W = placement.table_top_z;
+  gopt.solve_arm = !floating;
+  const GraspPose pose = solve_grasp_pose(s.desc, "pinch", contacts, s.object, X_WO, gopt);
+  if (!pose.feasible) throw std::runtime_error("benchmark grasp infeasible: " + pose.reason);
+  TrialGrasp& g = s.grasp;
+  g.palm_link = s.desc.palm.link;
+  g.X_OP = X_WO.inverse() * pose.X_WP;
+  g.approach_P = pose.X_WP.linear().transpose() * pose.approach_W;
+  for (const FingerDescription& f : s.desc.fingers) {
+    g.fingers.push_back(f.joints);
+    for (std::size_t k = 0; k < f.joints.size(); ++k) {
+      g.finger_q[f.joints[k]] = pose.q[s.desc.model.joints[f.joints[k]].q_index];
+      if (f.closing_sign[k] != 0) g.closing_sign[f.joints[k]] = f.closing_sign[k];
+    }
+  }
+  const int hand_root = s.desc.model.joints[s.desc.arm_joints.back()].child_link;
+  WorldModelOptions wopt;
+  wopt.base_mode = floating ? BaseMode::floating : BaseMode::fixed;
+  wopt.floating_root_link = floating ? hand_root : -1;
+  wopt.hand_links = subtree_links(s.desc.model, hand_root);
+  wopt.object_xy_W = X_WO.translation().head<2>();
+  wopt.table.top_center_W = Eigen::Vector3d(placement.table_center_xy_W.x(), placement.table_center_xy_W.y(), placement.table_top_z);
+  wopt.table.half_extents = placement.table_half_extents;
+  auto model = std::make_shared<WorldModel>(make_world_model(std::make_shared<RobotModel>(s.desc.model), s.object, wopt));
+  s.settings.pregrasp_backoff_m = gopt.pre_grasp_distance_m;
+  if (floating) {
+    const std::vector<Eigen::Isometry3d> X = forward_kinematics(s.desc.model, pose.q);
+    model->X_WB0 = pose.pre_grasp_X_WP * X[s.desc.palm.link].inverse() * X[hand_root];
+  } else {
+    const Eigen::VectorXd home = default_arm_posture(s.desc);
+    for (int j : s.desc.arm_joints) {
+      g.arm_joints.push_back(j);
+    }
+    g.q_arm_home.resize(g.arm_joints.size());
+    g.q_arm_pregrasp.resize(g.arm_joints.size());
+    for (std::size_t i = 0; i < g.arm_joints.size(); ++i) {
+      const int qi = s.desc.model.joints[g.arm_joints[i]].q_index;
+      g.q_arm_home[i] = home[qi];
+      g.q_arm_pregrasp[i] = pose.q_pre_grasp[qi];
+    }
+  }
+  s.model = model;
+  return s;
+}
+
+void run_trials(benchmark::State& state, bool floating) {
+  static const Setup setups[2] = {make_setup(false), make_setup(true)};
+  const Setup& s = setups[floating ? 1 : 0];
+  double sim = 0.0, wall = 0.0, cpu = 0.0;
+  bool held = true;
+  for (auto _ : state) {
+    const double c0 = cpu_seconds();
+    const auto t0 = std::chrono::steady_clock::now();
+    const TrialResult r = run_trial(s.model, s.grasp, s.settings);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cpu += cpu_seconds() - c0;
+    sim += r.sim_time_s;
+    held = held && r.held_after_shake;
+  }
+  state.counters["sim_s"] = sim / static_cast<double>(state.iterations());
+  state.counters["rtf"] = sim / wall;
+  state.counters["rtf_cpu"] = sim / cpu;
+  state.counters["held"] = held ? 1 : 0;
+}
+
+void BM_TrialWithArm(benchmark::State& state) { run_trials(state, false); }
+void BM_TrialHandOnly(benchmark::State& state) { run_trials(state, true); }
+BENCHMARK(BM_TrialWithArm)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_TrialHandOnly)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
+
+// Four hand-only trials on 1 thread, then on 2 (separate worlds sharing the read-only model).
+void BM_TrialsOnTwoThreads(benchmark::State& state) {
+  static const Setup s = make_setup(true);
+  auto batch = [&](int threads) {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t)
+      pool.emplace_back([&, t] {
+        for (int i = t; i < 4; i += threads) run_trial(s.model, s.grasp, s.settings);
+      });
+    for (auto& th : pool) th.join();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  double one = 0.0, two = 0.0;
+  for (auto _ : state) {
+    one += batch(1);
+    two += batch(2);
+  }
+  state.counters["wall_1_thread_s"] = one / static_cast<double>(state.iterations());
+  state.counters["wall_2_threads_s"] = two / static_cast<double>(state.iterations());
+  state.counters["speedup"] = one / two;
+}
+BENCHMARK(BM_TrialsOnTwoThreads)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+}  // namespace
+}  // namespace graspsim
