@@ -83,7 +83,8 @@ TEST(Fit, EveryKindEnclosesTheMeshAndScoresBelowOne) {
     for (const Vector3d& v : mesh.vertices) ASSERT_TRUE(contains(f.primitive, v, 1e-9)) << v.transpose();
     EXPECT_GT(f.score, 0.0);
     EXPECT_LE(f.score, 1.0);
-    EXPECT_NEAR(f.volume_ratio, mesh_volume(mesh) / volume(f.primitive), 1e-12);
+    // Both sides sum the same signed tetrahedra, in a different order and frame: agree to rounding.
+    EXPECT_NEAR(f.volume_ratio, mesh_volume(mesh) / volume(f.primitive), 1e-9 * f.volume_ratio);
     // The blob is convex, so its hull is itself: both ratios agree (to Qhull's joggle).
     EXPECT_NEAR(f.score, f.volume_ratio, 1e-6);
     best = std::max(best, f.score);

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Writes bottle.obj: a closed surface of revolution (a bottle with shoulder and neck), in millimetres.
 
-Deterministic; run from this folder to regenerate. z is the bottle's axis, the base at z = 0."""
+Deterministic; writes objects/examples/bottle.obj (run from anywhere). z is the bottle's axis, the base at z = 0."""
 import math
+import pathlib
 
 SEGMENTS = 48
 # (radius, height) from the base centre up to the mouth, in mm.
@@ -33,8 +34,9 @@ last = len(PROFILE) - 1
 for j in range(SEGMENTS):
     faces.append((top, ring(last, j), ring(last, j + 1)))  # mouth cap, facing +z
 
-with open("bottle.obj", "w") as out:
-    out.write("# graspsim example: a bottle, millimetres, z up (written by make_bottle.py)\n")
+OUTPUT = pathlib.Path(__file__).resolve().parents[2] / "objects" / "examples" / "bottle.obj"
+with open(OUTPUT, "w") as out:
+    out.write("# graspsim example: a bottle, millimetres, z up (written by tools/objectgen/make_bottle.py)\n")
     for v in vertices:
         out.write("v %.6f %.6f %.6f\n" % v)
     for f in faces:
