@@ -120,7 +120,7 @@ Attempt run_attempt(const ArmChain& chain, const Eigen::Isometry3d& X_target, Ar
   ArmJac J(6, n);
   Eigen::Isometry3d X;
   int since_improvement = 0;
-  bool polishing = false;
+  int polish_steps = 0;
   double best_seen = std::numeric_limits<double>::infinity();
   // Records q if it beats the best so far (a converged q only by a converged one); true when within tolerance.
   auto consider = [&](const Vec6& e) {
@@ -149,8 +149,12 @@ Attempt run_attempt(const ArmChain& chain, const Eigen::Isometry3d& X_target, Ar
     chain_fk(chain, q, X, &J);
     const Vec6 e = pose_error(X_target, X);
     if (consider(e)) {
-      if (polishing) break;  // one more step was taken after reaching the tolerance
-      polishing = true;
+      // Within tolerance: polish for up to three more steps toward a tenth of it (quadratic convergence
+      // makes that nearly free), keeping the best converged q.
+      const bool tight = e.head<3>().norm() <= 0.1 * o.position_tolerance_m &&
+                         e.tail<3>().norm() <= 0.1 * o.orientation_tolerance_rad;
+      if (tight || polish_steps >= 3) break;
+      ++polish_steps;
     } else if (since_improvement > 8) {
       break;  // stalled (a joint limit or a singularity): let a restart try elsewhere
     }
@@ -161,7 +165,7 @@ Attempt run_attempt(const ArmChain& chain, const Eigen::Isometry3d& X_target, Ar
     A.diagonal().array() += lambda;
     const Eigen::LLT<Mat6> llt(A);
     ArmVec dq = J.transpose() * llt.solve(e);
-    if (o.posture_gain > 0) {
+    if (o.posture_gain > 0 && polish_steps == 0) {  // the damped projection leaks into the task: not when polishing
       const ArmVec z = o.posture_gain * (chain.posture - q);
       dq += z - J.transpose() * llt.solve(J * z);
     }

@@ -20,7 +20,7 @@ struct ArmIkOptions {
   // never inside one), so a result may depend on machine speed only when it is set; IkResult says if it hit.
   double time_budget_s = 0.0;
   // Levenberg-Marquardt damping lambda = error_damping * |e|^2 + damping, e = [position error m; rotation rad].
-  double damping = 1e-3;
+  double damping = 1e-4;
   double error_damping = 0.1;
   // Null-space pull toward the posture (fraction of the offset per iteration). It keeps solutions away from
   // the limits but costs convergence when large (0.05 lowered WAM success from the seed), hence small.
