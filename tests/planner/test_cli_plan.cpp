@@ -83,7 +83,8 @@ TEST_F(CliPlan, PrintsTheFittedPrimitiveAndRankedGrasps) {
   ASSERT_EQ(j["grasps"].size(), 4u);
   for (std::size_t i = 0; i < j["grasps"].size(); ++i) {
     const json& g = j["grasps"][i];
-    EXPECT_EQ(g["rank"], i + 1);
+    EXPECT_EQ(g["place"], i + 1);
+    EXPECT_EQ(g["rank"], 6);  // wrench-matrix rank of a force-closure grasp
     EXPECT_EQ(g["type"], "pinch");  // the can's first taxonomy type
     EXPECT_TRUE(g["force_closure"].get<bool>());
     EXPECT_TRUE(g["J"].is_number());

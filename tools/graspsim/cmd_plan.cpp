@@ -111,11 +111,12 @@ int run_plan(const PlanArgs& a) {
   const PlanResult result = plan_grasps(object, taxonomy, options, rng);
 
   json grasps = json::array();
-  int rank = 1;
+  // "rank" stays the wrench-matrix rank, as in `graspsim quality`; "place" is the position, best first (1-based).
+  int place = 1;
   for (const PlannedGrasp& g : result.grasps) {
     json entry = candidate_json(g.candidate);
     entry.update(quality_json(g.quality));
-    entry["rank"] = rank++;
+    entry["place"] = place++;
     grasps.push_back(entry);
   }
   json types = json::array();
