@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <random>
 #include <set>
@@ -141,6 +142,7 @@ int run_validate(const ValidateArgs& a) {
   popt.friction = mu;
   popt.grasps = std::max(3 * n_accepted_wanted, 6);  // spares replace infeasible grasps
   popt.trials = 60;
+  popt.rejected_wanted = std::min(popt.max_rejected, 3 * n_rejected_wanted);  // spares for infeasible ones
   std::string types_joined;
   for (const std::string& t : sc.types) types_joined += (types_joined.empty() ? "" : ",") + t;
   if (!types_joined.empty()) popt.types = parse_grasp_types(types_joined, sc.file);
@@ -221,6 +223,24 @@ int run_validate(const ValidateArgs& a) {
     if (rejected_used >= n_rejected_wanted) break;
     if (rs.quality.force_closure) continue;  // below-threshold FC samples are not the other side of the prediction
     if (try_candidate(rs.candidate, rs.quality, "rejected")) ++rejected_used;
+  }
+  // Too few non-force-closure samples (the planning loop often finds force closure at once on primitives): draw
+  // more from the same sampler with a threshold nothing passes, so every sample is kept as rejected.
+  int extra_samples = 0;
+  if (rejected_used < n_rejected_wanted) {
+    PlanOptions more = popt;
+    more.min_J = std::numeric_limits<double>::max();
+    more.grasps = 1;
+    more.trials = 200;
+    more.compute_epsilon = false;
+    std::mt19937_64 more_rng(sc.seed ^ 0x9e3779b97f4a7c15ULL);
+    const PlanResult extra = plan_grasps(object, default_taxonomy(), more, more_rng);
+    extra_samples = extra.samples;
+    for (const RejectedSample& rs : extra.rejected) {
+      if (rejected_used >= n_rejected_wanted) break;
+      if (rs.quality.force_closure) continue;
+      if (try_candidate(rs.candidate, rs.quality, "rejected")) ++rejected_used;
+    }
   }
   for (std::size_t i = 0; i < trials.size(); ++i) trials[i].seed = sc.seed * 1000003ULL + i;
 
@@ -373,7 +393,8 @@ int run_validate(const ValidateArgs& a) {
       {"trials", n},
       {"requested", {{"grasps", sc.grasps}, {"accepted", n_accepted_wanted}, {"rejected", n_rejected_wanted}}},
       {"used", {{"accepted", accepted_used}, {"rejected", rejected_used}}},
-      {"planner", {{"accepted", plan.grasps.size()}, {"rejected_total", plan.rejected_total}, {"samples", plan.samples}}},
+      {"planner", {{"accepted", plan.grasps.size()}, {"rejected_total", plan.rejected_total}, {"samples", plan.samples},
+                   {"extra_samples_for_rejected", extra_samples}}},
       {"confusion",
        {{"predicted_fc_held", fc_held}, {"predicted_fc_dropped", fc_dropped}, {"predicted_non_fc_held", nfc_held},
         {"predicted_non_fc_dropped", nfc_dropped}}},
