@@ -92,6 +92,24 @@ TEST(ArmIk, UnreachablePoseIsNotConvergedAndReportsBest) {
   EXPECT_LT(r.position_error_m, 2.75);  // stretched toward it (3.03 m away at the seed, reach ~0.7 m)
 }
 
+TEST(ArmIk, TimeBudgetOnlyCutsRestarts) {
+  const RobotDescription d = test_robot();
+  Eigen::Isometry3d X_target = Eigen::Isometry3d::Identity();
+  X_target.translation() << 3.0, 0, 0.5;  // unreachable: every restart would be tried
+  std::mt19937_64 rng(1);
+  ArmIkOptions o;
+  o.time_budget_s = 1e-9;  // spent before the first restart; the attempt from the seed still runs in full
+  const IkResult r = solve_arm_ik(d, X_target, Eigen::VectorXd::Zero(d.model.nq), o, rng);
+  EXPECT_TRUE(r.time_budget_hit);
+  EXPECT_EQ(r.restarts, 0);
+  EXPECT_GT(r.iterations, 0);
+  o.time_budget_s = 0;
+  o.max_restarts = 3;
+  const IkResult all = solve_arm_ik(d, X_target, Eigen::VectorXd::Zero(d.model.nq), o, rng);
+  EXPECT_FALSE(all.time_budget_hit);
+  EXPECT_EQ(all.restarts, 3);
+}
+
 TEST(ArmIk, ToolFrameOffset) {
   const RobotDescription d = test_robot();
   ArmIkOptions o;
