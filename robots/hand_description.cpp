@@ -205,7 +205,10 @@ RobotDescription load_description(const std::string& path, const YAML::Node& roo
       r.fail(arm, "arm chain joint '" + model.joints[j].name + "' is a mimic joint, which arm IK does not support");
     desc.arm_joints.push_back(j);
   }
-  if (desc.arm_joints.empty()) r.fail(arm, "the arm chain from 'arm.base_link' to 'arm.tool_link' has no moving joint");
+  // base_link == tool_link describes a hand without an arm (floating-hand mode); otherwise the chain must move.
+  if (desc.arm_joints.empty() && desc.arm_base_link != desc.arm_tool_link)
+    r.fail(arm, "the arm chain from 'arm.base_link' to 'arm.tool_link' has no moving joint (give the same link "
+                "for both to describe a hand without an arm)");
 
   // palm
   const YAML::Node palm = r.require(root, "palm", "");

@@ -6,6 +6,7 @@
 //   name: graspsim_arm_hand
 //   urdf: graspsim_arm_hand.urdf
 //   arm: {base_link: base_link, tool_link: palm_link}     # the chain the arm IK drives; tool_link = the palm
+//                                                          # (base_link = tool_link: a hand without an arm)
 //   palm: {link: palm_link, normal: [0,0,1], approach_offset: 0.0,  # palm normal (pointing out of the palm
 //          patch: {center: [0,0,0.01], half_size: [0.04, 0.04]}}   # toward the object), patch in the palm link
 //   fingers:                                               # exactly three, one of them role thumb

@@ -39,9 +39,9 @@ ArmChain make_chain(const RobotDescription& desc, const Eigen::VectorXd& q_seed,
   const std::vector<int> path = joint_path(model, desc.arm_base_link, desc.arm_tool_link);
   int moving = 0;
   for (int j : path) moving += model.joints[j].type != JointType::fixed;
-  if (moving > kMaxArmDof || moving == 0)
+  if (moving > kMaxArmDof)
     throw std::invalid_argument("solve_arm_ik: the arm chain has " + std::to_string(moving) +
-                                " moving joints (1 to " + std::to_string(kMaxArmDof) + " supported)");
+                                " moving joints (at most " + std::to_string(kMaxArmDof) + " supported)");
   chain.lo.resize(moving);
   chain.hi.resize(moving);
   chain.posture.resize(moving);
@@ -191,6 +191,17 @@ IkResult solve_arm_ik(const RobotDescription& desc, const Eigen::Isometry3d& X_W
   for (int k = 0; k < chain.n; ++k) q0[k] = std::clamp(q_seed[chain.q_index[k]], chain.lo[k], chain.hi[k]);
 
   IkResult result;
+  if (chain.n == 0) {  // a hand without an arm: nothing to move, report how far the tool is
+    Eigen::Isometry3d X;
+    chain_fk(chain, q0, X, nullptr);
+    const Vec6 e = pose_error(X_W_target, X);
+    result.q = q_seed;
+    result.position_error_m = e.head<3>().norm();
+    result.orientation_error_rad = e.tail<3>().norm();
+    result.converged = result.position_error_m <= options.position_tolerance_m &&
+                       result.orientation_error_rad <= options.orientation_tolerance_rad;
+    return result;
+  }
   Attempt best = run_attempt(chain, X_W_target, q0, options);
   result.iterations = best.iterations;
   std::uniform_real_distribution<double> unit(0.0, 1.0);

@@ -44,7 +44,8 @@ struct IkResult {
 // least squares (Levenberg-Marquardt) with the analytic Jacobian, joint limits by projection, a null-space
 // posture term; then random restarts drawn from `rng` within limits until converged or the budget is spent.
 // Returns the best attempt (smallest position + orientation error) when none converges. Deterministic for a
-// given rng state unless time_budget_s is set.
+// given rng state unless time_budget_s is set. A description without an arm (base link = tool link) moves
+// nothing: the result reports the tool's current error.
 IkResult solve_arm_ik(const RobotDescription& desc, const Eigen::Isometry3d& X_W_target,
                       const Eigen::VectorXd& q_seed, const ArmIkOptions& options, std::mt19937_64& rng);
 

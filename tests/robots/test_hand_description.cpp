@@ -7,6 +7,7 @@
 
 #include "objects/error.hpp"
 #include "robot_test_util.hpp"
+#include "robots/ik.hpp"
 #include "robots/kinematics.hpp"
 
 namespace graspsim {
@@ -134,6 +135,26 @@ TEST(HandDescription, OtherMismatches) {
             std::string::npos);
   const std::string malformed = error_of(variant("fingers:", "fingers: [", "malformed.yaml"));
   EXPECT_NE(malformed.find("malformed YAML"), std::string::npos) << malformed;
+}
+
+TEST(HandDescription, HandWithoutArm) {
+  // base_link = tool_link: no arm joints; arm IK moves nothing and reports the tool's error.
+  const RobotDescription d = load_robot_description(
+      variant("base_link: base_link, tool_link: palm_link", "base_link: palm_link, tool_link: palm_link", "hand.yaml"));
+  EXPECT_TRUE(d.arm_joints.empty());
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(d.model.nq);
+  Eigen::Isometry3d X_target = forward_kinematics(d.model, q)[d.arm_tool_link];
+  std::mt19937_64 rng(1);
+  EXPECT_TRUE(solve_arm_ik(d, X_target, q, {}, rng).converged);
+  X_target.translation().x() += 0.1;
+  const IkResult r = solve_arm_ik(d, X_target, q, {}, rng);
+  EXPECT_FALSE(r.converged);
+  EXPECT_NEAR(r.position_error_m, 0.1, 1e-12);
+  // Different links with no moving joint between them remain an error.
+  EXPECT_NE(error_of(variant("base_link: base_link, tool_link: palm_link", "base_link: link7, tool_link: palm_link",
+                             "fixed_arm.yaml"))
+                .find("has no moving joint"),
+            std::string::npos);
 }
 
 TEST(HandDescription, UrdfErrorsNameTheUrdf) {

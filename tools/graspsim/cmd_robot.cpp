@@ -145,11 +145,13 @@ int run_robot(const RobotArgs& args) {
   // IK self-test: targets are FK of random arm configurations within limits (the hand at zero), each solved from
   // another random configuration. Trial t uses a generator seeded from (seed, t), so results do not depend on
   // the trial count.
+  // A hand without an arm (arm base link = tool link) has nothing to test: 0 trials, marked as skipped.
   std::vector<double> position_errors, orientation_errors, times_us;
   int converged = 0;
   long restarts = 0;
   const std::vector<int> arm = d.arm_q_indices();
-  for (int t = 0; t < args.ik_trials; ++t) {
+  const int trials = arm.empty() ? 0 : args.ik_trials;
+  for (int t = 0; t < trials; ++t) {
     std::seed_seq seq{args.seed, static_cast<std::uint64_t>(t)};
     std::mt19937_64 rng(seq);
     const Eigen::VectorXd q_goal = random_configuration(m, rng, arm);
@@ -163,11 +165,12 @@ int run_robot(const RobotArgs& args) {
     position_errors.push_back(r.position_error_m);
     orientation_errors.push_back(r.orientation_error_rad);
   }
-  const double n = std::max(1, args.ik_trials);
-  const double success = args.ik_trials > 0 ? converged / n : 0.0;
+  const double n = std::max(1, trials);
+  const double success = trials > 0 ? converged / n : 0.0;
   const ArmIkOptions defaults;
   out["ik_self_test"] = {
-      {"trials", args.ik_trials},
+      {"trials", trials},
+      {"skipped", arm.empty() ? nlohmann::json("the description has no arm") : nlohmann::json(nullptr)},
       {"seed", args.seed},
       {"converged", converged},
       {"success_rate", success},
@@ -184,7 +187,7 @@ int run_robot(const RobotArgs& args) {
       {"mean_restarts", restarts / n}};
   write_json(out, args.out);
   // A self-test below the required success rate is a run whose checks fail.
-  return args.ik_trials > 0 && success < 0.995 ? 1 : 0;
+  return trials > 0 && success < 0.995 ? 1 : 0;
 }
 
 }  // namespace
