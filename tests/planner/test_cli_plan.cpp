@@ -240,3 +240,38 @@ TEST_F(CliPlan, EveryShippedExampleGetsAGrasp) {
 }
 
 }  // namespace
+
+namespace {
+
+// `plan --robot`: the planner's grasps filtered by the robot's grasp pose solver (planner and robot meet in tools/).
+TEST_F(CliPlan, RobotKeepsOnlyGraspsItsPoseSolverReaches) {
+  const std::string robot = std::string(GRASPSIM_SOURCE_DIR) + "/robots/graspsim_arm_hand/graspsim_arm_hand.yaml";
+  const std::string box = std::string(GRASPSIM_SOURCE_DIR) + "/objects/examples/box.yaml";
+  const RunResult r = plan(q(box) + "--grasps 2 --seed 1 --robot" + q(robot));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["grasps"].size(), 2u);
+  for (const json& g : j["grasps"]) {
+    EXPECT_TRUE(g["robot"]["feasible"].get<bool>());
+    EXPECT_TRUE(g["robot"]["arm_solved"].get<bool>());
+    EXPECT_LE(g["robot"]["max_residual_m"].get<double>(), 0.002);
+    EXPECT_GE(g["robot"]["min_joint_margin"].get<double>(), 0.0);
+  }
+  // Every grasp left out says why.
+  for (const json& g : j["robot"]["infeasible"]) EXPECT_FALSE(g["reason"].get<std::string>().empty());
+  // Without a robot nothing is filtered and no robot block is printed.
+  const json plain = json::parse(plan(q(box) + "--grasps 2 --seed 1").out);
+  EXPECT_TRUE(plain["robot"].is_null());
+  EXPECT_FALSE(plain["grasps"][0].contains("robot"));
+}
+
+TEST_F(CliPlan, BadRobotDescriptionIsStatusTwo) {
+  const std::string box = std::string(GRASPSIM_SOURCE_DIR) + "/objects/examples/box.yaml";
+  const fs::path robot = write("robot.yaml", "name: r\nurdf: missing.urdf\n");
+  const RunResult r = plan(q(box) + "--robot" + q(robot.string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("graspsim: error: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("robot.yaml"), std::string::npos) << r.err;
+}
+
+}  // namespace

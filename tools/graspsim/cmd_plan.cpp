@@ -1,5 +1,6 @@
 // graspsim plan OBJECT [--types a,b] [--seed N] [--trials N] [--grasps K] [--friction MU] [--cone-edges M]
 //                      [--taxonomy FILE] [--rays origin|axis] [--min-j J] [--rejected R] [--out FILE]
+//                      [--robot ROBOT.yaml [--package-path P]... [--floating-hand]]
 // Plans grasps for an object file (YAML) or a mesh file and prints them as JSON (keys below are a contract).
 // Exit status: 0 at least one force-closure grasp found, 1 none found, 2 bad input.
 #include <algorithm>
@@ -8,10 +9,12 @@
 #include <random>
 
 #include "cli_common.hpp"
+#include "grasp_feasibility.hpp"
 #include "objects/error.hpp"
 #include "objects/object_model.hpp"
 #include "planner/planning.hpp"
 #include "planner/taxonomy.hpp"
+#include "robots/hand_description.hpp"
 
 namespace graspsim::cli {
 namespace {
@@ -86,6 +89,9 @@ struct PlanArgs {
   double min_J = 0.1;
   int rejected = 0;
   std::string out;
+  std::string robot;                       // filter the grasps by this robot's grasp pose solver
+  std::vector<std::string> package_paths;
+  bool floating_hand = false;              // with --robot: the hand alone (no arm IK)
 };
 
 int run_plan(const PlanArgs& a) {
@@ -107,8 +113,39 @@ int run_plan(const PlanArgs& a) {
   const Taxonomy taxonomy = a.taxonomy.empty() ? default_taxonomy() : load_taxonomy(a.taxonomy);
   const ObjectModel object = load_object(a.object);
 
+  std::optional<RobotDescription> robot;
+  if (!a.robot.empty()) {
+    robot = load_robot_description(a.robot, a.package_paths);
+    options.grasps = 3 * a.grasps;  // spares: some planned grasps are out of the robot's reach
+  }
+
   std::mt19937_64 rng(a.seed);
-  const PlanResult result = plan_grasps(object, taxonomy, options, rng);
+  PlanResult result = plan_grasps(object, taxonomy, options, rng);
+
+  // With a robot: keep the first K grasps its grasp pose solver finds feasible, list the others with the reason.
+  json infeasible = json::array();
+  std::vector<json> robot_poses;
+  if (robot) {
+    TablePlacement placement;
+    const Eigen::Isometry3d X_WO = place_object_on_table(object, placement);
+    GraspPoseOptions pose_options;
+    pose_options.floor_z_W = placement.table_top_z;
+    pose_options.solve_arm = !a.floating_hand;
+    pose_options.seed = a.seed;
+    std::vector<PlannedGrasp> feasible;
+    for (const PlannedGrasp& g : result.grasps) {
+      if (static_cast<int>(feasible.size()) >= a.grasps) break;
+      const GraspPose pose = solve_planned_grasp(*robot, g.candidate, object, X_WO, pose_options);
+      if (pose.feasible) {
+        feasible.push_back(g);
+        robot_poses.push_back(grasp_pose_json(*robot, pose));
+      } else {
+        infeasible.push_back({{"type", std::string(to_string(g.candidate.type))}, {"reason", pose.reason},
+                              {"J", optional_number(g.quality.J)}});
+      }
+    }
+    result.grasps = std::move(feasible);
+  }
 
   json grasps = json::array();
   // "rank" stays the wrench-matrix rank, as in `graspsim quality`; "place" is the position, best first (1-based).
@@ -116,6 +153,7 @@ int run_plan(const PlanArgs& a) {
   for (const PlannedGrasp& g : result.grasps) {
     json entry = candidate_json(g.candidate);
     entry.update(quality_json(g.quality));
+    if (robot) entry["robot"] = robot_poses[static_cast<std::size_t>(place - 1)];
     entry["place"] = place++;
     grasps.push_back(entry);
   }
@@ -170,6 +208,9 @@ int run_plan(const PlanArgs& a) {
         {"rejected", result.rejected_total},
         {"rejected_not_force_closure", result.rejected_not_force_closure}}},
       {"rejected", rejected},
+      {"robot", robot ? json({{"description", a.robot}, {"name", robot->name}, {"floating_hand", a.floating_hand},
+                              {"infeasible", infeasible}})
+                      : json(nullptr)},
       {"timing",
        {{"total_ms", 1e3 * result.timing.total_s},
         {"first_grasp_ms", result.timing.first_grasp_s ? json(1e3 * *result.timing.first_grasp_s) : json(nullptr)}}}};
@@ -197,6 +238,10 @@ void add_plan_command(CLI::App& app, CommandRunner& runner) {
   cmd->add_option("--rejected", args->rejected,
                   "also collect and print this many samples that are not force closure (default 0)");
   cmd->add_option("--out", args->out, "write the JSON here instead of standard output");
+  cmd->add_option("--robot", args->robot,
+                  "robot description (YAML): keep only grasps its grasp pose solver finds feasible, with the pose");
+  cmd->add_option("--package-path", args->package_paths, "extra package:// roots for the robot's URDF meshes");
+  cmd->add_flag("--floating-hand", args->floating_hand, "with --robot: solve the hand alone, without the arm IK");
   cmd->callback([&runner, args] { runner = [args] { return run_plan(*args); }; });
 }
 

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "cli_common.hpp"
+#include "grasp_feasibility.hpp"
 #include "objects/error.hpp"
 #include "objects/object_model.hpp"
 #include "planner/planning.hpp"
@@ -43,14 +44,6 @@ struct ValidateArgs {
   std::optional<double> rejected_fraction;
   std::string out;
 };
-
-std::string default_robot_path() {
-  // The repository's robots/ folder, found from this source file's location (the build passes absolute paths);
-  // GRASPSIM_ROBOT overrides it.
-  if (const char* env = std::getenv("GRASPSIM_ROBOT")) return env;
-  const std::filesystem::path root = std::filesystem::path(__FILE__).parent_path().parent_path().parent_path();
-  return (root / "robots" / "graspsim_arm_hand" / "graspsim_arm_hand.yaml").string();
-}
 
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 json optional_number(const std::optional<double>& v) { return v && std::isfinite(*v) ? json(*v) : json(nullptr); }
@@ -161,20 +154,8 @@ int run_validate(const ValidateArgs& a) {
   std::vector<TrialJob> trials;
   const Eigen::VectorXd q_home = default_arm_posture(desc);
   auto try_candidate = [&](const GraspCandidate& cand, const Quality& q, const std::string& source) -> bool {
-    std::vector<GraspPoseContact> contacts;
-    for (const Contact& c : cand.contacts) contacts.push_back({c.part, X_WO * c.position, X_WO.linear() * c.normal});
     const std::string type(to_string(cand.type));
-    GraspPose pose;
-    try {
-      pose = solve_grasp_pose(desc, type, contacts, object, X_WO, gopt);
-    } catch (const std::invalid_argument& e) {
-      pose.feasible = false;
-      pose.reason = e.what();
-    }
-    if (pose.feasible && !floating && !pose.arm_solved) {
-      pose.feasible = false;
-      pose.reason = "arm IK did not converge";
-    }
+    const GraspPose pose = solve_planned_grasp(desc, cand, object, X_WO, gopt);
     if (!pose.feasible) {
       infeasible.push_back({{"source", source}, {"grasp_type", type}, {"force_closure", q.force_closure},
                             {"J", optional_number(q.J)}, {"reason", pose.reason}, {"contacts", contacts_json(cand.contacts)}});
