@@ -220,6 +220,25 @@ TEST(GraspPose, HandOnlyModeNeedsOnlyThePalmPose) {
   expect_good_grasp(g, d, contacts, false);
 }
 
+TEST(GraspPose, HandOnlyDescriptionFloatsThePalm) {
+  // graspsim_hand.yaml: the hand alone, palm_link the root (free-floating base), no arm joints.
+  const RobotDescription hand = load_robot_description(kDir + "graspsim_hand.yaml");
+  ASSERT_TRUE(hand.arm_joints.empty());
+  const ObjectModel can = make_primitive_object(Primitive::cylinder(0.035, 0.10), "can");
+  const Eigen::Isometry3d X_WO = place_object_on_table(can);
+  const auto contacts = cylinder_spherical(X_WO, 0.035, 0.02, 0.7);
+  const GraspPose g = solve_grasp_pose(hand, "spherical", contacts, can, X_WO);
+  expect_good_grasp(g, hand, contacts, false);
+  ASSERT_EQ(g.q.size(), 8);
+  // The root is the palm: FK from the palm pose puts every pad on its contact.
+  const auto X = forward_kinematics(hand.model, g.q, g.X_WP);
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    Eigen::Vector3d p, n;
+    finger_pad_in_world(hand, hand.finger_index(g.residuals[i].part), X, p, n);
+    EXPECT_LE((p - contacts[i].p_W).norm(), 0.002) << g.residuals[i].part;
+  }
+}
+
 TEST(GraspPose, ContactsThirtyCentimetresApartAreRejectedAsUnreachable) {
   const RobotDescription& d = robot();
   const ObjectModel big = make_primitive_object(Primitive::box(Eigen::Vector3d(0.15, 0.15, 0.05)), "big");

@@ -16,8 +16,8 @@ namespace {
 
 const std::string kDir = std::string(GRASPSIM_SOURCE_DIR) + "/robots/graspsim_arm_hand/";
 
-// The hand-only description has an empty arm chain (base = tool = palm_link). Until the description loader
-// accepts that, the hand-only tests skip with the loader's message.
+// The hand-only description has an empty arm chain (base = tool = palm_link); a loader that refused it would
+// make the hand-only test skip with the loader's message.
 bool load_hand(RobotDescription& out, std::string& why) {
   try {
     out = load_robot_description(kDir + "graspsim_hand.yaml");
