@@ -41,7 +41,7 @@ struct Scenario {
   double rejected_fraction = 1.0 / 3.0;
   std::optional<double> friction;
   std::vector<std::string> types;
-  Eigen::Vector2d object_xy_W = Eigen::Vector2d(0.45, 0.0);
+  Eigen::Vector2d object_xy_W = Eigen::Vector2d(0.50, 0.0);  // = TablePlacement{} (robots/grasp_pose.hpp)
   std::optional<double> table_top_z;  // default: the grasp pose solver's placement
   PhysicsSettings physics;
   TrialSettings trial;

@@ -55,6 +55,7 @@ struct TrialJob {
   Quality quality;
   TrialGrasp grasp;
   Eigen::Isometry3d X_WB0 = Eigen::Isometry3d::Identity();  // floating hand: initial base pose
+  double pre_grasp_distance_m = 0.0;  // the solver's back-off for this grasp (shortened where the arm needs it)
   unsigned long long seed = 0;
 };
 
@@ -165,6 +166,7 @@ int run_validate(const ValidateArgs& a) {
     job.source = source;
     job.candidate = cand;
     job.quality = q;
+    job.pre_grasp_distance_m = pose.pre_grasp_distance_m;
     TrialGrasp& g = job.grasp;
     g.palm_link = desc.palm.link;
     g.X_OP = X_WO.inverse() * pose.X_WP;
@@ -255,6 +257,7 @@ int run_validate(const ValidateArgs& a) {
           model = copy;
         }
         TrialSettings trial_settings = ts;
+        trial_settings.pregrasp_backoff_m = trials[i].pre_grasp_distance_m;
         // GRASPSIM_TRACE=<trial index>: a line every 100 steps on stderr (diagnostics, never in results).
         if (const char* trace = std::getenv("GRASPSIM_TRACE"); trace && std::to_string(i) == trace) {
           const int palm = trials[i].grasp.palm_link;
