@@ -1,5 +1,7 @@
 // `graspsim plan` as a user runs it: the JSON contract, determinism, exit statuses.
 #include <gtest/gtest.h>
+
+#include "support/command.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,24 +17,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct RunResult {
-  int status = -1;
-  std::string out, err;
-};
-
-// 'text' for the shell (built piecewise: GCC 12 warns falsely, -Wrestrict, on chained operator+ here).
-std::string q(const std::string& text) {
-  std::string out = " '";
-  out.append(text).append("' ");
-  return out;
-}
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using graspsim::test::CommandResult;
+using graspsim::test::read_file;
+std::string q(const std::string& text) { return graspsim::test::shell_quote(text); }
 
 class CliPlan : public ::testing::Test {
  protected:
@@ -44,17 +31,7 @@ class CliPlan : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  RunResult plan(const std::string& args) {
-    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string command =
-        q(GRASPSIM_BINARY) + "plan " + args + " >" + q(out.string()) + "2>" + q(err.string());
-    const int raw = std::system(command.c_str());
-    RunResult r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
+  CommandResult plan(const std::string& args) { return graspsim::test::run_graspsim("plan " + args, dir_ / "run"); }
 
   fs::path write(const std::string& name, const std::string& text) {
     const fs::path path = dir_ / name;
@@ -70,7 +47,7 @@ class CliPlan : public ::testing::Test {
 };
 
 TEST_F(CliPlan, PrintsTheFittedPrimitiveAndRankedGrasps) {
-  const RunResult r = plan(example("can.yaml") + " --seed 3 --grasps 4");
+  const CommandResult r = plan(example("can.yaml") + " --seed 3 --grasps 4");
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["virtual_primitive"]["kind"], "cylinder");
@@ -113,7 +90,7 @@ TEST_F(CliPlan, PrintsTheFittedPrimitiveAndRankedGrasps) {
 }
 
 TEST_F(CliPlan, UnboundedJIsNullWithFlag) {
-  const RunResult r = plan(example("can.yaml") + " --types spherical --grasps 2");
+  const CommandResult r = plan(example("can.yaml") + " --types spherical --grasps 2");
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
   for (const json& g : j["grasps"]) {
@@ -129,19 +106,19 @@ TEST_F(CliPlan, SameSeedSameOutputAndOutFile) {
     return j.dump();
   };
   const std::string args = example("box.yaml") + " --types pinch,thumb-supported-pinch --grasps 6 --seed 99";
-  const RunResult a = plan(args), b = plan(args), c = plan(example("box.yaml") + " --grasps 6 --seed 100");
+  const CommandResult a = plan(args), b = plan(args), c = plan(example("box.yaml") + " --grasps 6 --seed 100");
   ASSERT_EQ(a.status, 0) << a.err;
   EXPECT_EQ(strip(json::parse(a.out)), strip(json::parse(b.out)));
   EXPECT_NE(strip(json::parse(a.out)), strip(json::parse(c.out)));
   const fs::path out = dir_ / "plan.json";
-  const RunResult d = plan(args + " --out" + q(out.string()));
+  const CommandResult d = plan(args + " --out" + q(out.string()));
   ASSERT_EQ(d.status, 0) << d.err;
   EXPECT_TRUE(d.out.empty());
-  EXPECT_EQ(strip(json::parse(slurp(out))), strip(json::parse(a.out)));
+  EXPECT_EQ(strip(json::parse(read_file(out))), strip(json::parse(a.out)));
 }
 
 TEST_F(CliPlan, FlagsReachThePlanner) {
-  const RunResult r = plan(example("ball.yaml") + " --friction 0.9 --cone-edges 6 --trials 7 --grasps 1 --rays axis");
+  const CommandResult r = plan(example("ball.yaml") + " --friction 0.9 --cone-edges 6 --trials 7 --grasps 1 --rays axis");
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_DOUBLE_EQ(j["settings"]["friction"].get<double>(), 0.9);
@@ -154,7 +131,7 @@ TEST_F(CliPlan, FlagsReachThePlanner) {
 }
 
 TEST_F(CliPlan, PrintsRejectedSamplesWhenAsked) {
-  const RunResult r = plan(example("box.yaml") + " --grasps 2 --rejected 3 --trials 200");
+  const CommandResult r = plan(example("box.yaml") + " --grasps 2 --rejected 3 --trials 200");
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["grasps"].size(), 2u);
@@ -174,7 +151,7 @@ TEST_F(CliPlan, MeshFileAndUserTaxonomy) {
                               "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\n"
                               "f 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n");
   const fs::path taxonomy = write("mine.yaml", "box: [thumb-supported-pinch]\ncylinder: [thumb_supported_pinch]\n");
-  const RunResult r = plan(q(mesh.string()) + "--taxonomy" + q(taxonomy.string()) + "--grasps 2");
+  const CommandResult r = plan(q(mesh.string()) + "--taxonomy" + q(taxonomy.string()) + "--grasps 2");
   ASSERT_EQ(r.status, 0) << r.err << r.out;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["object"]["surface"], "mesh");
@@ -184,7 +161,7 @@ TEST_F(CliPlan, MeshFileAndUserTaxonomy) {
 
 TEST_F(CliPlan, NoForceClosureGraspExitsOne) {
   // Frictionless point contacts: three can never be force closure. An outcome, not an error.
-  const RunResult r = plan(example("can.yaml") + " --types pinch --friction 0 --trials 20");
+  const CommandResult r = plan(example("can.yaml") + " --types pinch --friction 0 --trials 20");
   EXPECT_EQ(r.status, 1) << r.err;
   const json j = json::parse(r.out);
   EXPECT_FALSE(j["found"].get<bool>());
@@ -193,7 +170,7 @@ TEST_F(CliPlan, NoForceClosureGraspExitsOne) {
 }
 
 TEST_F(CliPlan, BadInputExitsTwoWithTheDocumentedError) {
-  RunResult r = plan(example("can.yaml") + " --types pinch,grab");
+  CommandResult r = plan(example("can.yaml") + " --types pinch,grab");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("graspsim: error: unknown grasp type 'grab'"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty());
@@ -233,7 +210,7 @@ TEST_F(CliPlan, EveryShippedExampleGetsAGrasp) {
   for (const auto& entry : fs::directory_iterator(std::string(GRASPSIM_SOURCE_DIR) + "/objects/examples")) {
     if (entry.path().extension() != ".yaml") continue;
     ++examples;
-    const RunResult r = plan(q(entry.path().string()));
+    const CommandResult r = plan(q(entry.path().string()));
     EXPECT_EQ(r.status, 0) << entry.path() << ": " << r.err;
   }
   EXPECT_GE(examples, 4);
@@ -247,7 +224,7 @@ namespace {
 TEST_F(CliPlan, RobotKeepsOnlyGraspsItsPoseSolverReaches) {
   const std::string robot = std::string(GRASPSIM_SOURCE_DIR) + "/robots/graspsim_arm_hand/graspsim_arm_hand.yaml";
   const std::string box = std::string(GRASPSIM_SOURCE_DIR) + "/objects/examples/box.yaml";
-  const RunResult r = plan(q(box) + "--grasps 2 --seed 1 --robot" + q(robot));
+  const CommandResult r = plan(q(box) + "--grasps 2 --seed 1 --robot" + q(robot));
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
   ASSERT_EQ(j["grasps"].size(), 2u);
@@ -268,7 +245,7 @@ TEST_F(CliPlan, RobotKeepsOnlyGraspsItsPoseSolverReaches) {
 TEST_F(CliPlan, BadRobotDescriptionIsStatusTwo) {
   const std::string box = std::string(GRASPSIM_SOURCE_DIR) + "/objects/examples/box.yaml";
   const fs::path robot = write("robot.yaml", "name: r\nurdf: missing.urdf\n");
-  const RunResult r = plan(q(box) + "--robot" + q(robot.string()));
+  const CommandResult r = plan(q(box) + "--robot" + q(robot.string()));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("graspsim: error: "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("robot.yaml"), std::string::npos) << r.err;

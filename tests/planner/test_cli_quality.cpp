@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "planner/contact.hpp"
+#include "support/command.hpp"
 #include "planner/quality.hpp"
 
 namespace graspsim {
@@ -22,10 +23,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
+using Outcome = test::CommandResult;
+using test::read_file;
 
 class CliQuality : public ::testing::Test {
  protected:
@@ -42,24 +41,9 @@ class CliQuality : public ::testing::Test {
     std::ofstream(path) << text;
     return path.string();
   }
-  static std::string slurp(const fs::path& path) {
-    std::ifstream in(path);
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return buffer.str();
-  }
   // Runs `graspsim quality ARGS` with optional stdin text.
   Outcome run(const std::string& args, const std::string& stdin_text = "") {
-    const std::string in = write("stdin.txt", stdin_text);
-    const std::string command = std::string("\"") + GRASPSIM_BINARY + "\" quality " + args + " < \"" + in +
-                                "\" > \"" + (dir_ / "stdout.txt").string() + "\" 2> \"" +
-                                (dir_ / "stderr.txt").string() + "\"";
-    Outcome r;
-    const int raw = std::system(command.c_str());
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = slurp(dir_ / "stdout.txt");
-    r.err = slurp(dir_ / "stderr.txt");
-    return r;
+    return test::run_graspsim("quality " + args, dir_ / "run", stdin_text);
   }
   fs::path dir_;
 };
@@ -190,14 +174,14 @@ TEST_F(CliQuality, OutWritesTheFileAndNothingToStdout) {
   const Outcome r = run(write("case.json", pinch_case(0.01, 0.5).dump()) + " --out \"" + out + "\"");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out, "");
-  const json result = json::parse(slurp(out));
+  const json result = json::parse(read_file(out));
   EXPECT_TRUE(result["force_closure"].get<bool>());
   EXPECT_FALSE(fs::exists(out + ".tmp"));
   // A failing run leaves the previous file alone.
-  const std::string before = slurp(out);
+  const std::string before = read_file(out);
   const Outcome bad = run(write("bad.json", "{\"contacts\": []}") + " --out \"" + out + "\"");
   EXPECT_EQ(bad.status, 2);
-  EXPECT_EQ(slurp(out), before);
+  EXPECT_EQ(read_file(out), before);
 }
 
 TEST_F(CliQuality, ResultsDoNotDependOnJobs) {

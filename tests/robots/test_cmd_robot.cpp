@@ -8,30 +8,14 @@
 #include <string>
 
 #include "robot_test_util.hpp"
+#include "support/command.hpp"
 
 namespace graspsim {
 namespace {
 
-struct CommandRun {
-  int status = -1;
-  std::string out, err;
-};
+using CommandRun = test::CommandResult;
 
-CommandRun run(const std::string& arguments) {
-  const auto dir = test::temp_dir();
-  const std::string err_file = (dir / "stderr.txt").string();
-  const std::string command = std::string(GRASPSIM_BINARY) + " robot " + arguments + " 2>" + err_file;
-  CommandRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  char buffer[4096];
-  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) r.out.append(buffer, n);
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  return r;
-}
+CommandRun run(const std::string& arguments) { return test::run_graspsim("robot " + arguments, test::temp_dir()); }
 
 void check_common(const nlohmann::json& j) {
   for (const char* key : {"robot", "links", "joints", "arm", "fingers", "dof", "preshapes", "ik_self_test"})

@@ -1,6 +1,8 @@
 // graspsim validate end to end: outputs, and byte-identical results (wall times aside) across runs and --jobs.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -8,23 +10,19 @@
 #include <sstream>
 #include <string>
 
+#include "support/command.hpp"
+
 namespace {
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using graspsim::test::read_file;
 
 std::string without_wall_times(const std::string& text) {
   return std::regex_replace(text, std::regex("\"wall_time_s\":[-0-9.eE+]+"), "\"wall_time_s\":0");
 }
 
 int run(const std::string& args) {
-  const std::string cmd = std::string(GRASPSIM_BINARY) + " validate " + args + " > /dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const auto scratch = std::filesystem::temp_directory_path() / ("graspsim_validate_run_" + std::to_string(::getpid()));
+  return graspsim::test::run_graspsim("validate " + args, scratch).status;
 }
 
 TEST(Validate, ResultsAreIdenticalAcrossRunsAndJobs) {
@@ -34,10 +32,10 @@ TEST(Validate, ResultsAreIdenticalAcrossRunsAndJobs) {
   ASSERT_EQ(run(scenario + " --jobs 1 --out " + (dir / "a").string()), 0);
   ASSERT_EQ(run(scenario + " --jobs 2 --out " + (dir / "b").string()), 0);
   ASSERT_EQ(run(scenario + " --jobs 2 --out " + (dir / "c").string()), 0);
-  const std::string a = slurp(dir / "a" / "results.jsonl");
+  const std::string a = read_file(dir / "a" / "results.jsonl");
   ASSERT_FALSE(a.empty());
-  EXPECT_EQ(without_wall_times(a), without_wall_times(slurp(dir / "b" / "results.jsonl")));
-  EXPECT_EQ(without_wall_times(a), without_wall_times(slurp(dir / "c" / "results.jsonl")));
+  EXPECT_EQ(without_wall_times(a), without_wall_times(read_file(dir / "b" / "results.jsonl")));
+  EXPECT_EQ(without_wall_times(a), without_wall_times(read_file(dir / "c" / "results.jsonl")));
   // One line per trial, in trial order, with the contract's keys.
   std::istringstream lines(a);
   std::string line;
@@ -52,7 +50,7 @@ TEST(Validate, ResultsAreIdenticalAcrossRunsAndJobs) {
     ++n;
   }
   EXPECT_GE(n, 1);
-  const std::string summary = slurp(dir / "a" / "summary.json");
+  const std::string summary = read_file(dir / "a" / "summary.json");
   for (const char* key : {"\"confusion\"", "\"agreement_rate\"", "\"timing\"", "\"physics\"", "\"infeasible\"",
                           "\"success_rate_by_J\"", "\"solver_iterations\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key;
