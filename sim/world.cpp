@@ -30,6 +30,10 @@ constexpr int kTableTag = -3;
 constexpr double kMinLinkMass = 1e-3;     // kg, for links the URDF gives no inertial
 constexpr double kMinLinkInertia = 1e-7;  // kg m^2
 constexpr double kTouchDistance = 5e-4;   // m: a manifold point this close counts as touching
+// Manifold points farther apart than this get no solver rows (Bullet's default: every point up to the contact
+// breaking threshold, about 2 mm, each costing a normal and two friction rows). A separated point's row only
+// acts when the bodies close the gap within one step (>= 0.3 m/s here), faster than anything a trial commands.
+constexpr double kContactProcessingThreshold = 3e-4;
 
 btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
 Eigen::Vector3d eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
@@ -484,6 +488,7 @@ World::World(std::shared_ptr<const WorldModel> model) : model_(std::move(model))
     if (m.physics.friction_anchors)
       collider->setCollisionFlags(collider->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
     collider->setActivationState(DISABLE_DEACTIVATION);
+    collider->setContactProcessingThreshold(kContactProcessingThreshold);
     s.world->addCollisionObject(collider.get(), group, mask);
     if (b == 0)
       s.mb->setBaseCollider(collider.get());
@@ -552,6 +557,7 @@ World::World(std::shared_ptr<const WorldModel> model) : model_(std::move(model))
     s.object = std::make_unique<btRigidBody>(info);
     s.object->setUserIndex(kObjectTag);
     s.object->setActivationState(DISABLE_DEACTIVATION);
+    s.object->setContactProcessingThreshold(kContactProcessingThreshold);
     if (m.physics.friction_anchors)
       s.object->setCollisionFlags(s.object->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
     s.world->addRigidBody(s.object.get(), kObjectGroup, kRobotGroup | kTableGroup);
