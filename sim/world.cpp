@@ -58,6 +58,52 @@ Eigen::Isometry3d eig(const btTransform& t) {
   return X;
 }
 
+// btMultiBodyJointMotor's row with the same multibody also as body B: every row then pays a second
+// calcAccelerationDeltas (O(links)) and, each iteration, a second dot product and update over all DOFs, for a B
+// Jacobian that is zero. This motor has no body B (the solver's fixed body instead): the same row, the same
+// arithmetic on body A, and only exact zeros left out.
+class JointMotor : public btMultiBodyConstraint {
+ public:
+  JointMotor(btMultiBody* body, int link, double max_impulse)
+      : btMultiBodyConstraint(body, nullptr, link, -1, 1, true, MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR) {
+    m_maxAppliedImpulse = max_impulse;
+    finalizeMultiDof();
+  }
+  void finalizeMultiDof() override {
+    allocateJacobiansMultiDof();
+    jacobianA(0)[6 + m_bodyA->getLink(m_linkA).m_dofOffset] = 1;
+    m_numDofsFinalized = m_jacSizeBoth;
+  }
+  int getIslandIdA() const override {
+    const btCollisionObject* col = m_bodyA->getLink(m_linkA).m_collider;
+    return col ? col->getIslandTag() : -1;
+  }
+  int getIslandIdB() const override { return getIslandIdA(); }
+  void setPositionTarget(double q, double kp) { q_ = q; kp_ = kp; }
+  void setVelocityTarget(double v, double kd) { v_ = v; kd_ = kd; }
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override {
+    if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
+    if (m_maxAppliedImpulse == 0.0) return;
+    const btVector3 zero(0, 0, 0);
+    btMultiBodySolverConstraint& row = rows.expandNonInitializing();
+    row.m_solverBodyIdA = data.m_fixedBodyId;
+    row.m_solverBodyIdB = data.m_fixedBodyId;
+    const double q = m_bodyA->getJointPosMultiDof(m_linkA)[0];
+    const double qd = m_bodyA->getJointVelMultiDof(m_linkA)[0];
+    const double position_term = 1.0 * (q_ - q) / info.m_timeStep;  // erp 1, as btMultiBodyJointMotor
+    const double rhs = kp_ * position_term + qd + kd_ * (v_ - qd);
+    fillMultiBodyConstraint(row, data, jacobianA(0), jacobianB(0), zero, zero, zero, zero, 0.0, info,
+                            -m_maxAppliedImpulse, m_maxAppliedImpulse, false, 1, false, rhs);
+    row.m_orgConstraint = this;
+    row.m_orgDofIndex = 0;
+  }
+  void debugDraw(btIDebugDraw*) override {}
+
+ private:
+  double q_ = 0.0, v_ = 0.0, kp_ = 0.0, kd_ = 1.0;
+};
+
 SimShape shape_from_geometry(const Geometry& g, const std::string& file, const std::string& link_name) {
   SimShape s;
   s.X_FS = g.X_LG;
@@ -319,7 +365,7 @@ struct World::Impl {
   std::unique_ptr<btMultiBody> mb;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // per body
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
-  std::vector<btMultiBodyJointMotor*> motor_of_joint;  // per RobotModel joint, null if none
+  std::vector<JointMotor*> motor_of_joint;  // per RobotModel joint, null if none
   std::vector<std::vector<int>> followers;             // per RobotModel joint: mimic followers
   std::unique_ptr<btMultiBodyFixedConstraint> base_constraint;
   struct Limit {
@@ -529,7 +575,7 @@ World::World(std::shared_ptr<const WorldModel> model) : model_(std::move(model))
       s.constraints.push_back(std::move(gear));
       continue;
     }
-    auto motor = std::make_unique<btMultiBodyJointMotor>(s.mb.get(), link, 0.0, m.joint_effort[j] * dt);
+    auto motor = std::make_unique<JointMotor>(s.mb.get(), link, m.joint_effort[j] * dt);
     motor->setPositionTarget(0.0, 0.05);
     motor->setVelocityTarget(0.0, 1.0);
     s.world->addMultiBodyConstraint(motor.get());
@@ -650,7 +696,7 @@ void World::reset_joint(int joint, double position) {
 
 void World::set_position_target(int joint, double position, double velocity, double kp, double max_effort) {
   checked_body(*model_, joint);
-  btMultiBodyJointMotor* motor = impl_->motor_of_joint[joint];
+  JointMotor* motor = impl_->motor_of_joint[joint];
   if (!motor) throw std::invalid_argument("World: joint '" + model_->robot->joints[joint].name + "' has no motor");
   motor->setPositionTarget(position, kp);
   motor->setVelocityTarget(velocity, 1.0);
@@ -660,7 +706,7 @@ void World::set_position_target(int joint, double position, double velocity, dou
 
 void World::set_velocity_target(int joint, double velocity, double max_effort) {
   checked_body(*model_, joint);
-  btMultiBodyJointMotor* motor = impl_->motor_of_joint[joint];
+  JointMotor* motor = impl_->motor_of_joint[joint];
   if (!motor) throw std::invalid_argument("World: joint '" + model_->robot->joints[joint].name + "' has no motor");
   motor->setPositionTarget(0.0, 0.0);
   motor->setVelocityTarget(velocity, 1.0);
