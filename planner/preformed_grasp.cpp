@@ -65,6 +65,14 @@ double widest(const Primitive& p, double lo, double hi) {
 struct DepthRange {
   double lo, hi;
 };
+// Why the hand cannot span the primitive anywhere in the depth range (its narrowest width exceeds the aperture);
+// empty when it can.
+std::string wider_than_aperture(const Primitive& p, const DepthRange& d, const HandGeometry& hand) {
+  const double width = 2 * narrowest(p, d.lo, d.hi);
+  if (width <= hand.max_aperture) return {};
+  return "narrowest width " + metres(width) + " exceeds the hand's aperture " + metres(hand.max_aperture);
+}
+
 DepthRange top_approach_depths(const Primitive& p, const HandGeometry& hand, double min_room) {
   const double H = 2 * top_z(p);
   DepthRange r{0.15 * H, std::min(0.85 * H, hand.finger_length)};
@@ -89,11 +97,8 @@ void make_pinch(PreformedGrasp& g) {
                      " from the top leaves room for the fingers within their reach";
     return;
   }
-  if (2 * narrowest(p, d.lo, d.hi) > hand.max_aperture) {
-    g.unfit_reason = "narrowest width " + metres(2 * narrowest(p, d.lo, d.hi)) + " exceeds the hand's aperture " +
-                     metres(hand.max_aperture);
-    return;
-  }
+  g.unfit_reason = wider_than_aperture(p, d, hand);
+  if (!g.unfit_reason.empty()) return;
   const double s_hi = std::min(hand.finger_spacing, 2 * kMaxOffsetFraction * widest(p, d.lo, d.hi));
   if (s_hi < tip) {
     g.unfit_reason = "too narrow for F1 and F2 side by side: the widest lateral room allows a spacing of " +
@@ -137,11 +142,8 @@ void make_thumb_supported(PreformedGrasp& g) {
                      " from the top leaves room for three fingers within their reach";
     return;
   }
-  if (2 * narrowest(p, d.lo, d.hi) > hand.max_aperture) {
-    g.unfit_reason = "narrowest width " + metres(2 * narrowest(p, d.lo, d.hi)) + " exceeds the hand's aperture " +
-                     metres(hand.max_aperture);
-    return;
-  }
+  g.unfit_reason = wider_than_aperture(p, d, hand);
+  if (!g.unfit_reason.empty()) return;
   if (widest(p, d.lo, d.hi) < r_min) {
     g.unfit_reason = "too thin for three fingertips around it: half-width " + metres(widest(p, d.lo, d.hi)) +
                      ", needs " + metres(r_min);
@@ -180,11 +182,8 @@ void make_palm_supported(PreformedGrasp& g) {
     return;
   }
   const DepthRange d{0.1 * H + s_hi / 2, 0.9 * H - s_hi / 2};
-  if (2 * narrowest(p, d.lo, d.hi) > hand.max_aperture) {
-    g.unfit_reason = "narrowest width " + metres(2 * narrowest(p, d.lo, d.hi)) + " exceeds the hand's aperture " +
-                     metres(hand.max_aperture);
-    return;
-  }
+  g.unfit_reason = wider_than_aperture(p, d, hand);
+  if (!g.unfit_reason.empty()) return;
   // The fingers wrap from the palm round to angle 180 deg +- wrap: an arc of rho (pi - wrap) they must reach.
   const double rho = widest(p, d.lo, d.hi);
   const double wrap_hi = 80 * kDeg;
