@@ -4,6 +4,7 @@ add_library(graspsim_sim
   shapes.cpp
   world.cpp
   trial.cpp
+  grip.cpp
   scenario.cpp
 )
 target_include_directories(graspsim_sim PUBLIC ${GRASPSIM_INCLUDE_ROOT})

@@ -117,10 +117,15 @@ Scenario load_scenario(const std::string& path) {
   }
   if (const YAML::Node t = root["test"]) {
     TrialSettings& ts = s.trial;
-    check_keys(t, {"grip_effort_fraction", "lift", "hold", "gravity_test", "gravity_phase", "shake_test", "shake", "drop",
-                   "approach", "home_to_pregrasp", "close_speed", "settle"},
+    check_keys(t, {"grip_effort_fraction", "touch_effort_fraction", "balanced_grip", "squeeze", "lift", "hold",
+                   "gravity_test", "gravity_phase", "shake_test", "shake", "drop", "approach", "home_to_pregrasp",
+                   "close_speed", "settle"},
                "test", path);
     if (t["grip_effort_fraction"]) ts.grip_effort_fraction = positive(t["grip_effort_fraction"], "grip_effort_fraction", path);
+    if (t["touch_effort_fraction"])
+      ts.touch_effort_fraction = positive(t["touch_effort_fraction"], "touch_effort_fraction", path);
+    if (t["balanced_grip"]) ts.balanced_grip = get<bool>(t["balanced_grip"], "balanced_grip", path);
+    if (t["squeeze"]) ts.squeeze_rad = positive(t["squeeze"], "squeeze", path);
     if (t["lift"]) ts.lift_m = positive(t["lift"], "lift", path, true);
     if (t["hold"]) ts.hold_s = positive(t["hold"], "hold", path, true);
     if (t["gravity_test"]) ts.gravity_test = get<bool>(t["gravity_test"], "gravity_test", path);

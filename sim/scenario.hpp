@@ -11,9 +11,10 @@
 //   friction: 0.5                 # the planner's mu, also the object's friction in physics (default: object's)
 //   types: [pinch, spherical]     # optional grasp types (default: the taxonomy's)
 //   placement: {object_xy: [0.45, 0.0], table_top_z: 0.70}
-//   physics: {time_step: 0.001, solver_iterations: 20, gravity: 9.81, friction_anchors: true}
+//   physics: {time_step: 0.002, solver_iterations: 20, gravity: 9.81, friction_anchors: true}
 //   test:                         # trial parameters (sim/trial.hpp TrialSettings), all optional
-//     grip_effort_fraction: 0.5
+//     touch_effort_fraction: 0.2  # closing until contact
+//     grip_effort_fraction: 0.5   # gripping (the most loaded joint); balanced_grip: true; squeeze: 0.1 (rad)
 //     lift: 0.15                  # m
 //     hold: 2.0                   # s
 //     gravity_phase: 1.0          # s per direction; gravity_test: true

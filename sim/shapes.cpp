@@ -147,6 +147,8 @@ double min_along(const SimShape& shape, const Eigen::Isometry3d& X_WF, const Eig
       const double base = -d.z() * shape.height / 2 - shape.radius * radial;
       return c + std::min(apex, base);
     }
+    case SimShape::Kind::capsule:
+      return c - std::abs(d.z()) * shape.height / 2 - shape.radius * d.norm();
     case SimShape::Kind::convex: {
       double m = std::numeric_limits<double>::infinity();
       for (const Eigen::Vector3d& p : shape.points) m = std::min(m, d.dot(p));
@@ -154,6 +156,68 @@ double min_along(const SimShape& shape, const Eigen::Isometry3d& X_WF, const Eig
     }
   }
   return c;
+}
+
+namespace {
+
+// Whether a point (in the shape's frame) lies inside the shape, within `slack`.
+bool contains(const SimShape& s, const Eigen::Vector3d& p, double slack) {
+  const double radial = std::hypot(p.x(), p.y());
+  switch (s.kind) {
+    case SimShape::Kind::box:
+      return (p.cwiseAbs() - s.half_extents).maxCoeff() <= slack;
+    case SimShape::Kind::sphere:
+      return p.norm() <= s.radius + slack;
+    case SimShape::Kind::cylinder:
+      return std::abs(p.z()) <= s.height / 2 + slack && radial <= s.radius + slack;
+    case SimShape::Kind::capsule: {
+      const double z = std::clamp(p.z(), -s.height / 2, s.height / 2);
+      return (p - Eigen::Vector3d(0, 0, z)).norm() <= s.radius + slack;
+    }
+    case SimShape::Kind::cone:
+    case SimShape::Kind::convex:
+      return false;  // never asked: cones and hulls keep every sphere
+  }
+  return false;
+}
+
+// A sphere (centre c, radius r, in the owner frame) inside shape s: its centre is inside s shrunk by r.
+bool sphere_inside(const Eigen::Vector3d& c_F, double r, const SimShape& s) {
+  if (s.kind == SimShape::Kind::cone || s.kind == SimShape::Kind::convex) return false;
+  return contains(s, s.X_FS.inverse() * c_F, -r + 1e-12);
+}
+
+}  // namespace
+
+std::vector<SimShape> simplify_shapes(std::vector<SimShape> shapes) {
+  constexpr double kTolerance = 1e-9;  // m: URDF numbers are printed decimals
+  std::vector<bool> drop(shapes.size(), false);
+  auto cap_at = [&](const Eigen::Vector3d& centre, double radius) -> int {
+    for (std::size_t k = 0; k < shapes.size(); ++k)
+      if (!drop[k] && shapes[k].kind == SimShape::Kind::sphere && std::abs(shapes[k].radius - radius) < kTolerance &&
+          (shapes[k].X_FS.translation() - centre).norm() < kTolerance)
+        return static_cast<int>(k);
+    return -1;
+  };
+  // Capsules: a cylinder and two spheres of its radius centred on its two cap centres.
+  for (SimShape& cylinder : shapes) {
+    if (cylinder.kind != SimShape::Kind::cylinder) continue;
+    const int low = cap_at(cylinder.X_FS * Eigen::Vector3d(0, 0, -cylinder.height / 2), cylinder.radius);
+    const int high = cap_at(cylinder.X_FS * Eigen::Vector3d(0, 0, cylinder.height / 2), cylinder.radius);
+    if (low < 0 || high < 0 || low == high) continue;
+    cylinder.kind = SimShape::Kind::capsule;
+    drop[low] = drop[high] = true;
+  }
+  // Spheres inside another shape.
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    if (drop[i] || shapes[i].kind != SimShape::Kind::sphere) continue;
+    for (std::size_t k = 0; k < shapes.size() && !drop[i]; ++k)
+      if (k != i && !drop[k] && sphere_inside(shapes[i].X_FS.translation(), shapes[i].radius, shapes[k])) drop[i] = true;
+  }
+  std::vector<SimShape> out;
+  for (std::size_t i = 0; i < shapes.size(); ++i)
+    if (!drop[i]) out.push_back(std::move(shapes[i]));
+  return out;
 }
 
 std::vector<int> subtree_links(const RobotModel& model, int root) {

@@ -35,6 +35,11 @@ std::vector<std::vector<Eigen::Vector3d>> convex_decomposition(const TriangleMes
 // Lowest value of d . p over the shape's points p expressed in the frame F with pose X_WF: the support in -d.
 double min_along(const SimShape& shape, const Eigen::Isometry3d& X_WF, const Eigen::Vector3d& d_W);
 
+// The same solid with fewer, cheaper shapes for collision: a cylinder capped at both ends by spheres of its
+// radius becomes one capsule (URDF has no capsule), and a sphere lying inside another shape is dropped (a fixed
+// frame link's token collider merged into its parent). Exact: the union of the shapes does not change.
+std::vector<SimShape> simplify_shapes(std::vector<SimShape> shapes);
+
 // The RobotModel links of the subtree rooted at `root` (root included), parents first.
 std::vector<int> subtree_links(const RobotModel& model, int root);
 

@@ -4,10 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
+#include <map>
 #include <numbers>
 #include <stdexcept>
 
 #include "robots/kinematics.hpp"
+#include "sim/grip.hpp"
 
 namespace graspsim {
 namespace {
@@ -56,7 +59,7 @@ class TrialRunner {
       if (!world_.simulated(j) || robot_.joints[j].mimic) continue;
       const double open = open_value(j, q);
       world_.reset_joint(j, open);
-      world_.set_position_target(j, open, 0.0, ts_.hand_kp);
+      world_.set_position_target(j, open, 0.0, ts_.hand_position_gain_per_s * dt_);
     }
     if (floating_) {
       X_PB_ = world_.link_pose(g_.palm_link).inverse() * world_.base_pose();
@@ -106,16 +109,28 @@ class TrialRunner {
       });
     }
 
-    // Close until contact, then hold with the grip effort.
+    // Close until contact, then grip.
     PhaseObservation close{"close"};
     phase_name_ = "close";
-    for (const auto& [j, sign] : g_.closing_sign) {
-      if (!world_.simulated(j) || robot_.joints[j].mimic || sign == 0) continue;
-      world_.set_velocity_target(j, sign * ts_.close_speed_rad_s, grip_effort(j));
+    {
+      // Each finger's joints close at speeds in proportion to how far they were opened (a joint opened less
+      // because of its limit moves slower), so the finger comes back along its opening path and reaches the
+      // planned contact with every joint at its grasp value, rather than sweeping its tip past the contact.
+      std::map<int, double> opened;
+      double widest = 0.0;
+      for (const auto& [j, sign] : g_.closing_sign) {
+        if (!world_.simulated(j) || robot_.joints[j].mimic || sign == 0) continue;
+        opened[j] = std::abs(g_.finger_q.count(j) ? g_.finger_q.at(j) - open_value(j, g_.finger_q.at(j)) : ts_.finger_open_rad);
+        widest = std::max(widest, opened[j]);
+      }
+      for (const auto& [j, distance] : opened) {
+        const double ratio = widest > 0.0 ? std::max(distance / widest, ts_.min_close_speed_ratio) : 1.0;
+        world_.set_velocity_target(j, g_.closing_sign.at(j) * ts_.close_speed_rad_s * ratio, touch_effort(j));
+      }
     }
     {
-      // A finger that touches the object stops closing: its joints hold where they are plus squeeze_rad, with the
-      // grip effort, so the grip force stays but the finger does not keep curling (which squeezes objects out).
+      // A finger that touches the object stops closing: its joints become springs pushing with the touch effort
+      // where they touched, so the finger presses but does not keep curling (which squeezes objects out).
       std::vector<std::vector<int>> fingers = g_.fingers;
       if (fingers.empty())
         for (const auto& [j, sign] : g_.closing_sign) fingers.push_back({j});
@@ -139,8 +154,7 @@ class TrialRunner {
           for (int j : fingers[f]) {
             auto it = g_.closing_sign.find(j);
             if (it == g_.closing_sign.end() || it->second == 0 || !world_.simulated(j) || robot_.joints[j].mimic) continue;
-            world_.set_position_target(j, world_.joint_position(j) + it->second * ts_.squeeze_rad, 0.0, ts_.hand_kp,
-                                       grip_effort(j));
+            hold_spring(j, ts_.touch_effort_fraction / ts_.grip_effort_fraction);
           }
         }
         bool still = true;
@@ -151,6 +165,8 @@ class TrialRunner {
         if (t >= ts_.close_min_s && still_since >= 0.0 && t - still_since >= 0.1) break;
       }
     }
+    apply_grip();
+    run_for(ts_.grip_settle_s, [&](double) { command_palm(X_WP_grasp); });
     X_PO_ref_ = world_.link_pose(g_.palm_link).inverse() * world_.object_pose();
     fill(close, world_.object_contacts());
     close.held = close.hand_links_touching >= ts_.min_hand_links;
@@ -243,10 +259,100 @@ class TrialRunner {
   }
 
   double grip_effort(int j) const { return ts_.grip_effort_fraction * model_->joint_effort[j]; }
+  double touch_effort(int j) const { return ts_.touch_effort_fraction * model_->joint_effort[j]; }
+
+  // A gripping joint is a torsion spring about a target past its current value: it pushes with `share` of its
+  // grip effort now, more if the object pushes it back, less if it advances (stiffness: grip effort per
+  // squeeze_rad). Unlike a saturated motor (a pure torque source), a finger of such joints cannot buckle, its
+  // proximal joint curling in while the object pushes the distal one open, and roll its tip off the contact.
+  void hold_spring(int j, double share) {
+    const double stiffness = grip_effort(j) / ts_.squeeze_rad;
+    springs_[j] = {world_.joint_position(j) + g_.closing_sign.at(j) * share * ts_.squeeze_rad, stiffness};
+  }
+  void update_springs() {
+    for (const auto& [j, spring] : springs_) {
+      const double dq = spring.target - world_.joint_position(j);
+      // An implicit spring: the motor asks for the speed that closes the gap in grip_time_constant_s and may
+      // spend at most the spring's force doing so (it stalls at exactly that force against the object).
+      const double speed = std::clamp(dq / ts_.grip_time_constant_s, -ts_.close_speed_rad_s, ts_.close_speed_rad_s);
+      world_.set_velocity_target(j, speed, std::min(spring.stiffness * std::abs(dq), model_->joint_effort[j]));
+    }
+  }
+
+  // The grip, once every finger has touched (or closing timed out): each closing joint becomes a spring that
+  // pushes with J^T f of its finger's share f of a squeeze that cancels on the object (balanced_squeeze over the
+  // contacts now), scaled so that the most loaded joint uses grip_effort_fraction of its limit. Without balancing,
+  // every closing joint pushes with the plain grip effort.
+  void apply_grip() {
+    std::map<int, double> torque;  // closing joint -> torque, closing direction positive
+    for (const auto& [j, sign] : g_.closing_sign)
+      if (world_.simulated(j) && !robot_.joints[j].mimic && sign != 0) torque[j] = 0.0;
+    if (ts_.balanced_grip) {
+      // A touching body's finger is the root-most closing joint above it; its chain, every closing joint above it.
+      std::map<int, std::vector<int>> chain_of_body;
+      auto chain = [&](int body) -> const std::vector<int>& {
+        auto it = chain_of_body.find(body);
+        if (it != chain_of_body.end()) return it->second;
+        std::vector<int> joints;  // tip first
+        for (int link = model_->bodies[body].link; link != robot_.root_link;) {
+          const int j = robot_.links[link].parent_joint;
+          if (j < 0) break;
+          if (torque.count(j)) joints.push_back(j);
+          link = robot_.joints[j].parent_link;
+        }
+        return chain_of_body[body] = joints;
+      };
+      struct Touch {
+        Eigen::Vector3d point = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
+        std::vector<World::ContactPoint> points;
+      };
+      std::map<int, Touch> by_finger;  // root-most closing joint -> its contacts; -1: passive (palm)
+      for (const World::ContactPoint& c : world_.object_contact_points()) {
+        const std::vector<int>& joints = chain(c.body);
+        Touch& t = by_finger[joints.empty() ? -1 : joints.back()];
+        t.point += c.point_W;
+        t.normal += c.normal_W;
+        t.points.push_back(c);
+      }
+      std::vector<GripContact> contacts;
+      std::vector<const Touch*> touch_of_contact;
+      for (const auto& [finger, t] : by_finger) {
+        if (t.normal.norm() < 1e-9) continue;
+        contacts.push_back({t.point / static_cast<double>(t.points.size()), t.normal.normalized(), finger < 0});
+        touch_of_contact.push_back(&t);
+      }
+      const std::vector<double> lambda = balanced_squeeze(contacts);
+      for (std::size_t i = 0; i < contacts.size(); ++i) {
+        if (contacts[i].passive) continue;
+        const Touch& t = *touch_of_contact[i];
+        for (const World::ContactPoint& c : t.points) {
+          const Eigen::Vector3d force = lambda[i] / static_cast<double>(t.points.size()) * c.normal_W;
+          for (int j : chain(c.body)) {
+            const Joint& joint = robot_.joints[j];
+            const Eigen::Isometry3d X_WJ = world_.link_pose(joint.child_link);  // the joint frame at q
+            const Eigen::Vector3d axis = X_WJ.linear() * joint.axis;
+            const Eigen::Vector3d column =
+                joint.type == JointType::prismatic ? axis : Eigen::Vector3d(axis.cross(c.point_W - X_WJ.translation()));
+            torque[j] += g_.closing_sign.at(j) * column.dot(force);
+          }
+        }
+      }
+    }
+    double scale = std::numeric_limits<double>::infinity();
+    for (const auto& [j, tau] : torque)
+      if (std::abs(tau) > 1e-12) scale = std::min(scale, grip_effort(j) / std::abs(tau));
+    for (const auto& [j, tau] : torque) {
+      // A joint the squeeze does not load (a finger not touching, a link behind the contact) still closes gently.
+      double closing = std::isfinite(scale) ? tau * scale : grip_effort(j);
+      if (std::abs(closing) < ts_.min_grip_share * grip_effort(j)) closing = ts_.min_grip_share * grip_effort(j);
+      hold_spring(j, closing / grip_effort(j));
+      result_.grip_torque[j] = closing;
+    }
+  }
 
   void command_arm(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
     for (std::size_t i = 0; i < g_.arm_joints.size(); ++i)
-      world_.set_position_target(g_.arm_joints[i], q[i], qd[i], ts_.arm_kp);
+      world_.set_position_target(g_.arm_joints[i], q[i], qd[i], ts_.arm_position_gain_per_s * dt_);
   }
 
   // Drives the palm toward X_WP (reached at the next step): the floating base directly, or the arm by
@@ -307,6 +413,7 @@ class TrialRunner {
   }
 
   void step() {
+    update_springs();
     world_.step();
     if (ts_.on_step) ts_.on_step(world_, phase_name_, X_cmd_);
     if (!monitoring_) return;
@@ -373,6 +480,10 @@ class TrialRunner {
   double dt_;
   Eigen::Isometry3d X_PB_ = Eigen::Isometry3d::Identity();
   Eigen::VectorXd q_cmd_;
+  struct Spring {
+    double target = 0.0, stiffness = 0.0;
+  };
+  std::map<int, Spring> springs_;  // gripping joints
   Eigen::Isometry3d X_PO_ref_ = Eigen::Isometry3d::Identity();
   bool monitoring_ = false, table_check_ = false, dropped_ = false;
   double lost_since_ = -1.0;

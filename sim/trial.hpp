@@ -35,10 +35,20 @@ struct TrialSettings {
   double pregrasp_backoff_m = 0.06; // pre-grasp = grasp backed off along -approach
   double approach_s = 0.5;
   double finger_open_rad = 0.35;    // closing joints start this far open from the grasp values
-  double close_speed_rad_s = 1.5;
+  double close_speed_rad_s = 1.5;   // of the joints opened widest; the others in proportion to their opening,
+  double min_close_speed_ratio = 0.25;  // but at least this fraction
   double close_min_s = 0.3, close_max_s = 1.5;
-  double grip_effort_fraction = 0.5;  // of each closing joint's effort limit, held from closing on
-  double squeeze_rad = 0.1;         // a touching finger holds its joints this far past where they touched
+  double touch_effort_fraction = 0.2;  // of each closing joint's effort limit, while closing until contact
+  double squeeze_rad = 0.1;         // gripping joints are springs: this far from their target they push with the
+                                    // grip effort
+  double grip_time_constant_s = 0.02;  // how fast a gripping joint follows its spring when nothing resists
+  // The grip, from the end of closing on: the most loaded closing joint pushes with this fraction of its effort
+  // limit, the others with their share of a squeeze that cancels on the object (balanced_grip; see sim/grip.hpp),
+  // or every closing joint with this fraction (balanced_grip false).
+  double grip_effort_fraction = 0.5;
+  bool balanced_grip = true;
+  double min_grip_share = 0.1;      // of the grip effort: the least any closing joint pushes
+  double grip_settle_s = 0.2;       // the grip settles, the object still on the table
   double lift_m = 0.15, lift_s = 1.0, hold_s = 2.0;
   bool gravity_test = true;
   double gravity_phase_s = 1.0;     // per direction: +x, -x, +y, -y, +z, -z of the palm frame
@@ -49,7 +59,9 @@ struct TrialSettings {
   double drop_distance_m = 0.02, drop_rotation_deg = 15.0;  // relative to the palm since closing
   int min_hand_links = 2;
   double contact_loss_grace_s = 0.1;  // fewer hand links than min for longer than this = dropped
-  double arm_kp = 0.1, hand_kp = 0.05;  // motor position gains (dimensionless, see NOTES)
+  // Motor position gains [1/s]: a joint off its target by e is driven back at gain * e (plus the feed-forward
+  // velocity), within its effort limit. Independent of the time step.
+  double arm_position_gain_per_s = 100.0, hand_position_gain_per_s = 50.0;
   bool stop_after_drop = true;      // skip the remaining phases once dropped
   // Diagnostics: called after every step with the phase name and the palm's commanded pose (not serialised).
   std::function<void(const World&, const std::string& phase, const Eigen::Isometry3d& X_WP_commanded)> on_step;
@@ -80,6 +92,7 @@ struct TrialResult {
   PhysicsHealth health;
   double palm_tracking_error_m = 0.0;        // largest palm position error during approach (arm mode)
   double object_lift_m = 0.0;                // object height gain at the end of the lift
+  std::map<int, double> grip_torque;         // closing joint -> grip torque [N m or N], closing direction positive
 };
 
 // Runs the trial in a fresh World of the model. Thread-safe (shares only the read-only model).

@@ -293,6 +293,7 @@ WorldModel make_world_model(std::shared_ptr<const RobotModel> robot_ptr, const O
       first[bi] += link.inertial->mass * (w.X_BL[link_index] * link.inertial->X_LI.translation());
     }
   }
+  for (SimBody& b : w.bodies) b.shapes = simplify_shapes(std::move(b.shapes));  // mass comes from the inertials
   std::vector<Eigen::Matrix3d> inertia(w.bodies.size(), Eigen::Matrix3d::Zero());
   for (int link_index : links) {
     const Link& link = robot.links[link_index];
@@ -354,9 +355,18 @@ WorldModel make_world_model(std::shared_ptr<const RobotModel> robot_ptr, const O
 }
 
 // ------------------------------------------------------------------------------------------------------------
+// Bullet pre-allocates pools of 4,096 manifolds and collision algorithms per world (several MB, ~17 ms of page
+// faults for a fresh world); a grasp world has a few dozen pairs, and Bullet falls back to the heap past a pool.
+btDefaultCollisionConstructionInfo small_pools() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 256;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 256;
+  return info;
+}
+
 struct World::Impl {
   const WorldModel* m = nullptr;
-  btDefaultCollisionConfiguration config;
+  btDefaultCollisionConfiguration config{small_pools()};
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;
@@ -393,6 +403,7 @@ struct World::Impl {
         shape = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, s.height / 2));
         break;
       case SimShape::Kind::cone: shape = std::make_unique<btConeShapeZ>(s.radius, s.height); break;
+      case SimShape::Kind::capsule: shape = std::make_unique<btCapsuleShapeZ>(s.radius, s.height); break;
       case SimShape::Kind::convex: {
         auto hull = std::make_unique<btConvexHullShape>();
         for (const Eigen::Vector3d& p : s.points) hull->addPoint(bt(p), false);
@@ -409,8 +420,11 @@ struct World::Impl {
     return raw;
   }
 
-  // A compound of the shapes (frames in F), expressed in frame C (X_FC given).
+  // A compound of the shapes (frames in F), expressed in frame C (X_FC given); a lone shape already posed at C
+  // stays itself (Bullet's compound algorithms cost a good share of a step's collision detection).
   btCollisionShape* make_compound(const std::vector<SimShape>& list, const Eigen::Isometry3d& X_FC) {
+    if (list.size() == 1 && (X_FC.inverse() * list[0].X_FS).isApprox(Eigen::Isometry3d::Identity(), 1e-12))
+      return make_shape(list[0]);
     auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(list.size()));
     const Eigen::Isometry3d X_CF = X_FC.inverse();
     for (const SimShape& s : list) {
@@ -803,6 +817,34 @@ std::vector<int> World::object_contact_bodies() const {
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::vector<World::ContactPoint> World::object_contact_points() const {
+  const Impl& s = *impl_;
+  std::vector<ContactPoint> out;
+  for (int i = 0; i < s.dispatcher.getNumManifolds(); ++i) {
+    const btPersistentManifold* pm = s.dispatcher.getManifoldByIndexInternal(i);
+    const bool object_is_a = pm->getBody0() == s.object.get();
+    if (!object_is_a && pm->getBody1() != s.object.get()) continue;
+    const btCollisionObject* other = object_is_a ? pm->getBody1() : pm->getBody0();
+    const int link = other->getUserIndex();
+    if (link < 0 || link >= static_cast<int>(model_->body_of_link.size())) continue;
+    const int body = model_->body_of_link[link];
+    if (body < 0 || !model_->bodies[body].hand) continue;
+    for (int k = 0; k < pm->getNumContacts(); ++k) {
+      const btManifoldPoint& pt = pm->getContactPoint(k);
+      if (pt.getDistance() > kTouchDistance) continue;
+      ContactPoint c;
+      c.body = body;
+      // Bullet's normal is on body B and points toward A.
+      c.point_W = eig(object_is_a ? pt.getPositionWorldOnB() : pt.getPositionWorldOnA());
+      c.normal_W = object_is_a ? eig(pt.m_normalWorldOnB) : Eigen::Vector3d(-eig(pt.m_normalWorldOnB));
+      c.distance_m = pt.getDistance();
+      c.normal_force_n = pt.m_appliedImpulse / model_->physics.time_step_s;
+      out.push_back(c);
+    }
+  }
   return out;
 }
 

@@ -20,12 +20,12 @@ namespace graspsim {
 
 // A collision shape prepared for Bullet: a native primitive or a convex hull, posed in its owner's frame.
 struct SimShape {
-  enum class Kind { box, sphere, cylinder, cone, convex };
+  enum class Kind { box, sphere, cylinder, cone, capsule, convex };
   Kind kind = Kind::box;
   Eigen::Isometry3d X_FS = Eigen::Isometry3d::Identity();  // shape frame in the owner frame F
   Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  // box [m]
-  double radius = 0.0;                                     // sphere, cylinder, cone (base) [m]
-  double height = 0.0;                                     // cylinder, cone: along local z [m]
+  double radius = 0.0;                                     // sphere, cylinder, cone (base), capsule [m]
+  double height = 0.0;  // cylinder, cone: along local z; capsule: between its sphere centres, along z [m]
   std::vector<Eigen::Vector3d> points;                     // convex: hull vertices in the shape frame [m]
 };
 
@@ -150,8 +150,8 @@ class World {
   double joint_velocity(int joint) const;
   // Teleports a joint (and its mimic followers) with zero velocity; only before motion starts.
   void reset_joint(int joint, double position);
-  // Motor target: position (and feed-forward velocity) with gain kp (dimensionless, see NOTES), or pure
-  // velocity. max_effort < 0 uses the joint's effort limit. Mimic followers cannot be driven (their gear does).
+  // Motor target: position (and feed-forward velocity) with gain kp, the fraction of the position error the motor
+  // asks to remove in one step (a gain in 1/s times the time step), or pure velocity. max_effort < 0 uses the joint's effort limit. Mimic followers cannot be driven (their gear does).
   void set_position_target(int joint, double position, double velocity = 0.0, double kp = 0.05,
                            double max_effort = -1.0);
   void set_velocity_target(int joint, double velocity, double max_effort = -1.0);
@@ -169,6 +169,15 @@ class World {
   void set_robot_object_collision(bool enabled);
   ObjectContacts object_contacts() const;
   std::vector<int> object_contact_bodies() const;  // indices into WorldModel::bodies touching the object now
+  // Every touching hand-object manifold point now (in manifold order, so deterministic).
+  struct ContactPoint {
+    int body = -1;                  // index into WorldModel::bodies
+    Eigen::Vector3d point_W;        // on the hand link's surface [m]
+    Eigen::Vector3d normal_W;       // unit, from the hand link into the object
+    double distance_m = 0.0;        // < 0: overlap
+    double normal_force_n = 0.0;    // last step's normal force [N]
+  };
+  std::vector<ContactPoint> object_contact_points() const;
   // Every touching pair now, deepest first: names are link names, "object" or "table" (diagnostics).
   struct ContactPair {
     std::string a, b;

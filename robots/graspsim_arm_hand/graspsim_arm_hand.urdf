@@ -204,6 +204,10 @@
       <origin xyz="0 0 0.035" rpy="0 0 0"/>
       <geometry><cylinder radius="0.01" length="0.07"/></geometry>
     </collision>
+    <collision>
+      <origin xyz="0 0 0.07" rpy="0 0 0"/>
+      <geometry><sphere radius="0.01"/></geometry>
+    </collision>
   </link>
   <link name="f1_distal_link">
     <inertial>
@@ -216,6 +220,10 @@
       <geometry><mesh filename="meshes/distal.stl" scale="1 1 1"/></geometry>
       <material name="grey"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.009"/></geometry>
+    </collision>
     <collision>
       <origin xyz="0 0 0.023" rpy="0 0 0"/>
       <geometry><cylinder radius="0.009" length="0.046"/></geometry>
@@ -276,6 +284,10 @@
       <origin xyz="0 0 0.035" rpy="0 0 0"/>
       <geometry><cylinder radius="0.01" length="0.07"/></geometry>
     </collision>
+    <collision>
+      <origin xyz="0 0 0.07" rpy="0 0 0"/>
+      <geometry><sphere radius="0.01"/></geometry>
+    </collision>
   </link>
   <link name="f2_distal_link">
     <inertial>
@@ -288,6 +300,10 @@
       <geometry><mesh filename="meshes/distal.stl" scale="1 1 1"/></geometry>
       <material name="grey"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.009"/></geometry>
+    </collision>
     <collision>
       <origin xyz="0 0 0.023" rpy="0 0 0"/>
       <geometry><cylinder radius="0.009" length="0.046"/></geometry>
@@ -348,6 +364,10 @@
       <origin xyz="0 0 0.035" rpy="0 0 0"/>
       <geometry><cylinder radius="0.01" length="0.07"/></geometry>
     </collision>
+    <collision>
+      <origin xyz="0 0 0.07" rpy="0 0 0"/>
+      <geometry><sphere radius="0.01"/></geometry>
+    </collision>
   </link>
   <link name="thumb_distal_link">
     <inertial>
@@ -360,6 +380,10 @@
       <geometry><mesh filename="meshes/distal.stl" scale="1 1 1"/></geometry>
       <material name="grey"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.009"/></geometry>
+    </collision>
     <collision>
       <origin xyz="0 0 0.023" rpy="0 0 0"/>
       <geometry><cylinder radius="0.009" length="0.046"/></geometry>

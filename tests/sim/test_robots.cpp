@@ -119,3 +119,27 @@ TEST(Robots, GraspsimArmAndHandStandStillUnderTheirOwnMotors) {
 
 }  // namespace
 }  // namespace graspsim
+
+namespace graspsim {
+namespace {
+
+// graspsim's phalanges are written to URDF as a cylinder between two spheres; in Bullet each is one capsule, and
+// the pads' token colliders (inside the distal phalanx) are gone.
+TEST(Robots, GraspsimPhalangesAreCapsulesInBullet) {
+  const RobotDescription d = load_robot_description(kOurs);
+  WorldModelOptions opt;
+  opt.hand_links = subtree_links(d.model, d.palm.link);
+  const WorldModel w = make_world_model(std::make_shared<RobotModel>(d.model), small_box(), opt);
+  for (const FingerDescription& f : d.fingers) {
+    const int tip_body = w.body_of_link[f.tip_link];
+    ASSERT_GE(tip_body, 0);
+    ASSERT_EQ(w.bodies[tip_body].shapes.size(), 1u) << f.name;
+    EXPECT_EQ(w.bodies[tip_body].shapes[0].kind, SimShape::Kind::capsule) << f.name;
+    const int proximal_body = w.bodies[tip_body].parent_body;
+    ASSERT_EQ(w.bodies[proximal_body].shapes.size(), 1u) << f.name;
+    EXPECT_EQ(w.bodies[proximal_body].shapes[0].kind, SimShape::Kind::capsule) << f.name;
+  }
+}
+
+}  // namespace
+}  // namespace graspsim

@@ -321,14 +321,18 @@ def build_hand(links, joints, meshes, prefix_parent=None):
     knuckle_shapes = [Shape("cylinder", (0, 0, (KNUCKLE_HEIGHT - 0.010) / 2), radius=KNUCKLE_RADIUS,
                             length=KNUCKLE_HEIGHT + 0.010)]
     meshes["knuckle.stl"] = rounded_cylinder(KNUCKLE_RADIUS, -0.010, KNUCKLE_HEIGHT, 0.002)
-    # Phalanges are round (cylinders along the link with a sphere at the pivot / the tip): a fingertip touching a
-    # face while swung about its own axis by the spread then neither digs an edge in nor changes its contact.
+    # Phalanges are capsules (URDF has none: a cylinder capped by two spheres of its radius, which the simulator
+    # fuses back into one capsule): a fingertip touching a face while swung about its own axis by the spread then
+    # neither digs an edge in nor changes its contact, and a flexed knuckle is round. The two half-spheres outside
+    # the cylinder make one sphere of volume: one cap counts towards the mass.
     r_p = PROXIMAL_THICK / 2
     prox_shapes = [Shape("sphere", (0, 0, 0), radius=r_p),
-                   Shape("cylinder", (0, 0, PROXIMAL_LENGTH / 2), radius=r_p, length=PROXIMAL_LENGTH)]
+                   Shape("cylinder", (0, 0, PROXIMAL_LENGTH / 2), radius=r_p, length=PROXIMAL_LENGTH),
+                   Shape("sphere", (0, 0, PROXIMAL_LENGTH), radius=r_p, inertial=False)]
     meshes["proximal.stl"] = capsule(r_p * 0.98, -r_p * 0.98, PROXIMAL_LENGTH + 0.002)
     r_d = DISTAL_THICK / 2
-    dist_shapes = [Shape("cylinder", (0, 0, (DISTAL_LENGTH - r_d) / 2), radius=r_d, length=DISTAL_LENGTH - r_d),
+    dist_shapes = [Shape("sphere", (0, 0, 0), radius=r_d, inertial=False),
+                   Shape("cylinder", (0, 0, (DISTAL_LENGTH - r_d) / 2), radius=r_d, length=DISTAL_LENGTH - r_d),
                    Shape("sphere", (0, 0, DISTAL_LENGTH - r_d), radius=r_d)]
     meshes["distal.stl"] = capsule(r_d * 0.98, -r_d * 0.5, DISTAL_LENGTH - r_d * 0.02)
     meshes["pad.stl"] = superellipsoid(0.008, 0.008, 0.0006, 4, (0, 0, -0.0005))

@@ -42,9 +42,9 @@ Setup make_setup(bool floating) {
   TablePlacement placement;
   const Eigen::Isometry3d X_WO = place_object_on_table(s.object, placement);
   const double r = 0.034;
-  std::vector<GraspPoseContact> contacts = {{"thumb", X_WO * Eigen::Vector3d(-r, 0, 0.01), Eigen::Vector3d::UnitX()},
-                                            {"F1", X_WO * Eigen::Vector3d(r * 0.94, 0.012, 0.01), -Eigen::Vector3d::UnitX()},
-                                            {"F2", X_WO * Eigen::Vector3d(r * 0.94, -0.012, 0.01), -Eigen::Vector3d::UnitX()}};
+  std::vector<GraspPoseContact> contacts = {{"thumb", X_WO * Eigen::Vector3d(-r, 0, -0.02), Eigen::Vector3d::UnitX()},
+                                            {"F1", X_WO * Eigen::Vector3d(r * 0.94, 0.012, -0.02), -Eigen::Vector3d::UnitX()},
+                                            {"F2", X_WO * Eigen::Vector3d(r * 0.94, -0.012, -0.02), -Eigen::Vector3d::UnitX()}};
   GraspPoseOptions gopt;
   gopt.floor_z_W = placement.table_top_z;
   gopt.solve_arm = !floating;
