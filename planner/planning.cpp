@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 
 #include "objects/error.hpp"
 
@@ -26,6 +27,24 @@ void count_reason(TypeReport& report, const std::string& reason) {
 
 bool accepted(const Quality& q, double min_J) {
   return q.force_closure && (q.J_unbounded || (q.J && *q.J >= min_J));
+}
+
+// The thumb's print turned by `angle` about the virtual primitive's axis (through its origin) and moved out
+// beyond the primitive, so that its ray finds the surface again wherever the turn put it (a box's other face).
+bool displace_thumb(std::vector<FingerPrint>& prints, const Primitive& vp, double angle) {
+  for (FingerPrint& f : prints) {
+    if (f.part != "thumb") continue;
+    const Eigen::Vector3d axis = vp.axis(), origin = vp.origin();
+    const Eigen::Vector3d along = (f.point - origin).dot(axis) * axis;
+    const Eigen::Vector3d radial = f.point - origin - along;
+    if (radial.norm() < 1e-9) return false;  // a cap print: turning it changes nothing
+    const Eigen::AngleAxisd turn(angle, axis);
+    const double out = 1.05 * characteristic_size(vp) / radial.norm();
+    f.point = origin + along + out * (turn * radial);
+    f.axis_direction = (turn * f.axis_direction).normalized();
+    return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -210,6 +229,37 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
           result.rejected.push_back(RejectedSample{std::move(candidate), quality, reason});
           result.rejected_not_force_closure += reason == RejectReason::not_force_closure;
         }
+      }
+    }
+  }
+  if (options.probe_rejected && result.rejected_not_force_closure < options.rejected_wanted) {
+    for (GraspType type : result.types) {
+      const PreformedGrasp pattern = make_preformed_grasp(type, vp, options.hand);
+      if (!pattern.fits()) continue;
+      for (int trial = 0; trial < options.trials && result.rejected_not_force_closure < options.rejected_wanted &&
+                          static_cast<int>(result.rejected.size()) < options.max_rejected;
+           ++trial) {
+        const std::vector<double> params = sample_parameters(pattern, rng);
+        const double turn = (uniform01(rng) < 0.5 ? -1.0 : 1.0) * (30.0 + 60.0 * uniform01(rng)) * std::numbers::pi / 180.0;
+        ++result.samples;
+        FingerPrints prints = lay_finger_prints(pattern, params);
+        if (!prints.valid() || !displace_thumb(prints.prints, vp, turn)) continue;
+        std::optional<std::vector<Contact>> contacts =
+            shoot_finger_prints(object, vp, prints.prints, options.rays, contact_template, nullptr);
+        if (!contacts) continue;
+        const Quality quality = evaluate_quality(*contacts, result.settings, fast);
+        if (quality.force_closure) continue;
+        ++result.probes;
+        GraspCandidate candidate;
+        candidate.type = type;
+        for (std::size_t i = 0; i < params.size(); ++i)
+          candidate.params.push_back(GraspParameter{pattern.parameters[i].name, params[i]});
+        candidate.params.push_back(GraspParameter{"thumb_displacement", turn});
+        candidate.contacts = std::move(*contacts);
+        candidate.settings = result.settings;
+        candidate.trials = 1;
+        result.rejected.push_back(RejectedSample{std::move(candidate), quality, RejectReason::not_force_closure});
+        ++result.rejected_not_force_closure;
       }
     }
   }

@@ -11,7 +11,7 @@
 //     in angle, depth, ...), as in paper Figs. 5 and 10; after an accepted grasp, a fresh uniform sample;
 //  6. after N trials of one grasp type, the next type of the taxonomy.
 // The loop ends when K grasps are accepted (and, if asked, enough not-force-closure samples kept) or every type
-// has had its N trials. Accepted grasps come back ranked
+// has had its N trials; if not-force-closure samples are still short, probe samples follow (PlanOptions). Accepted grasps come back ranked
 // (better_quality: force closure, unbounded J, then J descending); rejected samples (valid contacts, but not
 // force closure or below min_J) are kept, in sampling order, for physics to test both sides of the prediction.
 //
@@ -97,6 +97,11 @@ struct PlanOptions {
   // Physics checks both sides of the prediction: keep sampling (within each type's N trials) until this many
   // not-force-closure samples are kept as well; grasps accepted beyond K meanwhile are dropped.
   int rejected_wanted = 0;
+  // When the patterns' own samples leave rejected_wanted unmet (on exact cylinders, cones and spheres every
+  // preform closes), probe samples: a pattern's prints with the thumb's moved round the primitive's axis by
+  // 30-90 degrees, so that it no longer opposes the fingers. Up to N per type; kept only when not force closure,
+  // with the extra parameter "thumb_displacement" [rad].
+  bool probe_rejected = true;
   HandGeometry hand;
 };
 
@@ -115,8 +120,9 @@ struct PlanResult {
   std::vector<GraspType> types;           // the types to try, in order (reports: the ones tried)
   std::vector<PlannedGrasp> grasps;       // accepted, best first
   std::vector<RejectedSample> rejected;   // in sampling order, at most max_rejected
-  int rejected_total = 0;                 // rejected samples, kept or not
-  int rejected_not_force_closure = 0;     // of the kept ones, those not force closure
+  int rejected_total = 0;                 // samples of the planning loop rejected, kept or not (not the probes)
+  int rejected_not_force_closure = 0;     // of the kept ones (probes included), those not force closure
+  int probes = 0;                         // probe samples kept in `rejected` (PlanOptions::probe_rejected)
   std::vector<TypeReport> reports;        // one per type tried
   int samples = 0;
   int invalid_samples = 0;

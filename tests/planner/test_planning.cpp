@@ -253,6 +253,41 @@ TEST(Planning, CollectsRejectedSamplesWhenAsked) {
   EXPECT_LE(plan(box, options, 21).samples, r.samples);
 }
 
+TEST(Planning, ProbesForRejectedSamplesWhereEveryPreformCloses) {
+  // On an exact cylinder every pinch and spherical preform is force closure: the rejected samples physics needs
+  // come from probes, the thumb turned round the axis away from the fingers.
+  const ObjectModel can = make_primitive_object(test_primitive(PrimitiveKind::cylinder));
+  PlanOptions options;
+  options.grasps = 2;
+  options.rejected_wanted = 4;
+  options.probe_rejected = false;
+  const PlanResult without = plan(can, options, 5);
+  EXPECT_EQ(without.rejected_not_force_closure, 0);
+  options.probe_rejected = true;
+  const PlanResult r = plan(can, options, 5);
+  EXPECT_EQ(r.grasps.size(), 2u);
+  EXPECT_EQ(r.rejected_not_force_closure, 4);
+  EXPECT_EQ(r.probes, 4);
+  for (const RejectedSample& s : r.rejected) {
+    EXPECT_FALSE(s.quality.force_closure);
+    ASSERT_FALSE(s.candidate.params.empty());
+    const GraspParameter& turn = s.candidate.params.back();
+    EXPECT_EQ(turn.name, "thumb_displacement");
+    EXPECT_GE(std::abs(turn.value), 30.0 * std::numbers::pi / 180.0 - 1e-12);
+    EXPECT_LE(std::abs(turn.value), 90.0 * std::numbers::pi / 180.0 + 1e-12);
+    // The contacts are still on the real surface (normals point inward).
+    for (const Contact& c : s.candidate.contacts) {
+      EXPECT_TRUE(contains(*can.primitive, c.position, 1e-9));
+      EXPECT_FALSE(contains(*can.primitive, c.position - 1e-6 * c.normal, 0.0));
+    }
+  }
+  // Deterministic.
+  const PlanResult again = plan(can, options, 5);
+  ASSERT_EQ(again.rejected.size(), r.rejected.size());
+  for (std::size_t i = 0; i < r.rejected.size(); ++i)
+    EXPECT_EQ(again.rejected[i].candidate.contacts[0].position, r.rejected[i].candidate.contacts[0].position);
+}
+
 TEST(Planning, ReSamplingPerturbsThePreviousSample) {
   // Frictionless, three contacts are never force closure: consecutive rejected samples are small steps apart in depth,
   // much closer than independent uniform samples (mean |difference| = range / 3).

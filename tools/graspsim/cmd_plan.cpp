@@ -206,7 +206,7 @@ int run_plan(const PlanArgs& a) {
        {{"total", result.samples},
         {"invalid", result.invalid_samples},
         {"rejected", result.rejected_total},
-        {"rejected_not_force_closure", result.rejected_not_force_closure}}},
+        {"rejected_not_force_closure", result.rejected_not_force_closure}, {"probes", result.probes}}},
       {"rejected", rejected},
       {"robot", robot ? json({{"description", a.robot}, {"name", robot->name}, {"floating_hand", a.floating_hand},
                               {"infeasible", infeasible}})

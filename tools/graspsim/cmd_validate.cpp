@@ -378,7 +378,7 @@ int run_validate(const ValidateArgs& a) {
       {"trials", n},
       {"requested", {{"grasps", sc.grasps}, {"accepted", n_accepted_wanted}, {"rejected", n_rejected_wanted}}},
       {"used", {{"accepted", accepted_used}, {"rejected", rejected_used}}},
-      {"planner", {{"accepted", plan.grasps.size()}, {"rejected_total", plan.rejected_total}, {"samples", plan.samples},
+      {"planner", {{"accepted", plan.grasps.size()}, {"rejected_total", plan.rejected_total}, {"probes", plan.probes}, {"samples", plan.samples},
                    {"extra_samples_for_rejected", extra_samples}}},
       {"confusion",
        {{"predicted_fc_held", fc_held}, {"predicted_fc_dropped", fc_dropped}, {"predicted_non_fc_held", nfc_held},
