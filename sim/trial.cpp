@@ -129,12 +129,24 @@ class TrialRunner {
       }
     }
     {
-      // A finger that touches the object stops closing: its joints become springs pushing with the touch effort
-      // where they touched, so the finger presses but does not keep curling (which squeezes objects out).
+      // A closing joint stops once a link it moves touches the object: it becomes a spring pushing with the touch
+      // effort where it touched, so the finger presses but does not keep curling (which squeezes objects out).
+      // A proximal link touching first stops only the joints up to it: the distal joint closes on until its own
+      // link touches, as a hand wraps rather than levering the object on one edge.
       std::vector<std::vector<int>> fingers = g_.fingers;
       if (fingers.empty())
         for (const auto& [j, sign] : g_.closing_sign) fingers.push_back({j});
-      std::vector<bool> holding(fingers.size(), false);
+      std::map<int, std::vector<int>> moved_bodies;  // closing joint -> bodies of its finger from its child on
+      for (const std::vector<int>& finger : fingers)
+        for (std::size_t k = 0; k < finger.size(); ++k) {
+          const auto it = g_.closing_sign.find(finger[k]);
+          if (it == g_.closing_sign.end() || it->second == 0 || !world_.simulated(finger[k]) ||
+              robot_.joints[finger[k]].mimic)
+            continue;
+          for (std::size_t m = k; m < finger.size(); ++m)
+            if (world_.simulated(finger[m]))
+              moved_bodies[finger[k]].push_back(model_->body_of_link[robot_.joints[finger[m]].child_link]);
+        }
       double still_since = -1.0;
       const double t0 = world_.time();
       while (world_.time() - t0 < ts_.close_max_s) {
@@ -142,20 +154,12 @@ class TrialRunner {
         step();
         const double t = world_.time() - t0;
         const std::vector<int> touching = world_.object_contact_bodies();
-        for (std::size_t f = 0; f < fingers.size(); ++f) {
-          if (holding[f]) continue;
-          bool touch = false;
-          for (int j : fingers[f])
-            if (world_.simulated(j) &&
-                std::count(touching.begin(), touching.end(), model_->body_of_link[robot_.joints[j].child_link]))
-              touch = true;
-          if (!touch) continue;
-          holding[f] = true;
-          for (int j : fingers[f]) {
-            auto it = g_.closing_sign.find(j);
-            if (it == g_.closing_sign.end() || it->second == 0 || !world_.simulated(j) || robot_.joints[j].mimic) continue;
-            hold_spring(j, ts_.touch_effort_fraction / ts_.grip_effort_fraction);
-          }
+        for (auto& [j, bodies] : moved_bodies) {
+          if (springs_.count(j)) continue;
+          const bool touch = std::any_of(bodies.begin(), bodies.end(), [&](int b) {
+            return std::find(touching.begin(), touching.end(), b) != touching.end();
+          });
+          if (touch) hold_spring(j, ts_.touch_effort_fraction / ts_.grip_effort_fraction);
         }
         bool still = true;
         for (const auto& [j, sign] : g_.closing_sign)

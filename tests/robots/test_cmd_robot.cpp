@@ -103,3 +103,26 @@ TEST(CmdRobot, BadInputIsStatus2) {
 
 }  // namespace
 }  // namespace graspsim
+
+namespace graspsim {
+namespace {
+
+// The planner's hand geometry is measured on the robot: graspsim's hand (13.6 cm fingers from a knuckle 9 cm
+// from the thumb, pads 4.2 cm up the 4.6 cm distal) pinches about 10-11 cm below its palm patch and opens wider
+// than its finger bases are apart; the BarrettHand's shorter reach shows too.
+TEST(CmdRobot, PlannerHandGeometryIsMeasuredOnTheRobot) {
+  std::string arguments = GRASPSIM_SOURCE_DIR;
+  arguments += "/robots/graspsim_arm_hand/graspsim_arm_hand.yaml --ik-trials 10";
+  const CommandRun r = run(arguments);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json hand = nlohmann::json::parse(r.out)["planner_hand"];
+  EXPECT_GT(hand["finger_length_m"].get<double>(), 0.09);
+  EXPECT_LT(hand["finger_length_m"].get<double>(), 0.125);  // less than a finger: the pads must face inward
+  EXPECT_GT(hand["max_aperture_m"].get<double>(), 0.09);    // wider than the thumb-to-finger base distance
+  EXPECT_LT(hand["max_aperture_m"].get<double>(), 0.35);
+  EXPECT_NEAR(hand["finger_spacing_m"].get<double>(), 0.05, 0.01);  // F1 and F2 bases 5 cm apart, straight
+  EXPECT_NEAR(hand["palm_width_m"].get<double>(), 0.09, 0.01);
+}
+
+}  // namespace
+}  // namespace graspsim

@@ -117,6 +117,7 @@ int run_plan(const PlanArgs& a) {
   if (!a.robot.empty()) {
     robot = load_robot_description(a.robot, a.package_paths);
     options.grasps = 3 * a.grasps;  // spares: some planned grasps are out of the robot's reach
+    options.hand = hand_geometry(*robot);
   }
 
   std::mt19937_64 rng(a.seed);

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "cli_common.hpp"
+#include "grasp_feasibility.hpp"
 #include "objects/error.hpp"
 #include "robots/hand_description.hpp"
 #include "robots/ik.hpp"
@@ -104,6 +105,11 @@ int run_robot(const RobotArgs& args) {
                  {"normal", vec(d.palm.normal)},
                  {"approach_offset", d.palm.approach_offset},
                  {"patch", {{"center", vec(d.palm.patch_center)}, {"half_size", vec(d.palm.patch_half_size)}}}};
+
+  const HandGeometry hand = hand_geometry(d);
+  out["planner_hand"] = {{"finger_length_m", hand.finger_length}, {"max_aperture_m", hand.max_aperture},
+                         {"finger_spacing_m", hand.finger_spacing}, {"palm_width_m", hand.palm_width},
+                         {"fingertip_width_m", hand.fingertip_width}};
 
   nlohmann::json fingers = nlohmann::json::array();
   int hand_dof = 0, hand_joint_count = 0;

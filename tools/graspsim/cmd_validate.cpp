@@ -138,6 +138,7 @@ int run_validate(const ValidateArgs& a) {
   popt.grasps = std::max(3 * n_accepted_wanted, 6);  // spares replace infeasible grasps
   popt.trials = 60;
   popt.rejected_wanted = std::min(popt.max_rejected, 3 * n_rejected_wanted);  // spares for infeasible ones
+  popt.hand = hand_geometry(desc);
   std::string types_joined;
   for (const std::string& t : sc.types) types_joined += (types_joined.empty() ? "" : ",") + t;
   if (!types_joined.empty()) popt.types = parse_grasp_types(types_joined, sc.file);

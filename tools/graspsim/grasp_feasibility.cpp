@@ -1,8 +1,13 @@
 #include "grasp_feasibility.hpp"
 
+#include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <filesystem>
+#include <numbers>
 #include <stdexcept>
+
+#include "robots/kinematics.hpp"
 
 namespace graspsim::cli {
 
@@ -29,6 +34,86 @@ GraspPose solve_planned_grasp(const RobotDescription& robot, const GraspCandidat
     pose.reason = "arm IK did not converge";
   }
   return pose;
+}
+
+HandGeometry hand_geometry(const RobotDescription& robot) {
+  constexpr int kSteps = 21;  // grid values per closing joint
+  const RobotModel& model = robot.model;
+  const Eigen::VectorXd q0 = robot.apply_preshape("pinch", Eigen::VectorXd::Zero(model.nq));
+  const std::vector<Eigen::Isometry3d> X0 = forward_kinematics(model, q0);
+  const Eigen::Isometry3d X_PW = X0[robot.palm.link].inverse();
+  const Eigen::Vector3d up = robot.palm.normal.normalized();
+  const double patch_height = robot.palm.patch_center.dot(up);
+  struct Pad {
+    Eigen::Vector3d point, normal;  // palm frame; normal out of the pad
+  };
+  auto pad_at = [&](const FingerDescription& f, const Eigen::VectorXd& q) {
+    const std::vector<Eigen::Isometry3d> X = forward_kinematics(model, q);
+    const Eigen::Isometry3d X_PT = X_PW * X[f.tip_link];
+    return Pad{X_PT * f.pad_offset, (X_PT.linear() * f.pad_normal).normalized()};
+  };
+  // Every pad pose of a finger over the grid of its closing joints (spread joints at the preshape).
+  auto sweep = [&](const FingerDescription& f) {
+    std::vector<int> closing;
+    for (std::size_t k = 0; k < f.joints.size(); ++k)
+      if (f.closing_sign[k] != 0 && !model.joints[f.joints[k]].mimic) closing.push_back(f.joints[k]);
+    std::vector<Pad> pads;
+    std::vector<int> index(closing.size(), 0);
+    while (true) {
+      Eigen::VectorXd q = q0;
+      for (std::size_t i = 0; i < closing.size(); ++i) {
+        const Joint& j = model.joints[closing[i]];
+        const double lo = j.lower < j.upper ? j.lower : -std::numbers::pi, hi = j.lower < j.upper ? j.upper : std::numbers::pi;
+        q[j.q_index] = lo + (hi - lo) * index[i] / (kSteps - 1);
+      }
+      pads.push_back(pad_at(f, expand_mimic(model, q)));
+      std::size_t i = 0;
+      while (i < index.size() && ++index[i] == kSteps) index[i++] = 0;
+      if (i == index.size()) break;
+    }
+    return pads;
+  };
+  HandGeometry hand;
+  const FingerDescription* thumb = nullptr;
+  std::vector<const FingerDescription*> others;
+  for (const FingerDescription& f : robot.fingers) {
+    if (f.role == FingerRole::thumb) thumb = &f;
+    else others.push_back(&f);
+  }
+  if (!thumb || others.empty()) return hand;
+  const std::vector<Pad> thumb_pads = sweep(*thumb);
+  double reach = std::numeric_limits<double>::infinity(), aperture = 0.0, base = 0.0;
+  auto sideways_depth = [&](const std::vector<Pad>& pads) {
+    double deepest = 0.0;
+    for (const Pad& p : pads) {
+      Eigen::Vector3d inward = robot.palm.patch_center - p.point;
+      inward -= inward.dot(up) * up;
+      if (std::abs(p.normal.dot(up)) < 0.5 && -p.normal.dot(inward) > 0.0)
+        deepest = std::max(deepest, p.point.dot(up) - patch_height);
+    }
+    return deepest;
+  };
+  reach = std::min(reach, sideways_depth(thumb_pads));
+  for (const FingerDescription* f : others) {
+    const std::vector<Pad> pads = sweep(*f);
+    reach = std::min(reach, sideways_depth(pads));
+    for (const Pad& t : thumb_pads)
+      for (const Pad& p : pads)
+        if (t.normal.dot(p.normal) < -0.8 && (p.point - t.point).dot(t.normal) > 0.0 && (t.point - p.point).dot(p.normal) > 0.0)
+          aperture = std::max(aperture, (p.point - t.point).norm());
+  }
+  for (const FingerDescription& f : robot.fingers) {
+    const Eigen::Vector3d b = X_PW * X0[model.joints[f.joints.front()].child_link].translation() - robot.palm.patch_center;
+    base = std::max(base, (b - b.dot(up) * up).norm());
+  }
+  if (reach > 0.0 && std::isfinite(reach)) hand.finger_length = reach;
+  if (aperture > 0.0) hand.max_aperture = aperture;
+  if (base > 0.0) hand.palm_width = 2.0 * base;
+  if (others.size() >= 2) {
+    const Eigen::VectorXd straight = expand_mimic(model, q0);
+    hand.finger_spacing = (pad_at(*others[0], straight).point - pad_at(*others[1], straight).point).norm();
+  }
+  return hand;
 }
 
 nlohmann::json grasp_pose_json(const RobotDescription& robot, const GraspPose& pose) {
