@@ -65,6 +65,29 @@ TEST(Trial, ForceClosurePinchOnABoxIsHeldThroughLiftGravityAndShake) {
   EXPECT_LT(r.slip_m, 0.01);
 }
 
+// The grip's finger forces cancel on the object (the thumb, opposing two fingers, pushes with their sum), so
+// lifting the box off the table does not shove it across the hand. Every joint at the same share of its
+// effort limit instead (balanced_grip false) sets the ratio by the limits, and the box moves when the table goes.
+TEST(Trial, BalancedGripKeepsTheObjectInPlaceWhenLifted) {
+  auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
+  const TrialGrasp g = testing::top_grasp(*robot, 0.10);
+  auto model = floating_world(robot, box_object({0.025, 0.04, 0.05}), 0.5, g);
+  const testing::TestHandJoints j = testing::test_hand_joints(*robot);
+  TrialSettings settings;
+  settings.gravity_test = settings.shake_test = false;
+  const TrialResult balanced = run_trial(model, g, settings);
+  print("balanced", balanced);
+  ASSERT_TRUE(balanced.held_after_lift);
+  EXPECT_LT(balanced.phases.at(1).slip_m, 0.0005);
+  settings.balanced_grip = false;
+  const TrialResult plain = run_trial(model, g, settings);
+  print("plain", plain);
+  const std::vector<double>& effort = model->joint_effort;
+  EXPECT_NEAR(plain.grip_torque.at(j.thumb_proximal) / (plain.grip_torque.at(j.f1_proximal) + plain.grip_torque.at(j.f2_proximal)),
+              effort[j.thumb_proximal] / (effort[j.f1_proximal] + effort[j.f2_proximal]), 1e-9);
+  EXPECT_GT(plain.phases.at(1).slip_m, 2.0 * balanced.phases.at(1).slip_m);
+}
+
 TEST(Trial, SphericalGraspOnASphereIsHeldThroughLiftGravityAndShake) {
   auto robot = std::make_shared<RobotModel>(testing::make_test_hand(0.045, 0.035));
   const TrialGrasp g = testing::top_grasp(*robot, 0.07, 0.51, 0.0, 0.5);
