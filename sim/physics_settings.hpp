@@ -15,6 +15,13 @@ struct PhysicsSettings {
   bool self_collision = false;  // robot links colliding with each other (adjacent links never do)
   double deep_penetration_m = 0.005;  // a contact deeper than this is counted as physics trouble
   double link_damping = 0.0;    // btMultiBody linear and angular damping (Bullet's default 0.04 is not physical)
+  // Floating base (hand-only mode): before every step its velocity is set to remove this fraction of the error
+  // to its target pose within the step, a stiff servo without constraint rows (a 6-row fixed constraint cost a
+  // quarter of a contact-free step). 0.5: half the error per step, a lag of v dt / 0.5 (0.6 mm at 0.15 m/s).
+  double base_tracking_gain = 0.5;
+  // Spread joints (closing sign 0) are welded at their grasp values for a trial, as a BarrettHand's spread does
+  // not back-drive: two links and two motors fewer (8% of a step). Their loads stay far below their effort.
+  bool lock_spread_joints = true;
 };
 
 }  // namespace graspsim

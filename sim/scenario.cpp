@@ -105,7 +105,9 @@ Scenario load_scenario(const std::string& path) {
     if (p["table_top_z"]) s.table_top_z = get<double>(p["table_top_z"], "table_top_z", path);
   }
   if (const YAML::Node p = root["physics"]) {
-    check_keys(p, {"time_step", "solver_iterations", "gravity", "friction_anchors", "self_collision"}, "physics", path);
+    check_keys(p, {"time_step", "solver_iterations", "gravity", "friction_anchors", "self_collision", "lock_spread_joints",
+                   "base_tracking_gain"},
+               "physics", path);
     if (p["time_step"]) s.physics.time_step_s = positive(p["time_step"], "time_step", path);
     if (p["solver_iterations"]) {
       s.physics.solver_iterations = get<int>(p["solver_iterations"], "solver_iterations", path);
@@ -114,6 +116,12 @@ Scenario load_scenario(const std::string& path) {
     if (p["gravity"]) s.physics.gravity_mps2 = positive(p["gravity"], "gravity", path, true);
     if (p["friction_anchors"]) s.physics.friction_anchors = get<bool>(p["friction_anchors"], "friction_anchors", path);
     if (p["self_collision"]) s.physics.self_collision = get<bool>(p["self_collision"], "self_collision", path);
+    if (p["lock_spread_joints"]) s.physics.lock_spread_joints = get<bool>(p["lock_spread_joints"], "lock_spread_joints", path);
+    if (p["base_tracking_gain"]) {
+      s.physics.base_tracking_gain = positive(p["base_tracking_gain"], "base_tracking_gain", path);
+      if (s.physics.base_tracking_gain > 1.0)
+        throw InputError(path, "'base_tracking_gain' must be in (0, 1]", line_of(p["base_tracking_gain"]));
+    }
   }
   if (const YAML::Node t = root["test"]) {
     TrialSettings& ts = s.trial;

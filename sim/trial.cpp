@@ -499,6 +499,17 @@ class TrialRunner {
 
 }  // namespace
 
+std::map<int, double> spread_joint_values(const TrialGrasp& grasp, const RobotModel& robot) {
+  std::map<int, double> out;
+  for (const auto& [j, q] : grasp.finger_q) {
+    const auto sign = grasp.closing_sign.find(j);
+    if ((sign == grasp.closing_sign.end() || sign->second == 0) && !robot.joints.at(j).mimic &&
+        robot.joints.at(j).type != JointType::fixed)
+      out[j] = q;
+  }
+  return out;
+}
+
 TrialResult run_trial(std::shared_ptr<const WorldModel> model, const TrialGrasp& grasp, const TrialSettings& settings) {
   TrialRunner runner(std::move(model), grasp, settings);
   return runner.run();

@@ -95,6 +95,10 @@ struct TrialResult {
   std::map<int, double> grip_torque;         // closing joint -> grip torque [N m or N], closing direction positive
 };
 
+// The grasp's finger joints that do not close (spread joints), at their grasp values: what
+// WorldModelOptions::locked_joints takes when PhysicsSettings::lock_spread_joints is set.
+std::map<int, double> spread_joint_values(const TrialGrasp& grasp, const RobotModel& robot);
+
 // Runs the trial in a fresh World of the model. Thread-safe (shares only the read-only model).
 TrialResult run_trial(std::shared_ptr<const WorldModel> model, const TrialGrasp& grasp, const TrialSettings& settings);
 

@@ -4,7 +4,6 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
-#include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
@@ -13,10 +12,12 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
 #include "objects/error.hpp"
+#include "robots/kinematics.hpp"
 #include "sim/shapes.hpp"
 
 namespace graspsim {
@@ -259,13 +260,23 @@ WorldModel make_world_model(std::shared_ptr<const RobotModel> robot_ptr, const O
   // with them); X_BL keeps each link's frame in its body's link frame.
   w.body_of_link.assign(robot.links.size(), -1);
   w.X_BL.assign(robot.links.size(), Eigen::Isometry3d::Identity());
+  // Locked joints and their mimic followers, with their values.
+  std::map<int, double> locked = options.locked_joints;
+  for (const auto& [j, value] : options.locked_joints)
+    if (j < 0 || j >= static_cast<int>(robot.joints.size()) || robot.joints[j].type == JointType::fixed)
+      throw std::invalid_argument("make_world_model: cannot lock joint " + std::to_string(j));
+  for (std::size_t j = 0; j < robot.joints.size(); ++j)
+    if (const auto& mimic = robot.joints[j].mimic; mimic && locked.count(mimic->joint))
+      locked[static_cast<int>(j)] = mimic->multiplier * locked[mimic->joint] + mimic->offset;
   for (int link_index : links) {
     const Link& link = robot.links[link_index];
     const int pj = link_index == root ? -1 : link.parent_joint;
-    if (pj >= 0 && robot.joints[pj].type == JointType::fixed) {
-      const int parent_link = robot.joints[pj].parent_link;
+    if (pj >= 0 && (robot.joints[pj].type == JointType::fixed || locked.count(pj))) {
+      const Joint& joint = robot.joints[pj];
+      const int parent_link = joint.parent_link;
       w.body_of_link[link_index] = w.body_of_link[parent_link];
-      w.X_BL[link_index] = w.X_BL[parent_link] * robot.joints[pj].X_PJ;
+      w.X_BL[link_index] = w.X_BL[parent_link] * joint.X_PJ *
+                           (joint.type == JointType::fixed ? Eigen::Isometry3d::Identity() : joint_motion(joint, locked.at(pj)));
       continue;
     }
     SimBody b;
@@ -329,7 +340,8 @@ WorldModel make_world_model(std::shared_ptr<const RobotModel> robot_ptr, const O
     w.joint_effort[j] = e * options.effort_scale;
   }
 
-  ObjectPhysics op = object_physics(object, options.default_density_kg_m3, options.fallback_mass_kg);
+  ObjectPhysics op = options.object_physics ? *options.object_physics
+                                            : object_physics(object, options.default_density_kg_m3, options.fallback_mass_kg);
   w.object_name = object.name;
   w.object_shapes = std::move(op.shapes);
   w.X_OC = op.X_OC;
@@ -377,7 +389,7 @@ struct World::Impl {
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
   std::vector<JointMotor*> motor_of_joint;  // per RobotModel joint, null if none
   std::vector<std::vector<int>> followers;             // per RobotModel joint: mimic followers
-  std::unique_ptr<btMultiBodyFixedConstraint> base_constraint;
+  std::optional<Eigen::Isometry3d> base_target;  // floating base: COM frame pose it is driven to
   struct Limit {
     std::unique_ptr<btMultiBodyJointLimitConstraint> c;
     int link = 0;
@@ -596,14 +608,7 @@ World::World(std::shared_ptr<const WorldModel> model) : model_(std::move(model))
     s.motor_of_joint[j] = motor.get();
     s.constraints.push_back(std::move(motor));
   }
-  if (!fixed) {
-    const Eigen::Isometry3d X_WC = m.X_WB0 * root.X_LC;
-    s.base_constraint = std::make_unique<btMultiBodyFixedConstraint>(
-        s.mb.get(), -1, static_cast<btRigidBody*>(nullptr), btVector3(0, 0, 0), bt(Eigen::Vector3d(X_WC.translation())),
-        btMatrix3x3::getIdentity(), bt(Eigen::Matrix3d(X_WC.linear())));
-    s.base_constraint->setMaxAppliedImpulse(1e3 * dt * 100);
-    s.world->addMultiBodyConstraint(s.base_constraint.get());
-  }
+  if (!fixed) s.base_target = m.X_WB0 * root.X_LC;
   s.update_link_transforms();
 
   // --- object ---
@@ -641,7 +646,6 @@ World::World(std::shared_ptr<const WorldModel> model) : model_(std::move(model))
 
 World::~World() {
   Impl& s = *impl_;
-  if (s.base_constraint) s.world->removeMultiBodyConstraint(s.base_constraint.get());
   for (auto& c : s.constraints) s.world->removeMultiBodyConstraint(c.get());
   for (auto& l : s.limits)
     if (l.active) s.world->removeMultiBodyConstraint(l.c.get());
@@ -656,6 +660,15 @@ long World::steps() const { return impl_->steps; }
 
 void World::step() {
   const double dt = model_->physics.time_step_s;
+  if (impl_->base_target) {
+    // The floating base's velocity, set before the step, removes base_tracking_gain of its pose error within it;
+    // contacts still act on the base during the step.
+    const double gain = model_->physics.base_tracking_gain;
+    const Eigen::Isometry3d X_now = eig(impl_->mb->getBaseWorldTransform());
+    const Eigen::AngleAxisd turn(Eigen::Matrix3d(impl_->base_target->linear() * X_now.linear().transpose()));
+    impl_->mb->setBaseVel(bt(Eigen::Vector3d(gain * (impl_->base_target->translation() - X_now.translation()) / dt)));
+    impl_->mb->setBaseOmega(bt(Eigen::Vector3d(gain * turn.angle() / dt * turn.axis())));
+  }
   impl_->update_limits();
   impl_->world->stepSimulation(dt, 0, dt);
   ++impl_->steps;
@@ -746,10 +759,8 @@ Eigen::Isometry3d World::object_pose() const {
 Eigen::Vector3d World::object_velocity() const { return eig(impl_->object->getLinearVelocity()); }
 
 void World::set_base_target(const Eigen::Isometry3d& X_WB) {
-  if (!impl_->base_constraint) throw std::logic_error("World: set_base_target needs a floating base");
-  const Eigen::Isometry3d X_WC = X_WB * model_->bodies.front().X_LC;
-  impl_->base_constraint->setPivotInB(bt(Eigen::Vector3d(X_WC.translation())));
-  impl_->base_constraint->setFrameInB(bt(Eigen::Matrix3d(X_WC.linear())));
+  if (!impl_->base_target) throw std::logic_error("World: set_base_target needs a floating base");
+  impl_->base_target = X_WB * model_->bodies.front().X_LC;
 }
 
 void World::set_robot_object_collision(bool enabled) {

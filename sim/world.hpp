@@ -47,6 +47,15 @@ struct TableModel {
   double friction = 1.0;  // multiplied by the object's mu (Bullet multiplies the two values)
 };
 
+// Bullet shapes for an object, in its COM frame, plus its mass properties (object_physics below).
+struct ObjectPhysics {
+  std::vector<SimShape> shapes;
+  Eigen::Isometry3d X_OC = Eigen::Isometry3d::Identity();
+  double mass = 0.0;
+  Eigen::Vector3d inertia = Eigen::Vector3d::Zero();
+  int convex_pieces = 0;
+  double volume = 0.0;
+};
 enum class BaseMode { fixed, floating };
 
 struct WorldModelOptions {
@@ -57,6 +66,8 @@ struct WorldModelOptions {
   int floating_root_link = -1;
   Eigen::Isometry3d X_WB_floating = Eigen::Isometry3d::Identity();
   std::vector<int> hand_links;  // RobotModel links that form the hand (friction finger_friction, counted as "hand")
+  // Joints simulated as fixed at these values (RobotModel joint -> value; their mimic followers follow).
+  std::map<int, double> locked_joints;
   std::map<int, double> effort_overrides;  // RobotModel joint -> effort limit [N m or N] replacing the URDF's
   double default_effort = 1.0;             // for joints whose URDF effort is 0 and that have no override
   double effort_scale = 1.0;               // multiplies every effort limit (e.g. a stronger arm)
@@ -72,6 +83,9 @@ struct WorldModelOptions {
   double rolling_friction = 0.0;  // soft-finger model only
   double default_density_kg_m3 = 500.0;  // when the object has neither mass nor density
   double fallback_mass_kg = 0.3;         // when the volume cannot be computed
+  // The object's collision shapes and mass properties prepared once (object_physics below) for many worlds of
+  // the same object: a concave mesh's decomposition is not redone. Null: computed from the object.
+  std::shared_ptr<const ObjectPhysics> object_physics;
 };
 
 struct WorldModel {
@@ -104,15 +118,6 @@ struct WorldModel {
 WorldModel make_world_model(std::shared_ptr<const RobotModel> robot, const ObjectModel& object,
                             const WorldModelOptions& options);
 
-// Bullet shapes for an object, in its COM frame, plus its mass properties (exposed for tests).
-struct ObjectPhysics {
-  std::vector<SimShape> shapes;
-  Eigen::Isometry3d X_OC = Eigen::Isometry3d::Identity();
-  double mass = 0.0;
-  Eigen::Vector3d inertia = Eigen::Vector3d::Zero();
-  int convex_pieces = 0;
-  double volume = 0.0;
-};
 ObjectPhysics object_physics(const ObjectModel& object, double default_density_kg_m3, double fallback_mass_kg);
 
 // Contacts between the object and everything else, at the current step.
@@ -160,7 +165,7 @@ class World {
   Eigen::Isometry3d object_pose() const;        // X_WO
   Eigen::Vector3d object_velocity() const;      // of the COM, in W [m/s]
 
-  // Floating base: the pose the base is driven to (a fixed constraint whose frame moves each step).
+  // Floating base: the pose the base is driven to from the next step on (PhysicsSettings::base_tracking_gain).
   void set_base_target(const Eigen::Isometry3d& X_WB);
   Eigen::Isometry3d base_pose() const;  // X_WB of the root link
 

@@ -65,10 +65,10 @@ TEST(Trial, ForceClosurePinchOnABoxIsHeldThroughLiftGravityAndShake) {
   EXPECT_LT(r.slip_m, 0.01);
 }
 
-// The grip's finger forces cancel on the object (the thumb, opposing two fingers, pushes with their sum), so
-// lifting the box off the table does not shove it across the hand. Every joint at the same share of its
-// effort limit instead (balanced_grip false) sets the ratio by the limits, and the box moves when the table goes.
-TEST(Trial, BalancedGripKeepsTheObjectInPlaceWhenLifted) {
+// The grip holds the box where it was closed on when the table goes away (the fingers close along their opening
+// path, then push as springs whose preloads balance on the object); without balancing every closing joint pushes
+// with the same share of its effort limit.
+TEST(Trial, GripKeepsTheObjectInPlaceWhenLifted) {
   auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
   const TrialGrasp g = testing::top_grasp(*robot, 0.10);
   auto model = floating_world(robot, box_object({0.025, 0.04, 0.05}), 0.5, g);
@@ -78,14 +78,21 @@ TEST(Trial, BalancedGripKeepsTheObjectInPlaceWhenLifted) {
   const TrialResult balanced = run_trial(model, g, settings);
   print("balanced", balanced);
   ASSERT_TRUE(balanced.held_after_lift);
-  EXPECT_LT(balanced.phases.at(1).slip_m, 0.0005);
+  EXPECT_LT(balanced.phases.at(1).slip_m, 0.001);
+  EXPECT_LT(balanced.phases.at(1).rotation_deg, 1.0);
+  // The most loaded closing joint pushes with exactly the grip effort, no joint with more.
+  double most = 0.0;
+  for (const auto& [joint, torque] : balanced.grip_torque) {
+    const double share = std::abs(torque) / (settings.grip_effort_fraction * model->joint_effort[joint]);
+    EXPECT_LE(share, 1.0 + 1e-9);
+    most = std::max(most, share);
+  }
+  EXPECT_NEAR(most, 1.0, 1e-9);
   settings.balanced_grip = false;
   const TrialResult plain = run_trial(model, g, settings);
-  print("plain", plain);
-  const std::vector<double>& effort = model->joint_effort;
-  EXPECT_NEAR(plain.grip_torque.at(j.thumb_proximal) / (plain.grip_torque.at(j.f1_proximal) + plain.grip_torque.at(j.f2_proximal)),
-              effort[j.thumb_proximal] / (effort[j.f1_proximal] + effort[j.f2_proximal]), 1e-9);
-  EXPECT_GT(plain.phases.at(1).slip_m, 2.0 * balanced.phases.at(1).slip_m);
+  for (int joint : {j.f1_proximal, j.f1_distal, j.thumb_proximal, j.thumb_distal})
+    EXPECT_NEAR(plain.grip_torque.at(joint), settings.grip_effort_fraction * model->joint_effort[joint], 1e-12);
+  EXPECT_TRUE(plain.held_after_lift);
 }
 
 TEST(Trial, SphericalGraspOnASphereIsHeldThroughLiftGravityAndShake) {

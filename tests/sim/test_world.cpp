@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "robots/kinematics.hpp"
 #include "sim/shapes.hpp"
 #include "test_hand.hpp"
 
@@ -143,6 +144,64 @@ TEST(World, BaseTargetMovesTheHand) {
   for (int i = 0; i < 1000; ++i) world.step();
   EXPECT_LT((world.base_pose().translation() - target.translation()).norm(), 1e-3);
   EXPECT_LT(Eigen::AngleAxisd(world.base_pose().linear().transpose() * target.linear()).angle(), 0.01);
+}
+
+// Without constraint rows the floating base still follows a moving target closely: a ramp of 0.15 m/s lags by
+// about v dt / base_tracking_gain, and stops on the target.
+TEST(World, FloatingBaseTracksAMovingTarget) {
+  auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translation() = Eigen::Vector3d(0.0, 0.0, 0.5);
+  auto model = std::make_shared<WorldModel>(make_world_model(robot, box_object({0.025, 0.04, 0.05}), floating_options(X_WB)));
+  World world(model);
+  const double dt = model->physics.time_step_s, speed = 0.15;
+  double worst = 0.0;
+  Eigen::Isometry3d target = X_WB;
+  for (int i = 0; i < 500; ++i) {
+    target.translation().z() = 0.5 + speed * dt * (i + 1);
+    world.set_base_target(target);
+    world.step();
+    if (i > 20) worst = std::max(worst, (world.base_pose().translation() - target.translation()).norm());
+  }
+  const double lag = speed * dt / model->physics.base_tracking_gain;
+  EXPECT_LT(worst, 1.5 * lag);
+  for (int i = 0; i < 100; ++i) world.step();
+  EXPECT_LT((world.base_pose().translation() - target.translation()).norm(), 1e-4);
+}
+
+// A locked joint is welded at its value: not simulated, one body fewer, its links where forward kinematics of
+// that value puts them.
+TEST(World, LockedJointsAreWeldedAtTheirValues) {
+  auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
+  const testing::TestHandJoints j = testing::test_hand_joints(*robot);
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translation() = Eigen::Vector3d(0.0, 0.0, 0.5);
+  WorldModelOptions options = floating_options(X_WB);
+  const auto free_model = make_world_model(robot, box_object({0.025, 0.04, 0.05}), options);
+  options.locked_joints = {{j.f1_spread, 0.4}, {j.f2_spread, -0.3}};
+  auto model = std::make_shared<WorldModel>(make_world_model(robot, box_object({0.025, 0.04, 0.05}), options));
+  EXPECT_EQ(model->bodies.size() + 2, free_model.bodies.size());
+  World world(model);
+  EXPECT_FALSE(world.simulated(j.f1_spread));
+  EXPECT_TRUE(world.simulated(j.f1_proximal));
+  world.set_base_target(X_WB);
+  for (int i = 0; i < 200; ++i) world.step();
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(robot->nq);
+  q[robot->joints[j.f1_spread].q_index] = 0.4;
+  q[robot->joints[j.f2_spread].q_index] = -0.3;
+  const std::vector<Eigen::Isometry3d> X = forward_kinematics(*robot, q);
+  const Eigen::Isometry3d X_WP = world.link_pose(robot->link_index("palm"));
+  for (const char* name : {"f1_proximal", "f2_proximal"}) {
+    const int link = robot->link_index(name);
+    const Eigen::Isometry3d expected = X_WP * X[robot->link_index("palm")].inverse() * X[link];
+    EXPECT_LT((world.link_pose(link).translation() - expected.translation()).norm(), 2e-3) << name;
+  }
+  EXPECT_THROW(make_world_model(robot, box_object({0.025, 0.04, 0.05}), [&] {
+                 WorldModelOptions bad = options;
+                 bad.locked_joints = {{static_cast<int>(robot->joints.size()), 0.0}};
+                 return bad;
+               }()),
+               std::invalid_argument);
 }
 
 }  // namespace

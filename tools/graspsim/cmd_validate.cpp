@@ -81,7 +81,9 @@ json physics_json(const PhysicsSettings& p) {
           {"solver_iterations", p.solver_iterations},
           {"gravity_mps2", p.gravity_mps2},
           {"friction_anchors", p.friction_anchors},
-          {"self_collision", p.self_collision}};
+          {"self_collision", p.self_collision},
+          {"base_tracking_gain", p.base_tracking_gain},
+          {"lock_spread_joints", p.lock_spread_joints}};
 }
 
 json trial_settings_json(const TrialSettings& t) {
@@ -240,8 +242,11 @@ int run_validate(const ValidateArgs& a) {
   wopt.table.half_extents = placement.table_half_extents;
   wopt.physics = sc.physics;
   wopt.object_friction = mu;
-  auto base_model = std::make_shared<const WorldModel>(make_world_model(
-      std::make_shared<const RobotModel>(desc.model), object, wopt));
+  // One decomposition of the object for every trial's world.
+  wopt.object_physics = std::make_shared<const ObjectPhysics>(
+      object_physics(object, wopt.default_density_kg_m3, wopt.fallback_mass_kg));
+  const auto robot_model = std::make_shared<const RobotModel>(desc.model);
+  auto base_model = std::make_shared<const WorldModel>(make_world_model(robot_model, object, wopt));
 
   // Run the trials on `jobs` threads; results land by index, so the order never depends on scheduling.
   std::vector<TrialResult> results(trials.size());
@@ -252,11 +257,15 @@ int run_validate(const ValidateArgs& a) {
     for (std::size_t i = next++; i < trials.size(); i = next++) {
       const auto t0 = std::chrono::steady_clock::now();
       try {
+        // A world of its own where the trial changes the model: spread joints welded at its grasp, the floating
+        // hand's start pose.
         std::shared_ptr<const WorldModel> model = base_model;
-        if (floating) {
-          auto copy = std::make_shared<WorldModel>(*base_model);
-          copy->X_WB0 = trials[i].X_WB0;
-          model = copy;
+        if (floating || sc.physics.lock_spread_joints) {
+          WorldModelOptions own = wopt;
+          if (sc.physics.lock_spread_joints) own.locked_joints = spread_joint_values(trials[i].grasp, desc.model);
+          auto m = std::make_shared<WorldModel>(make_world_model(robot_model, object, own));
+          if (floating) m->X_WB0 = trials[i].X_WB0;
+          model = m;
         }
         TrialSettings trial_settings = ts;
         trial_settings.pregrasp_backoff_m = trials[i].pre_grasp_distance_m;

@@ -69,6 +69,7 @@ Setup make_setup(bool floating) {
   wopt.object_xy_W = X_WO.translation().head<2>();
   wopt.table.top_center_W = Eigen::Vector3d(placement.table_center_xy_W.x(), placement.table_center_xy_W.y(), placement.table_top_z);
   wopt.table.half_extents = placement.table_half_extents;
+  if (wopt.physics.lock_spread_joints) wopt.locked_joints = spread_joint_values(g, s.desc.model);  // as validate
   auto model = std::make_shared<WorldModel>(make_world_model(std::make_shared<RobotModel>(s.desc.model), s.object, wopt));
   s.settings.pregrasp_backoff_m = gopt.pre_grasp_distance_m;
   if (floating) {
