@@ -6,7 +6,7 @@ namespace graspsim {
 
 struct PhysicsSettings {
   // Fixed step and solver iterations. 2 ms with 20 iterations holds the paper and regression grasps as 1 ms with
-  // 10 does (the same trials held, penetration 0.1-0.3 mm instead of 0.1-0.2) at ~60% of the cost per simulated
+  // 10 does (the same trials held, penetration 0.1-0.6 mm instead of 0.1-0.2) at ~60% of the cost per simulated
   // second; 2 ms with 10-15 iterations lets cylinders slip out (README, "Physics settings").
   double time_step_s = 0.002;
   int solver_iterations = 20;
