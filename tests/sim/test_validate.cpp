@@ -67,4 +67,29 @@ TEST(Validate, BadInputIsStatusTwo) {
   std::filesystem::remove(bad);
 }
 
+// A scenario whose object exists but whose physics or grip setting is out of range: status 2, and the message
+// names the file and the key, before any trial runs.
+TEST(Validate, BadPhysicsAndGripSettingsNameTheKey) {
+  const auto dir = std::filesystem::temp_directory_path() / ("graspsim_validate_keys_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string object = std::string(GRASPSIM_SOURCE_DIR) + "/objects/examples/box.yaml";
+  const std::pair<const char*, const char*> cases[] = {
+      {"physics: {base_tracking_gain: 2.0}", "base_tracking_gain"},
+      {"physics: {lock_spread_joints: maybe}", "lock_spread_joints"},
+      {"test: {touch_effort_fraction: -0.1}", "touch_effort_fraction"},
+      {"test: {squeeze: 0}", "squeeze"},
+      {"test: {balanced_grip: 3}", "balanced_grip"}};
+  for (const auto& [line, key] : cases) {
+    const auto file = dir / "bad.yaml";
+    std::ofstream(file) << "object: " << object << "\n" << line << "\n";
+    const graspsim::test::CommandResult r =
+        graspsim::test::run_graspsim("validate " + file.string() + " --out " + (dir / "out").string(), dir);
+    EXPECT_EQ(r.status, 2) << line;
+    EXPECT_NE(r.err.find("bad.yaml"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(key), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out" / "results.jsonl")) << line;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
