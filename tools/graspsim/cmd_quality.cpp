@@ -11,6 +11,7 @@
 #include <atomic>
 #include <cmath>
 #include <string>
+#include <initializer_list>
 #include <thread>
 #include <variant>
 #include <vector>
@@ -115,11 +116,22 @@ class CaseReader {
     if (case_index) base_.push_back(*case_index);
   }
 
-  [[noreturn]] void fail(const std::vector<PathStep>& where, const std::string& what) const {
+  // Where a value sits in the case: keys and indices, turned into a PathStep list only when an error is reported
+  // (reading 10,000 cases must not allocate a path per number).
+  using Step = std::variant<const char*, std::size_t>;
+  using Where = std::initializer_list<Step>;
+
+  [[noreturn]] void fail(Where where, const std::string& what, std::optional<std::size_t> element = {}) const {
+    std::vector<PathStep> steps;
+    for (const Step& step : where) {
+      if (const auto* key = std::get_if<const char*>(&step)) steps.emplace_back(std::string(*key));
+      else steps.emplace_back(std::get<std::size_t>(step));
+    }
+    if (element) steps.emplace_back(*element);
     std::vector<PathStep> full = base_;
-    full.insert(full.end(), where.begin(), where.end());
+    full.insert(full.end(), steps.begin(), steps.end());
     std::string name;
-    for (const PathStep& step : where) {
+    for (const PathStep& step : steps) {
       if (const auto* key = std::get_if<std::string>(&step)) name += (name.empty() ? "" : ".") + *key;
       else name += "[" + std::to_string(std::get<std::size_t>(step)) + "]";
     }
@@ -128,23 +140,19 @@ class CaseReader {
     throw InputError(path_, prefix + what, locator_.line_of(full));
   }
 
-  double number(const json& value, const std::vector<PathStep>& where) const {
-    if (!value.is_number()) fail(where, "expected a number, got " + value.dump());
+  double number(const json& value, Where where, std::optional<std::size_t> element = {}) const {
+    if (!value.is_number()) fail(where, "expected a number, got " + value.dump(), element);
     const double x = value.get<double>();
-    if (!std::isfinite(x)) fail(where, "not a finite number");
+    if (!std::isfinite(x)) fail(where, "not a finite number", element);
     return x;
   }
 
-  Eigen::VectorXd vector(const json& value, std::size_t size, const std::vector<PathStep>& where) const {
+  Eigen::VectorXd vector(const json& value, std::size_t size, Where where) const {
     if (!value.is_array()) fail(where, "expected an array of " + std::to_string(size) + " numbers");
     if (value.size() != size)
       fail(where, "expected " + std::to_string(size) + " numbers, got " + std::to_string(value.size()));
     Eigen::VectorXd v(static_cast<Eigen::Index>(size));
-    for (std::size_t i = 0; i < size; ++i) {
-      std::vector<PathStep> at = where;
-      at.emplace_back(i);
-      v[static_cast<Eigen::Index>(i)] = number(value[i], at);
-    }
+    for (std::size_t i = 0; i < size; ++i) v[static_cast<Eigen::Index>(i)] = number(value[i], where, i);
     return v;
   }
 
