@@ -67,7 +67,7 @@ Scenario load_scenario(const std::string& path) {
   Scenario s;
   s.file = path;
   s.name = std::filesystem::path(path).stem().string();
-  check_keys(root, {"name", "object", "robot", "mode", "grasps", "seed", "rejected_fraction", "friction", "types",
+  check_keys(root, {"name", "object", "robot", "mode", "grasps", "seed", "rejected_fraction", "friction", "types", "grasps_per_type",
                     "placement", "physics", "test", "description"},
              "the scenario", path);
   if (!root["object"]) throw InputError(path, "the scenario names no 'object'");
@@ -91,6 +91,7 @@ Scenario load_scenario(const std::string& path) {
       throw InputError(path, "'rejected_fraction' must be in [0, 1]", line_of(root["rejected_fraction"]));
   }
   if (root["friction"]) s.friction = positive(root["friction"], "friction", path, true);
+  if (root["grasps_per_type"]) s.grasps_per_type = get<bool>(root["grasps_per_type"], "grasps_per_type", path);
   if (root["types"]) {
     if (!root["types"].IsSequence()) throw InputError(path, "'types' must be a list", line_of(root["types"]));
     for (const auto& t : root["types"]) s.types.push_back(get<std::string>(t, "types", path));

@@ -10,6 +10,7 @@
 //   rejected_fraction: 0.33       # share of the K trials taken from the planner's rejected (non-FC) samples
 //   friction: 0.5                 # the planner's mu, also the object's friction in physics (default: object's)
 //   types: [pinch, spherical]     # optional grasp types (default: the taxonomy's)
+//   grasps_per_type: false        # true: K trials for each of those types (the paper compares types)
 //   placement: {object_xy: [0.45, 0.0], table_top_z: 0.70}
 //   physics: {time_step: 0.002, solver_iterations: 20, gravity: 9.81, friction_anchors: true,
 //             lock_spread_joints: true, base_tracking_gain: 0.5}
@@ -43,6 +44,7 @@ struct Scenario {
   double rejected_fraction = 1.0 / 3.0;
   std::optional<double> friction;
   std::vector<std::string> types;
+  bool grasps_per_type = false;  // K trials for each type (planned one type at a time) instead of K in all
   Eigen::Vector2d object_xy_W = Eigen::Vector2d(0.50, 0.0);  // = TablePlacement{} (robots/grasp_pose.hpp)
   std::optional<double> table_top_z;  // default: the grasp pose solver's placement
   PhysicsSettings physics;

@@ -9,6 +9,9 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "support/command.hpp"
 
@@ -65,6 +68,32 @@ TEST(Validate, BadInputIsStatusTwo) {
   std::ofstream(bad) << "object: box.yaml\nshake_amplitude: 3\n";
   EXPECT_EQ(run(bad.string() + " --out /tmp/graspsim_never"), 2);
   std::filesystem::remove(bad);
+}
+
+// grasps_per_type: K trials planned for each listed type in turn, tallied per type in the summary.
+TEST(Validate, GraspsPerTypeRunsEveryType) {
+  const auto dir = std::filesystem::temp_directory_path() / ("graspsim_validate_types_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "types.yaml";
+  std::ofstream(file) << "object: " << GRASPSIM_SOURCE_DIR << "/objects/examples/ball.yaml\n"
+                      << "mode: floating_hand\ngrasps: 1\nrejected_fraction: 0\ngrasps_per_type: true\n"
+                      << "types: [spherical, pinch]\n"
+                      << "test: {hold: 0.2, gravity_test: false, shake_test: false}\n";
+  ASSERT_EQ(run(file.string() + " --out " + (dir / "out").string()), 0);
+  const nlohmann::json summary = nlohmann::json::parse(read_file(dir / "out" / "summary.json"));
+  EXPECT_EQ(summary["requested"]["grasps"], 2);
+  EXPECT_EQ(summary["trials"], 2);
+  std::vector<std::string> types;
+  std::istringstream lines(read_file(dir / "out" / "results.jsonl"));
+  for (std::string line; std::getline(lines, line);) types.push_back(nlohmann::json::parse(line)["grasp_type"]);
+  EXPECT_EQ(types, (std::vector<std::string>{"spherical", "pinch"}));
+  for (const char* type : {"spherical", "pinch"}) {
+    ASSERT_TRUE(summary["confusion_by_type"].contains(type)) << type;
+    int trials = 0;
+    for (const auto& [cell, count] : summary["confusion_by_type"][type].items()) trials += count.get<int>();
+    EXPECT_EQ(trials, 1) << type;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 // A scenario whose object exists but whose physics or grip setting is out of range: status 2, and the message

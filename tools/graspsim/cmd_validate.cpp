@@ -132,7 +132,8 @@ int run_validate(const ValidateArgs& a) {
   if (sc.table_top_z) placement.table_top_z = *sc.table_top_z;
   const Eigen::Isometry3d X_WO = place_object_on_table(object, placement);
 
-  // Plan: the best force-closure grasps and the rejected samples, both in planner order.
+  // Plan: the best force-closure grasps and the rejected samples, both in planner order. With grasps_per_type,
+  // K trials for each grasp type in turn (the taxonomy's, or the scenario's list), each type planned on its own.
   const int n_rejected_wanted = static_cast<int>(std::lround(sc.grasps * sc.rejected_fraction));
   const int n_accepted_wanted = sc.grasps - n_rejected_wanted;
   PlanOptions popt;
@@ -143,9 +144,14 @@ int run_validate(const ValidateArgs& a) {
   popt.hand = hand_geometry(desc);
   std::string types_joined;
   for (const std::string& t : sc.types) types_joined += (types_joined.empty() ? "" : ",") + t;
-  if (!types_joined.empty()) popt.types = parse_grasp_types(types_joined, sc.file);
-  std::mt19937_64 plan_rng(sc.seed);
-  const PlanResult plan = plan_grasps(object, default_taxonomy(), popt, plan_rng);
+  const std::vector<GraspType> listed = types_joined.empty() ? std::vector<GraspType>{} : parse_grasp_types(types_joined, sc.file);
+  std::vector<std::vector<GraspType>> groups;
+  if (sc.grasps_per_type) {
+    for (GraspType t : listed.empty() ? default_taxonomy().grasp_types(object.virtual_primitive.primitive.kind) : listed)
+      groups.push_back({t});
+  } else {
+    groups.push_back(listed);
+  }
 
   // Solve grasp poses, in order, until enough feasible ones of each kind.
   GraspPoseOptions gopt;
@@ -201,33 +207,47 @@ int run_validate(const ValidateArgs& a) {
     trials.push_back(std::move(job));
     return true;
   };
-  int accepted_used = 0, rejected_used = 0;
-  for (const PlannedGrasp& pg : plan.grasps) {
-    if (accepted_used >= n_accepted_wanted) break;
-    if (try_candidate(pg.candidate, pg.quality, "accepted")) ++accepted_used;
-  }
-  for (const RejectedSample& rs : plan.rejected) {
-    if (rejected_used >= n_rejected_wanted) break;
-    if (rs.quality.force_closure) continue;  // below-threshold FC samples are not the other side of the prediction
-    if (try_candidate(rs.candidate, rs.quality, "rejected")) ++rejected_used;
-  }
-  // Too few non-force-closure samples (the planning loop often finds force closure at once on primitives): draw
-  // more from the same sampler with a threshold nothing passes, so every sample is kept as rejected.
-  int extra_samples = 0;
-  if (rejected_used < n_rejected_wanted) {
-    PlanOptions more = popt;
-    more.min_J = std::numeric_limits<double>::max();
-    more.grasps = 1;
-    more.trials = 200;
-    more.compute_epsilon = false;
-    std::mt19937_64 more_rng(sc.seed ^ 0x9e3779b97f4a7c15ULL);
-    const PlanResult extra = plan_grasps(object, default_taxonomy(), more, more_rng);
-    extra_samples = extra.samples;
-    for (const RejectedSample& rs : extra.rejected) {
-      if (rejected_used >= n_rejected_wanted) break;
-      if (rs.quality.force_closure) continue;
-      if (try_candidate(rs.candidate, rs.quality, "rejected")) ++rejected_used;
+  int accepted_used = 0, rejected_used = 0, extra_samples = 0;
+  int planner_accepted = 0, planner_rejected = 0, planner_probes = 0, planner_samples = 0;
+  for (std::size_t group = 0; group < groups.size(); ++group) {
+    PlanOptions group_options = popt;
+    group_options.types = groups[group];
+    // The first group plans from the scenario's seed (as without grasps_per_type), the others from their own.
+    std::mt19937_64 plan_rng(sc.seed + 0x9e3779b97f4a7c15ULL * group);
+    const PlanResult plan = plan_grasps(object, default_taxonomy(), group_options, plan_rng);
+    planner_accepted += static_cast<int>(plan.grasps.size());
+    planner_rejected += plan.rejected_total;
+    planner_probes += plan.probes;
+    planner_samples += plan.samples;
+    int accepted_here = 0, rejected_here = 0;
+    for (const PlannedGrasp& pg : plan.grasps) {
+      if (accepted_here >= n_accepted_wanted) break;
+      if (try_candidate(pg.candidate, pg.quality, "accepted")) ++accepted_here;
     }
+    for (const RejectedSample& rs : plan.rejected) {
+      if (rejected_here >= n_rejected_wanted) break;
+      if (rs.quality.force_closure) continue;  // below-threshold FC samples are not the other side of the prediction
+      if (try_candidate(rs.candidate, rs.quality, "rejected")) ++rejected_here;
+    }
+    // Too few non-force-closure samples: draw more from the same sampler with a threshold nothing passes, so every
+    // sample is kept as rejected (probes included where every preform closes).
+    if (rejected_here < n_rejected_wanted) {
+      PlanOptions more = group_options;
+      more.min_J = std::numeric_limits<double>::max();
+      more.grasps = 1;
+      more.trials = 200;
+      more.compute_epsilon = false;
+      std::mt19937_64 more_rng((sc.seed + 0x9e3779b97f4a7c15ULL * group) ^ 0x9e3779b97f4a7c15ULL);
+      const PlanResult extra = plan_grasps(object, default_taxonomy(), more, more_rng);
+      extra_samples += extra.samples;
+      for (const RejectedSample& rs : extra.rejected) {
+        if (rejected_here >= n_rejected_wanted) break;
+        if (rs.quality.force_closure) continue;
+        if (try_candidate(rs.candidate, rs.quality, "rejected")) ++rejected_here;
+      }
+    }
+    accepted_used += accepted_here;
+    rejected_used += rejected_here;
   }
   for (std::size_t i = 0; i < trials.size(); ++i) trials[i].seed = sc.seed * 1000003ULL + i;
 
@@ -306,6 +326,7 @@ int run_validate(const ValidateArgs& a) {
   // results.jsonl
   std::ostringstream lines;
   int fc_held = 0, fc_dropped = 0, nfc_held = 0, nfc_dropped = 0;
+  json by_type = json::object();  // grasp type -> its confusion matrix
   double sim_total = 0.0, wall_total = 0.0;
   struct Bin { double lo, hi; int n = 0, held = 0; };
   std::vector<Bin> j_bins{{0.0, 0.5}, {0.5, 1.0}, {1.0, 2.0}, {2.0, 1e300}};
@@ -317,6 +338,15 @@ int run_validate(const ValidateArgs& a) {
     const bool fc = t.quality.force_closure;
     const bool held = r.held_after_shake;
     (fc ? (held ? fc_held : fc_dropped) : (held ? nfc_held : nfc_dropped))++;
+    {
+      json& tally = by_type[std::string(to_string(t.candidate.type))];
+      const char* cell = fc ? (held ? "predicted_fc_held" : "predicted_fc_dropped")
+                            : (held ? "predicted_non_fc_held" : "predicted_non_fc_dropped");
+      if (tally.is_null())
+        tally = {{"predicted_fc_held", 0}, {"predicted_fc_dropped", 0}, {"predicted_non_fc_held", 0},
+                 {"predicted_non_fc_dropped", 0}};
+      tally[cell] = tally[cell].get<int>() + 1;
+    }
     sim_total += r.sim_time_s;
     wall_total += wall[i];
     if (fc) {
@@ -386,14 +416,18 @@ int run_validate(const ValidateArgs& a) {
       {"friction", mu},
       {"seed", sc.seed},
       {"trials", n},
-      {"requested", {{"grasps", sc.grasps}, {"accepted", n_accepted_wanted}, {"rejected", n_rejected_wanted}}},
+      {"requested", {{"grasps", sc.grasps * static_cast<int>(groups.size())},
+                     {"accepted", n_accepted_wanted * static_cast<int>(groups.size())},
+                     {"rejected", n_rejected_wanted * static_cast<int>(groups.size())},
+                     {"grasps_per_type", sc.grasps_per_type}}},
       {"used", {{"accepted", accepted_used}, {"rejected", rejected_used}}},
-      {"planner", {{"accepted", plan.grasps.size()}, {"rejected_total", plan.rejected_total}, {"probes", plan.probes}, {"samples", plan.samples},
-                   {"extra_samples_for_rejected", extra_samples}}},
+      {"planner", {{"accepted", planner_accepted}, {"rejected_total", planner_rejected}, {"probes", planner_probes},
+                   {"samples", planner_samples}, {"extra_samples_for_rejected", extra_samples}}},
       {"confusion",
        {{"predicted_fc_held", fc_held}, {"predicted_fc_dropped", fc_dropped}, {"predicted_non_fc_held", nfc_held},
         {"predicted_non_fc_dropped", nfc_dropped}}},
       {"agreement_rate", n ? json(double(fc_held + nfc_dropped) / n) : json(nullptr)},
+      {"confusion_by_type", by_type},
       {"success_rate_by_J", j_success},
       {"success_rate_by_epsilon", bins_json(eps_bins)},
       {"infeasible", infeasible},
