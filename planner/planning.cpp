@@ -29,11 +29,11 @@ bool accepted(const Quality& q, double min_J) {
   return q.force_closure && (q.J_unbounded || (q.J && *q.J >= min_J));
 }
 
-// The thumb's print turned by `angle` about the virtual primitive's axis (through its origin) and moved out
+// One finger's print turned by `angle` about the virtual primitive's axis (through its origin) and moved out
 // beyond the primitive, so that its ray finds the surface again wherever the turn put it (a box's other face).
-bool displace_thumb(std::vector<FingerPrint>& prints, const Primitive& vp, double angle) {
+bool displace_print(std::vector<FingerPrint>& prints, const Primitive& vp, const std::string& part, double angle) {
   for (FingerPrint& f : prints) {
-    if (f.part != "thumb") continue;
+    if (f.part != part) continue;
     const Eigen::Vector3d axis = vp.axis(), origin = vp.origin();
     const Eigen::Vector3d along = (f.point - origin).dot(axis) * axis;
     const Eigen::Vector3d radial = f.point - origin - along;
@@ -239,11 +239,15 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
       for (int trial = 0; trial < options.trials && result.rejected_not_force_closure < options.rejected_wanted &&
                           static_cast<int>(result.rejected.size()) < options.max_rejected;
            ++trial) {
+        // The thumb, F1 and F2 in turn: a thumb turned from two fingers breaks a pinch, but F1 and F2 facing each
+        // other (thumb-supported pinch) or three fingers 120 degrees apart need one of the others turned.
+        static const std::string kParts[] = {"thumb", "F1", "F2"};
+        const std::string& part = kParts[trial % 3];
         const std::vector<double> params = sample_parameters(pattern, rng);
-        const double turn = (uniform01(rng) < 0.5 ? -1.0 : 1.0) * (30.0 + 60.0 * uniform01(rng)) * std::numbers::pi / 180.0;
+        const double turn = (uniform01(rng) < 0.5 ? -1.0 : 1.0) * (30.0 + 120.0 * uniform01(rng)) * std::numbers::pi / 180.0;
         ++result.samples;
         FingerPrints prints = lay_finger_prints(pattern, params);
-        if (!prints.valid() || !displace_thumb(prints.prints, vp, turn)) continue;
+        if (!prints.valid() || !displace_print(prints.prints, vp, part, turn)) continue;
         std::optional<std::vector<Contact>> contacts =
             shoot_finger_prints(object, vp, prints.prints, options.rays, contact_template, nullptr);
         if (!contacts) continue;
@@ -254,7 +258,7 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
         candidate.type = type;
         for (std::size_t i = 0; i < params.size(); ++i)
           candidate.params.push_back(GraspParameter{pattern.parameters[i].name, params[i]});
-        candidate.params.push_back(GraspParameter{"thumb_displacement", turn});
+        candidate.params.push_back(GraspParameter{part + "_displacement", turn});
         candidate.contacts = std::move(*contacts);
         candidate.settings = result.settings;
         candidate.trials = 1;

@@ -98,9 +98,9 @@ struct PlanOptions {
   // not-force-closure samples are kept as well; grasps accepted beyond K meanwhile are dropped.
   int rejected_wanted = 0;
   // When the patterns' own samples leave rejected_wanted unmet (on exact cylinders, cones and spheres every
-  // preform closes), probe samples: a pattern's prints with the thumb's moved round the primitive's axis by
-  // 30-90 degrees, so that it no longer opposes the fingers. Up to N per type; kept only when not force closure,
-  // with the extra parameter "thumb_displacement" [rad].
+  // preform closes), probe samples: a pattern's prints with one finger's (the thumb's, F1's, F2's in turn) moved
+  // round the primitive's axis by 30-150 degrees, so that the fingers no longer oppose. Up to N per type; kept
+  // only when not force closure, with the extra parameter "<finger>_displacement" [rad].
   bool probe_rejected = true;
   HandGeometry hand;
 };

@@ -255,7 +255,7 @@ TEST(Planning, CollectsRejectedSamplesWhenAsked) {
 
 TEST(Planning, ProbesForRejectedSamplesWhereEveryPreformCloses) {
   // On an exact cylinder every pinch and spherical preform is force closure: the rejected samples physics needs
-  // come from probes, the thumb turned round the axis away from the fingers.
+  // come from probes, one finger turned round the axis away from the others.
   const ObjectModel can = make_primitive_object(test_primitive(PrimitiveKind::cylinder));
   PlanOptions options;
   options.grasps = 2;
@@ -272,9 +272,10 @@ TEST(Planning, ProbesForRejectedSamplesWhereEveryPreformCloses) {
     EXPECT_FALSE(s.quality.force_closure);
     ASSERT_FALSE(s.candidate.params.empty());
     const GraspParameter& turn = s.candidate.params.back();
-    EXPECT_EQ(turn.name, "thumb_displacement");
+    EXPECT_TRUE(turn.name == "thumb_displacement" || turn.name == "F1_displacement" || turn.name == "F2_displacement")
+        << turn.name;
     EXPECT_GE(std::abs(turn.value), 30.0 * std::numbers::pi / 180.0 - 1e-12);
-    EXPECT_LE(std::abs(turn.value), 90.0 * std::numbers::pi / 180.0 + 1e-12);
+    EXPECT_LE(std::abs(turn.value), 150.0 * std::numbers::pi / 180.0 + 1e-12);
     // The contacts are still on the real surface (normals point inward).
     for (const Contact& c : s.candidate.contacts) {
       EXPECT_TRUE(contains(*can.primitive, c.position, 1e-9));
