@@ -930,21 +930,54 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& gras
       g.margins.push_back({model.joints[hand.free_joint[i]].name, g.q[qi], m});
       g.min_margin = std::min(g.min_margin, m);
     }
-    // 1. reachability of the finger contacts
+    // 1. reachability of the finger contacts. A pad off its contact is explained by the polish without the
+    // penetration penalty (the pads onto their contacts, the object ignored): a pad that does not reach its
+    // contact even so is the limit (its joint at a limit, if one is); when every pad reaches, keeping the hand out
+    // of the object moved this one off, and the reason is that penetration (e.g. a one-DOF finger whose pad meets
+    // its contact only tilted, the link beyond the pad sinking in).
     for (const FingerTarget& t : p.fingers) {
       const ContactResidual& cr = g.residuals[t.contact];
       if (cr.distance_m <= options.max_residual_m) continue;
-      std::string at_limit;
-      const FingerDescription& finger = desc.fingers[t.finger];
-      for (std::size_t i = 0; i < hand.free_q.size() && at_limit.empty(); ++i) {
-        if (std::find(finger.joints.begin(), finger.joints.end(), hand.free_joint[i]) == finger.joints.end()) continue;
-        const int qi = hand.free_q[i];
-        if (g.q[qi] - hand.lower[qi] < 1e-6) at_limit = model.joints[hand.free_joint[i]].name + " at its lower limit";
-        if (hand.upper[qi] - g.q[qi] < 1e-6) at_limit = model.joints[hand.free_joint[i]].name + " at its upper limit";
+      Problem reach = problems[cand.seed];
+      reach.options.normal_weight_m *= 0.1;
+      reach.options.posture_weight_m *= 0.1;
+      const State reached = levenberg_marquardt(reach, solved[cand.seed], std::max(10, options.max_iterations / 5));
+      const auto X1 = hand_poses(hand, reached.q, reached.X_WP);
+      const FingerTarget* worst = nullptr;  // the pad the polish left farthest off its contact, if beyond the limit
+      double worst_m = options.max_residual_m, tilt = 0.0;
+      for (const FingerTarget& f : p.fingers) {
+        Eigen::Vector3d pad, n;
+        finger_pad_in_world(desc, f.finger, X1, pad, n);
+        tilt = std::max(tilt, std::acos(std::clamp(n.dot(f.n_W), -1.0, 1.0)));
+        if ((pad - f.p_W).norm() > worst_m) worst = &f, worst_m = (pad - f.p_W).norm();
       }
-      reason = (at_limit.empty() ? "unreachable contact: the " : "joint limit: " + at_limit + " leaves the ") +
-               finger.name + " pad " + mm(cr.distance_m) + " from its contact (max " + mm(options.max_residual_m) +
-               ")";
+      std::string link;
+      const double depth = worst ? 0.0 : deepest(fine, X1, geo, model, &link);
+      const FingerTarget& named = worst ? *worst : t;
+      const Eigen::VectorXd& q_named = worst ? reached.q : g.q;
+      std::string at_limit;
+      const FingerDescription& finger = desc.fingers[named.finger];
+      for (std::size_t i = 0; i < hand.free_q.size() && at_limit.empty(); ++i) {
+        // the free joint is the finger's own, or one a finger joint mimics (a spread shared with another finger)
+        const int free = hand.free_joint[i];
+        if (std::none_of(finger.joints.begin(), finger.joints.end(), [&](int j) {
+              return j == free || (model.joints[j].mimic && model.joints[j].mimic->joint == free);
+            }))
+          continue;
+        const int qi = hand.free_q[i];
+        if (q_named[qi] - hand.lower[qi] < 1e-6) at_limit = model.joints[free].name + " at its lower limit";
+        if (hand.upper[qi] - q_named[qi] < 1e-6) at_limit = model.joints[free].name + " at its upper limit";
+      }
+      const std::string off = finger.name + " pad " + mm(worst ? worst_m : cr.distance_m) + " from its contact";
+      reason = (at_limit.empty() ? "unreachable contact: the " : "joint limit: " + at_limit + " leaves the ") + off +
+               " (max " + mm(options.max_residual_m) + ")";
+      if (!worst && depth > options.max_penetration_m) {
+        char degrees[16];
+        std::snprintf(degrees, sizeof degrees, "%.0f", tilt * 180.0 / kPi);
+        reason = "penetration: with every pad on its contact " + link + " is " + mm(depth) +
+                 " inside the object (max " + mm(options.max_penetration_m) + "; pads up to " + degrees +
+                 " deg off their contact normals); kept out, the " + off;
+      }
       break;
     }
     // 2. palm contacts

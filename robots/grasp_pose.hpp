@@ -24,7 +24,11 @@
 //     with the normal and posture weights divided by 10.
 //  4. Checks, in this order, giving the reason of the first failure: pad residuals (with the joint at its limit,
 //     if one is), the palm touching, penetration, the table, self-collision of the hand, arm IK of the grasp
-//     and of the pre-grasp (backed off 100%, 60% or 30% of pre_grasp_distance_m), arm links in the object. The
+//     and of the pre-grasp (backed off 100%, 60% or 30% of pre_grasp_distance_m), arm links in the object. A pad
+//     off its contact is explained by a polish without the penetration penalty: a pad that does not reach even so
+//     names the limit (a joint at its limit, a spread a finger mimics included); when every pad reaches, the hand
+//     was kept out of the object at the pads' expense and the reason is "penetration: with every pad on its
+//     contact LINK is D inside the object ...". The
 //     first seed passing every check wins; otherwise the first one refined is reported, infeasible.
 // Deterministic (the arm IK's restarts come from a generator seeded with options.seed).
 #include <Eigen/Geometry>

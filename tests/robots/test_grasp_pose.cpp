@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "robot_test_util.hpp"
 #include "robots/kinematics.hpp"
 
 namespace graspsim {
@@ -353,6 +354,35 @@ TEST(GraspPose, PlacementRestsTheObjectOnTheTable) {
   const Eigen::Matrix3d lying = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
   const ObjectModel can = make_primitive_object(Primitive::cylinder(0.035, 0.10));
   EXPECT_NEAR(place_object_on_table(can, {}, lying).translation().z(), 0.70 + 0.035, 1e-6);
+}
+
+// The BarrettHand (WAM testdata): each finger one flexion DOF, F1 and F2 parallel 5 cm apart at spread 0 and only
+// farther apart with spread. Pinching a soup can (6.8 cm) the pads reach their contacts only tilted about 58
+// degrees, so the 2 cm of distal link beyond each pad sinks 15 mm into the can; fingertips closer than 5 cm are
+// beyond the spread's lower limit. The reasons say so (not "unreachable contact: the T pad 16 mm ...").
+std::vector<GraspPoseContact> can_pinch(const Eigen::Isometry3d& X_WO, double radius, double spacing, double z) {
+  const double b = std::sqrt(radius * radius - 0.25 * spacing * spacing);
+  return {contact("thumb", X_WO, {radius, 0, z}, {-1, 0, 0}),
+          contact("F1", X_WO, {-b, 0.5 * spacing, z}, {b, -0.5 * spacing, 0}),
+          contact("F2", X_WO, {-b, -0.5 * spacing, z}, {b, 0.5 * spacing, 0})};
+}
+
+TEST(GraspPose, BarrettHandPinchOfACanNamesThePenetrationAndTheSpreadLimit) {
+  GRASPSIM_REQUIRE_WAM();
+  const RobotDescription d = load_robot_description(test::wam_yaml());
+  const ObjectModel can = make_primitive_object(Primitive::cylinder(0.034, 0.102), "can");
+  const TablePlacement table;
+  const Eigen::Isometry3d X_WO = place_object_on_table(can, table);
+  GraspPoseOptions options;
+  options.floor_z_W = table.table_top_z;
+  options.solve_arm = false;
+  const GraspPose wide = solve_grasp_pose(d, "pinch", can_pinch(X_WO, 0.034, 0.05, 0.01), can, X_WO, options);
+  EXPECT_FALSE(wide.feasible);
+  EXPECT_EQ(wide.reason.rfind("penetration: with every pad on its contact /finger", 0), 0u) << wide.reason;
+  EXPECT_GT(wide.max_residual_m, 0.01);  // kept out of the can, a pad is far from its contact
+  const GraspPose narrow = solve_grasp_pose(d, "pinch", can_pinch(X_WO, 0.034, 0.03, 0.01), can, X_WO, options);
+  EXPECT_FALSE(narrow.feasible);
+  EXPECT_EQ(narrow.reason.rfind("joint limit: /j00 at its lower limit", 0), 0u) << narrow.reason;
 }
 
 }  // namespace
