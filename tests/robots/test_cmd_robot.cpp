@@ -121,7 +121,20 @@ TEST(CmdRobot, PlannerHandGeometryIsMeasuredOnTheRobot) {
   EXPECT_GT(hand["max_aperture_m"].get<double>(), 0.09);    // wider than the thumb-to-finger base distance
   EXPECT_LT(hand["max_aperture_m"].get<double>(), 0.35);
   EXPECT_NEAR(hand["finger_spacing_m"].get<double>(), 0.05, 0.01);  // F1 and F2 bases 5 cm apart, straight
+  // A spread turns a finger about its own axis, swinging its pad (9 mm off the axis) toward the other's.
+  EXPECT_NEAR(hand["fingertip_width_m"].get<double>(), 0.05 - 2 * 0.009, 0.003);
   EXPECT_NEAR(hand["palm_width_m"].get<double>(), 0.09, 0.01);
+}
+
+// The BarrettHand: shorter reach, and a spread that only parts F1 and F2 (never closer than 5 cm).
+TEST(CmdRobot, PlannerHandGeometryOfTheBarrettHand) {
+  GRASPSIM_REQUIRE_WAM();
+  const CommandRun r = run(test::wam_yaml() + " --ik-trials 10");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json hand = nlohmann::json::parse(r.out)["planner_hand"];
+  EXPECT_GT(hand["finger_length_m"].get<double>(), 0.06);
+  EXPECT_LT(hand["finger_length_m"].get<double>(), 0.10);
+  EXPECT_NEAR(hand["fingertip_width_m"].get<double>(), 0.05, 0.003);
 }
 
 }  // namespace

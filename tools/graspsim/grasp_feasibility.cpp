@@ -88,7 +88,7 @@ HandGeometry hand_geometry(const RobotDescription& robot) {
     for (const Pad& p : pads) {
       Eigen::Vector3d inward = robot.palm.patch_center - p.point;
       inward -= inward.dot(up) * up;
-      if (std::abs(p.normal.dot(up)) < 0.5 && -p.normal.dot(inward) > 0.0)
+      if (std::abs(p.normal.dot(up)) < 0.5 && p.normal.dot(inward) > 0.0)
         deepest = std::max(deepest, p.point.dot(up) - patch_height);
     }
     return deepest;
@@ -112,6 +112,28 @@ HandGeometry hand_geometry(const RobotDescription& robot) {
   if (others.size() >= 2) {
     const Eigen::VectorXd straight = expand_mimic(model, q0);
     hand.finger_spacing = (pad_at(*others[0], straight).point - pad_at(*others[1], straight).point).norm();
+    // The closest the two fingers' pads come, straight, over their spread joints' range (a BarrettHand's spread
+    // only parts them: 5 cm), but no closer than the default fingertip width (fingers have a thickness).
+    std::vector<int> spreads;
+    for (const FingerDescription* f : {others[0], others[1]})
+      for (std::size_t k = 0; k < f->joints.size(); ++k)
+        if (f->closing_sign[k] == 0 && !model.joints[f->joints[k]].mimic) spreads.push_back(f->joints[k]);
+    double closest = hand.finger_spacing;
+    std::vector<int> index(spreads.size(), 0);
+    while (!spreads.empty()) {
+      Eigen::VectorXd q = q0;
+      for (std::size_t i = 0; i < spreads.size(); ++i) {
+        const Joint& j = model.joints[spreads[i]];
+        const double lo = j.lower < j.upper ? j.lower : -std::numbers::pi, hi = j.lower < j.upper ? j.upper : std::numbers::pi;
+        q[j.q_index] = lo + (hi - lo) * index[i] / (kSteps - 1);
+      }
+      q = expand_mimic(model, q);
+      closest = std::min(closest, (pad_at(*others[0], q).point - pad_at(*others[1], q).point).norm());
+      std::size_t i = 0;
+      while (i < index.size() && ++index[i] == kSteps) index[i++] = 0;
+      if (i == index.size()) break;
+    }
+    hand.fingertip_width = std::max(hand.fingertip_width, std::min(closest, hand.finger_spacing));
   }
   return hand;
 }

@@ -24,8 +24,9 @@ GraspPose solve_planned_grasp(const RobotDescription& robot, const GraspCandidat
 //                  line), i.e. how far down a hand from the top pinches;
 //   max_aperture   the widest distance between the thumb's pad and a finger's pad facing each other;
 //   finger_spacing the distance between the two fingers' pads, straight;
-//   palm_width     twice the largest distance of a finger's base from the palm patch centre, across the palm.
-// fingertip_width keeps the default. Deterministic.
+//   palm_width     twice the largest distance of a finger's base from the palm patch centre, across the palm;
+//   fingertip_width the closest the two fingers' pads come over their spread range (at least the default).
+// Deterministic.
 HandGeometry hand_geometry(const RobotDescription& robot);
 
 // Summary of a solved grasp pose for JSON output (feasibility, reason, residuals, margins, palm pose, joints).
