@@ -266,7 +266,10 @@ int run_validate(const ValidateArgs& a) {
   wopt.object_physics = std::make_shared<const ObjectPhysics>(
       object_physics(object, wopt.default_density_kg_m3, wopt.fallback_mass_kg));
   const auto robot_model = std::make_shared<const RobotModel>(desc.model);
-  auto base_model = std::make_shared<const WorldModel>(make_world_model(robot_model, object, wopt));
+  // Shared by every trial unless each needs its own (spread joints welded at its grasp, a floating start pose);
+  // built in any case, so that a robot or object Bullet cannot take is reported (status 2) before any trial.
+  const bool own_models = floating || sc.physics.lock_spread_joints;
+  const auto shared_model = std::make_shared<const WorldModel>(make_world_model(robot_model, object, wopt));
 
   // Run the trials on `jobs` threads; results land by index, so the order never depends on scheduling.
   std::vector<TrialResult> results(trials.size());
@@ -279,8 +282,8 @@ int run_validate(const ValidateArgs& a) {
       try {
         // A world of its own where the trial changes the model: spread joints welded at its grasp, the floating
         // hand's start pose.
-        std::shared_ptr<const WorldModel> model = base_model;
-        if (floating || sc.physics.lock_spread_joints) {
+        std::shared_ptr<const WorldModel> model = shared_model;
+        if (own_models) {
           WorldModelOptions own = wopt;
           if (sc.physics.lock_spread_joints) own.locked_joints = spread_joint_values(trials[i].grasp, desc.model);
           auto m = std::make_shared<WorldModel>(make_world_model(robot_model, object, own));

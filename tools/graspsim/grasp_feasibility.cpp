@@ -52,25 +52,34 @@ HandGeometry hand_geometry(const RobotDescription& robot) {
     const Eigen::Isometry3d X_PT = X_PW * X[f.tip_link];
     return Pad{X_PT * f.pad_offset, (X_PT.linear() * f.pad_normal).normalized()};
   };
-  // Every pad pose of a finger over the grid of its closing joints (spread joints at the preshape).
-  auto sweep = [&](const FingerDescription& f) {
-    std::vector<int> closing;
-    for (std::size_t k = 0; k < f.joints.size(); ++k)
-      if (f.closing_sign[k] != 0 && !model.joints[f.joints[k]].mimic) closing.push_back(f.joints[k]);
-    std::vector<Pad> pads;
-    std::vector<int> index(closing.size(), 0);
+  // Calls visit(q) for every point of a kSteps-per-joint grid over the joints' ranges, the rest of q at q0 and
+  // mimic followers derived.
+  auto for_each_grid_point = [&](const std::vector<int>& joints, const auto& visit) {
+    std::vector<int> index(joints.size(), 0);
     while (true) {
       Eigen::VectorXd q = q0;
-      for (std::size_t i = 0; i < closing.size(); ++i) {
-        const Joint& j = model.joints[closing[i]];
+      for (std::size_t i = 0; i < joints.size(); ++i) {
+        const Joint& j = model.joints[joints[i]];
         const double lo = j.lower < j.upper ? j.lower : -std::numbers::pi, hi = j.lower < j.upper ? j.upper : std::numbers::pi;
         q[j.q_index] = lo + (hi - lo) * index[i] / (kSteps - 1);
       }
-      pads.push_back(pad_at(f, expand_mimic(model, q)));
+      visit(expand_mimic(model, q));
       std::size_t i = 0;
       while (i < index.size() && ++index[i] == kSteps) index[i++] = 0;
       if (i == index.size()) break;
     }
+  };
+  // A finger's independent joints that close (closing true) or do not (spread joints).
+  auto finger_joints = [&](const FingerDescription& f, bool closing) {
+    std::vector<int> out;
+    for (std::size_t k = 0; k < f.joints.size(); ++k)
+      if ((f.closing_sign[k] != 0) == closing && !model.joints[f.joints[k]].mimic) out.push_back(f.joints[k]);
+    return out;
+  };
+  // Every pad pose of a finger over the grid of its closing joints (spread joints at the preshape).
+  auto sweep = [&](const FingerDescription& f) {
+    std::vector<Pad> pads;
+    for_each_grid_point(finger_joints(f, true), [&](const Eigen::VectorXd& q) { pads.push_back(pad_at(f, q)); });
     return pads;
   };
   HandGeometry hand;
@@ -114,25 +123,12 @@ HandGeometry hand_geometry(const RobotDescription& robot) {
     hand.finger_spacing = (pad_at(*others[0], straight).point - pad_at(*others[1], straight).point).norm();
     // The closest the two fingers' pads come, straight, over their spread joints' range (a BarrettHand's spread
     // only parts them: 5 cm), but no closer than the default fingertip width (fingers have a thickness).
-    std::vector<int> spreads;
-    for (const FingerDescription* f : {others[0], others[1]})
-      for (std::size_t k = 0; k < f->joints.size(); ++k)
-        if (f->closing_sign[k] == 0 && !model.joints[f->joints[k]].mimic) spreads.push_back(f->joints[k]);
+    std::vector<int> spreads = finger_joints(*others[0], false);
+    for (int j : finger_joints(*others[1], false)) spreads.push_back(j);
     double closest = hand.finger_spacing;
-    std::vector<int> index(spreads.size(), 0);
-    while (!spreads.empty()) {
-      Eigen::VectorXd q = q0;
-      for (std::size_t i = 0; i < spreads.size(); ++i) {
-        const Joint& j = model.joints[spreads[i]];
-        const double lo = j.lower < j.upper ? j.lower : -std::numbers::pi, hi = j.lower < j.upper ? j.upper : std::numbers::pi;
-        q[j.q_index] = lo + (hi - lo) * index[i] / (kSteps - 1);
-      }
-      q = expand_mimic(model, q);
+    for_each_grid_point(spreads, [&](const Eigen::VectorXd& q) {
       closest = std::min(closest, (pad_at(*others[0], q).point - pad_at(*others[1], q).point).norm());
-      std::size_t i = 0;
-      while (i < index.size() && ++index[i] == kSteps) index[i++] = 0;
-      if (i == index.size()) break;
-    }
+    });
     hand.fingertip_width = std::max(hand.fingertip_width, std::min(closest, hand.finger_spacing));
   }
   return hand;
