@@ -1,4 +1,5 @@
 add_library(graspsim_objects
+  grasp.cpp
   primitive.cpp
   mesh.cpp
   ray_caster.cpp

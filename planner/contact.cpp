@@ -6,21 +6,6 @@
 
 namespace graspsim {
 
-std::string_view to_string(ContactModel model) {
-  switch (model) {
-    case ContactModel::frictionless: return "frictionless";
-    case ContactModel::point: return "point";
-    case ContactModel::soft: return "soft";
-  }
-  return "unknown";
-}
-
-std::optional<ContactModel> contact_model_from_string(std::string_view name) {
-  for (ContactModel model : {ContactModel::frictionless, ContactModel::point, ContactModel::soft})
-    if (to_string(model) == name) return model;
-  return std::nullopt;
-}
-
 void tangent_basis(const Eigen::Vector3d& normal, Eigen::Vector3d& t1, Eigen::Vector3d& t2) {
   int least_aligned = 0;
   for (int i = 1; i < 3; ++i)

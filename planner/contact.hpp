@@ -1,5 +1,5 @@
 #pragma once
-// Contacts, friction cones and primitive wrenches.
+// Friction cones and primitive wrenches of contacts (the Contact itself is objects/grasp.hpp).
 //
 // Conventions (a contract: tests outside the project rely on them):
 // - normal n points INTO the object (the direction the finger pushes) and is unit length;
@@ -14,21 +14,9 @@
 #include <optional>
 #include <vector>
 
+#include "objects/grasp.hpp"
+
 namespace graspsim {
-
-enum class ContactModel { frictionless, point, soft };
-
-std::string_view to_string(ContactModel model);
-std::optional<ContactModel> contact_model_from_string(std::string_view name);
-
-struct Contact {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // p_OC, object frame [m]
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();   // unit, pointing into the object, object frame
-  double friction = 0.5;                               // Coulomb mu >= 0
-  ContactModel model = ContactModel::point;
-  double torsional_friction = 0.0;  // soft finger: max torque about n per unit normal force [m] (>= 0)
-  std::string part;                 // hand part making the contact ("thumb", "F1", "F2", "palm", ...), may be empty
-};
 
 // Wrench settings shared by every contact of a grasp.
 struct WrenchSettings {

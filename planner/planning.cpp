@@ -31,7 +31,7 @@ bool accepted(const Quality& q, double min_J) {
 
 // One finger's print turned by `angle` about the virtual primitive's axis (through its origin) and moved out
 // beyond the primitive, so that its ray finds the surface again wherever the turn put it (a box's other face).
-bool displace_print(std::vector<FingerPrint>& prints, const Primitive& vp, const std::string& part, double angle) {
+bool displace_print(std::vector<FingerPrint>& prints, const Primitive& vp, HandPart part, double angle) {
   for (FingerPrint& f : prints) {
     if (f.part != part) continue;
     const Eigen::Vector3d axis = vp.axis(), origin = vp.origin();
@@ -113,7 +113,7 @@ std::optional<std::vector<Contact>> shoot_finger_prints(const ObjectModel& objec
       direction = origin - print.point;
       length = direction.norm();
       if (length < 1e-12) {
-        if (why) *why = print.part + ": finger-print at the origin";
+        if (why) *why = std::string(to_string(print.part)) + ": finger-print at the origin";
         return std::nullopt;
       }
       direction /= length;
@@ -129,11 +129,11 @@ std::optional<std::vector<Contact>> shoot_finger_prints(const ObjectModel& objec
     Ray ray{print.point - margin * direction, direction, length + margin};
     const std::optional<RayHit> hit = cast_ray(object, ray);
     if (!hit) {
-      if (why) *why = print.part + ": ray missed the object";
+      if (why) *why = std::string(to_string(print.part)) + ": ray missed the object";
       return std::nullopt;
     }
     if (hit->normal.dot(direction) >= 0.0) {
-      if (why) *why = print.part + ": ray hit the inside of the surface";
+      if (why) *why = std::string(to_string(print.part)) + ": ray hit the inside of the surface";
       return std::nullopt;
     }
     Contact c = contact_template;
@@ -241,8 +241,7 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
            ++trial) {
         // The thumb, F1 and F2 in turn: a thumb turned from two fingers breaks a pinch, but F1 and F2 facing each
         // other (thumb-supported pinch) or three fingers 120 degrees apart need one of the others turned.
-        static const std::string kParts[] = {"thumb", "F1", "F2"};
-        const std::string& part = kParts[trial % 3];
+        const HandPart part = kHandFingers[trial % 3];
         const std::vector<double> params = sample_parameters(pattern, rng);
         const double turn = (uniform01(rng) < 0.5 ? -1.0 : 1.0) * (30.0 + 120.0 * uniform01(rng)) * std::numbers::pi / 180.0;
         ++result.samples;
@@ -258,7 +257,7 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
         candidate.type = type;
         for (std::size_t i = 0; i < params.size(); ++i)
           candidate.params.push_back(GraspParameter{pattern.parameters[i].name, params[i]});
-        candidate.params.push_back(GraspParameter{part + "_displacement", turn});
+        candidate.params.push_back(GraspParameter{std::string(to_string(part)) + "_displacement", turn});
         candidate.contacts = std::move(*contacts);
         candidate.settings = result.settings;
         candidate.trials = 1;

@@ -9,6 +9,8 @@
 namespace graspsim {
 namespace {
 
+std::string name(HandPart part) { return std::string(to_string(part)); }
+
 using Eigen::Vector3d;
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
@@ -214,21 +216,21 @@ class Layout {
   }
 
   // Side print in direction angle at height z, offset laterally; false (with a reason) when it falls off.
-  bool side(const std::string& part, double z, double angle, double offset) {
+  bool side(HandPart part, double z, double angle, double offset) {
     const Vector3d u(std::cos(angle), std::sin(angle), 0.0);
     const Vector3d t(-std::sin(angle), std::cos(angle), 0.0);
     if (offset != 0.0 && std::abs(offset) > kMaxOffsetFraction * room(z, offset > 0 ? t : Vector3d(-t))) {
-      fail(part + " would fall off the object's side (lateral offset too large here)");
+      fail(name(part) + " would fall off the object's side (lateral offset too large here)");
       return false;
     }
     const Vector3d start = Vector3d(0, 0, z) + offset * t;
     if (!contains(local_, start)) {
-      fail(part + " lies above or below the object");
+      fail(name(part) + " lies above or below the object");
       return false;
     }
     const auto hit = intersect(local_, Ray{start, u, std::numeric_limits<double>::infinity()});
     if (!hit) {
-      fail(part + ": no side surface in its direction");
+      fail(name(part) + ": no side surface in its direction");
       return false;
     }
     const Vector3d axis_point(0, 0, hit->point.z());
@@ -239,7 +241,7 @@ class Layout {
   }
 
   // Print on a cap (the cone's base), pushing along the axis.
-  void cap(const std::string& part, const Vector3d& point, const Vector3d& push) { add(part, point, push); }
+  void cap(HandPart part, const Vector3d& point, const Vector3d& push) { add(part, point, push); }
 
   void fail(std::string why) {
     if (out_.invalid_reason.empty()) out_.invalid_reason = std::move(why);
@@ -251,7 +253,7 @@ class Layout {
     double widest_pair = 0.0;
     for (std::size_t i = 0; i < out_.prints.size(); ++i)
       for (std::size_t j = i + 1; j < out_.prints.size(); ++j)
-        if (out_.prints[i].part != "palm" && out_.prints[j].part != "palm")
+        if (out_.prints[i].part != HandPart::palm && out_.prints[j].part != HandPart::palm)
           widest_pair = std::max(widest_pair, (out_.prints[i].point - out_.prints[j].point).norm());
     if (widest_pair > g_.hand.max_aperture) {
       fail("fingers wider apart than the hand opens (" + metres(g_.hand.max_aperture) + ")");
@@ -261,11 +263,11 @@ class Layout {
     Vector3d palm_centre = Vector3d::Zero();
     int count = 0;
     for (const FingerPrint& f : out_.prints)
-      if (f.part == "palm") palm_centre += f.point, ++count;
+      if (f.part == HandPart::palm) palm_centre += f.point, ++count;
     palm_centre /= std::max(count, 1);
     for (const FingerPrint& f : out_.prints)
-      if (f.part != "palm" && (f.point - palm_centre).norm() > reach(g_.hand))
-        fail(f.part + " is out of the fingers' reach from the palm");
+      if (f.part != HandPart::palm && (f.point - palm_centre).norm() > reach(g_.hand))
+        fail(name(f.part) + " is out of the fingers' reach from the palm");
   }
 
   // Palm patch: 4 side prints in direction angle around height z (axial +-a, lateral +-b).
@@ -274,13 +276,13 @@ class Layout {
     const double b = std::min(g_.hand.palm_width / 4, 0.3 * std::min(room(z, t), room(z, -t)));
     for (double dz : {a, -a})
       for (double dl : {-b, b})
-        if (!side("palm", z + dz, angle, dl)) return;
+        if (!side(HandPart::palm, z + dz, angle, dl)) return;
   }
 
   FingerPrints take() { return std::move(out_); }
 
  private:
-  void add(const std::string& part, const Vector3d& p_P, const Vector3d& dir_P) {
+  void add(HandPart part, const Vector3d& p_P, const Vector3d& dir_P) {
     const Eigen::Isometry3d& X = g_.primitive.pose;
     out_.prints.push_back(FingerPrint{part, X * p_P, (X.linear() * dir_P).normalized()});
   }
@@ -361,17 +363,17 @@ FingerPrints lay_finger_prints(const PreformedGrasp& grasp, std::span<const doub
   switch (grasp.type) {
     case GraspType::pinch: {
       const double half = parameters[2] / 2;
-      L.side("thumb", z, angle, 0.0) && L.side("F1", z, angle + kPi, half) && L.side("F2", z, angle + kPi, -half);
+      L.side(HandPart::thumb, z, angle, 0.0) && L.side(HandPart::finger1, z, angle + kPi, half) && L.side(HandPart::finger2, z, angle + kPi, -half);
       L.check_hand(false);
       break;
     }
     case GraspType::spherical:
-      L.side("thumb", z, angle, 0.0) && L.side("F1", z, angle + kTwoPi / 3, 0.0) &&
-          L.side("F2", z, angle + 2 * kTwoPi / 3, 0.0);
+      L.side(HandPart::thumb, z, angle, 0.0) && L.side(HandPart::finger1, z, angle + kTwoPi / 3, 0.0) &&
+          L.side(HandPart::finger2, z, angle + 2 * kTwoPi / 3, 0.0);
       L.check_hand(false);
       break;
     case GraspType::thumb_supported_pinch:
-      L.side("thumb", z, angle + kPi / 2, 0.0) && L.side("F1", z, angle, 0.0) && L.side("F2", z, angle + kPi, 0.0);
+      L.side(HandPart::thumb, z, angle + kPi / 2, 0.0) && L.side(HandPart::finger1, z, angle, 0.0) && L.side(HandPart::finger2, z, angle + kPi, 0.0);
       L.check_hand(false);
       break;
     case GraspType::palm_supported_pinch: {
@@ -381,13 +383,13 @@ FingerPrints lay_finger_prints(const PreformedGrasp& grasp, std::span<const doub
       if (p.kind == PrimitiveKind::cone) {
         const double across = angle + kPi;
         const double rho = parameters[3];
-        const bool ok = L.side("F1", z, across, half) && L.side("F2", z, across, -half);
-        if (ok) L.cap("thumb", Vector3d(rho * std::cos(across), rho * std::sin(across), -p.height / 2), Vector3d::UnitZ());
+        const bool ok = L.side(HandPart::finger1, z, across, half) && L.side(HandPart::finger2, z, across, -half);
+        if (ok) L.cap(HandPart::thumb, Vector3d(rho * std::cos(across), rho * std::sin(across), -p.height / 2), Vector3d::UnitZ());
         if (ok) L.palm(z, angle, std::min(grasp.hand.palm_width / 4, 0.1 * H));
       } else {
         const double wrap = parameters[3];
-        const bool ok = L.side("thumb", z, angle + kPi - wrap, 0.0) && L.side("F1", z + half, angle + kPi + wrap, 0.0) &&
-                        L.side("F2", z - half, angle + kPi + wrap, 0.0);
+        const bool ok = L.side(HandPart::thumb, z, angle + kPi - wrap, 0.0) && L.side(HandPart::finger1, z + half, angle + kPi + wrap, 0.0) &&
+                        L.side(HandPart::finger2, z - half, angle + kPi + wrap, 0.0);
         if (ok) L.palm(z, angle, std::min(grasp.hand.palm_width / 4, 0.15 * H));
       }
       L.check_hand(true);
@@ -397,7 +399,9 @@ FingerPrints lay_finger_prints(const PreformedGrasp& grasp, std::span<const doub
   FingerPrints out = L.take();
   // Thumb, F1, F2 first, then the palm, whatever order they were laid in.
   std::stable_sort(out.prints.begin(), out.prints.end(), [](const FingerPrint& a, const FingerPrint& b) {
-    auto rank = [](const std::string& part) { return part == "thumb" ? 0 : part == "F1" ? 1 : part == "F2" ? 2 : 3; };
+    auto rank = [](HandPart part) {
+      return part == HandPart::thumb ? 0 : part == HandPart::finger1 ? 1 : part == HandPart::finger2 ? 2 : 3;
+    };
     return rank(a.part) < rank(b.part);
   });
   if (!out.valid()) out.prints.clear();

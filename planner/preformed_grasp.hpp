@@ -68,7 +68,7 @@ struct ParameterRange {
 
 // A finger-print on the virtual primitive (paper step 2).
 struct FingerPrint {
-  std::string part;                                      // "thumb", "F1", "F2" or "palm"
+  HandPart part = HandPart::none;                        // thumb, F1, F2 or palm
   Eigen::Vector3d point = Eigen::Vector3d::Zero();       // on the virtual primitive's surface, object frame [m]
   Eigen::Vector3d axis_direction = Eigen::Vector3d::Zero();  // unit, object frame: towards the axis point at the
                                                          // same depth (side prints), along the axis (cap prints)

@@ -16,33 +16,9 @@ extern const char* const kDefaultTaxonomyYaml;
 
 namespace {
 
-std::string known_types() {
-  std::string list;
-  for (GraspType type : kAllGraspTypes) list.append(list.empty() ? "" : ", ").append(to_string(type));
-  return list;
-}
-
 int line_of(const YAML::Node& node) { return node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
 
 }  // namespace
-
-std::string_view to_string(GraspType type) {
-  switch (type) {
-    case GraspType::pinch: return "pinch";
-    case GraspType::spherical: return "spherical";
-    case GraspType::thumb_supported_pinch: return "thumb_supported_pinch";
-    case GraspType::palm_supported_pinch: return "palm_supported_pinch";
-  }
-  return "unknown";
-}
-
-std::optional<GraspType> grasp_type_from_string(std::string_view name) {
-  std::string normal(name);
-  std::replace(normal.begin(), normal.end(), '-', '_');
-  for (GraspType type : kAllGraspTypes)
-    if (to_string(type) == normal) return type;
-  return std::nullopt;
-}
 
 std::vector<GraspType> parse_grasp_types(std::string_view comma_separated, const std::string& file) {
   std::vector<GraspType> types;
@@ -55,7 +31,7 @@ std::vector<GraspType> parse_grasp_types(std::string_view comma_separated, const
     if (item.empty()) throw InputError(file, "empty grasp type in list '" + std::string(comma_separated) + "'");
     const auto type = grasp_type_from_string(item);
     if (!type)
-      throw InputError(file, "unknown grasp type '" + std::string(item) + "' (expected " + known_types() + ")");
+      throw InputError(file, "unknown grasp type '" + std::string(item) + "' (expected " + known_grasp_types() + ")");
     if (std::find(types.begin(), types.end(), *type) != types.end())
       throw InputError(file, "grasp type '" + std::string(item) + "' listed twice");
     types.push_back(*type);
@@ -112,7 +88,7 @@ Taxonomy parse_taxonomy(std::string_view yaml_text, const std::string& file) {
       const auto type = grasp_type_from_string(item.Scalar());
       if (!type)
         throw InputError(file, "unknown grasp type '" + item.Scalar() + "' for " + key.Scalar() + " (expected " +
-                                   known_types() + ")",
+                                   known_grasp_types() + ")",
                          line_of(item));
       auto& list = taxonomy.types[index];
       if (std::find(list.begin(), list.end(), *type) != list.end())

@@ -11,19 +11,11 @@
 #include <string_view>
 #include <vector>
 
+#include "objects/grasp.hpp"
 #include "objects/primitive.hpp"
 
 namespace graspsim {
 
-enum class GraspType { pinch, spherical, thumb_supported_pinch, palm_supported_pinch };
-
-inline constexpr GraspType kAllGraspTypes[] = {GraspType::pinch, GraspType::spherical,
-                                               GraspType::thumb_supported_pinch, GraspType::palm_supported_pinch};
-
-// "pinch", "spherical", "thumb_supported_pinch", "palm_supported_pinch".
-std::string_view to_string(GraspType type);
-// Parses the names above; hyphens may stand for underscores ("thumb-supported-pinch"). nullopt otherwise.
-std::optional<GraspType> grasp_type_from_string(std::string_view name);
 // Parses a comma-separated list ("pinch,spherical"); throws InputError(file, ...) naming an unknown type, an
 // empty entry or a repeated one.
 std::vector<GraspType> parse_grasp_types(std::string_view comma_separated, const std::string& file = "");

@@ -127,9 +127,9 @@ TEST(Planning, ContactsLieOnTheRealSurfaceWithInwardNormals) {
         // Coming from outside against the inward normal, the ray meets the surface right at the contact, and
         // the analytic outward normal there is minus the contact normal.
         const auto hit = intersect(p, Ray{k.position - 0.01 * k.normal, k.normal, 1.0});
-        ASSERT_TRUE(hit) << to_string(kind) << " " << k.part;
-        EXPECT_NEAR(hit->distance, 0.01, 1e-9) << to_string(kind) << " " << k.part;
-        EXPECT_LT((hit->normal + k.normal).norm(), 1e-9) << to_string(kind) << " " << k.part;
+        ASSERT_TRUE(hit) << to_string(kind) << " " << to_string(k.part);
+        EXPECT_NEAR(hit->distance, 0.01, 1e-9) << to_string(kind) << " " << to_string(k.part);
+        EXPECT_LT((hit->normal + k.normal).norm(), 1e-9) << to_string(kind) << " " << to_string(k.part);
         EXPECT_DOUBLE_EQ(k.friction, 0.5);
         EXPECT_EQ(k.model, ContactModel::point);
       }

@@ -23,13 +23,13 @@ Vector3d local(const Primitive& p, const Vector3d& point_O) { return p.pose.inve
 
 const FingerPrint& part(const FingerPrints& f, const std::string& name) {
   for (const FingerPrint& p : f.prints)
-    if (p.part == name) return p;
+    if (to_string(p.part) == name) return p;
   throw std::runtime_error("no print " + name);
 }
 
 int count(const FingerPrints& f, const std::string& name) {
   int n = 0;
-  for (const FingerPrint& p : f.prints) n += p.part == name;
+  for (const FingerPrint& p : f.prints) n += to_string(p.part) == name;
   return n;
 }
 
@@ -81,9 +81,9 @@ TEST(PreformedGrasp, SphericalFingertipsAre120DegreesApartAtOneDepth) {
       const FingerPrints f = lay_finger_prints(g, params);
       ASSERT_TRUE(f.valid()) << f.invalid_reason;
       ASSERT_EQ(f.prints.size(), 3u);
-      EXPECT_EQ(f.prints[0].part, "thumb");
-      EXPECT_EQ(f.prints[1].part, "F1");
-      EXPECT_EQ(f.prints[2].part, "F2");
+      EXPECT_EQ(f.prints[0].part, HandPart::thumb);
+      EXPECT_EQ(f.prints[1].part, HandPart::finger1);
+      EXPECT_EQ(f.prints[2].part, HandPart::finger2);
       const double top = p.kind == PrimitiveKind::box ? 0.06 : p.kind == PrimitiveKind::sphere ? 0.05 : p.height / 2;
       for (int k = 0; k < 3; ++k) {
         const Vector3d a = local(p, f.prints[k].point);
@@ -170,7 +170,7 @@ TEST(PreformedGrasp, PalmSupportedPinchHasPalmContacts) {
       EXPECT_EQ(count(f, "F1"), 1);
       EXPECT_EQ(count(f, "F2"), 1);
       EXPECT_EQ(count(f, "palm"), 4);
-      for (const FingerPrint& print : f.prints) EXPECT_TRUE(contains(p, print.point, 1e-9)) << print.part;
+      for (const FingerPrint& print : f.prints) EXPECT_TRUE(contains(p, print.point, 1e-9)) << to_string(print.part);
       if (p.kind == PrimitiveKind::cone) {
         // The thumb supports the base, pushing along the axis.
         EXPECT_NEAR(local(p, part(f, "thumb").point).z(), -0.07, 1e-12);

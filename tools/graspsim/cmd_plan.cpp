@@ -59,7 +59,7 @@ json candidate_json(const GraspCandidate& c) {
   for (const GraspParameter& p : c.params) params[p.name] = p.value;
   json contacts = json::array();
   for (const Contact& k : c.contacts) {
-    json contact = {{"finger", k.part},
+    json contact = {{"finger", to_string(k.part)},
                     {"position", vec(k.position)},
                     {"normal", vec(k.normal)},
                     {"friction", k.friction},

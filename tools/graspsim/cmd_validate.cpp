@@ -68,7 +68,7 @@ int hand_root_link(const RobotDescription& d) {
 json contacts_json(const std::vector<Contact>& contacts) {
   json a = json::array();
   for (const Contact& c : contacts)
-    a.push_back({{"part", c.part},
+    a.push_back({{"part", to_string(c.part)},
                  {"position", {c.position.x(), c.position.y(), c.position.z()}},
                  {"normal", {c.normal.x(), c.normal.y(), c.normal.z()}},
                  {"friction", c.friction}});

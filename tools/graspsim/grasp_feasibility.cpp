@@ -19,7 +19,7 @@ std::string default_robot_path() {
 GraspPose solve_planned_grasp(const RobotDescription& robot, const GraspCandidate& candidate, const ObjectModel& object,
                               const Eigen::Isometry3d& X_WO, const GraspPoseOptions& options) {
   std::vector<GraspPoseContact> contacts;
-  for (const Contact& c : candidate.contacts) contacts.push_back({c.part, X_WO * c.position, X_WO.linear() * c.normal});
+  for (const Contact& c : candidate.contacts) contacts.push_back({std::string(to_string(c.part)), X_WO * c.position, X_WO.linear() * c.normal});
   GraspPose pose;
   try {
     pose = solve_grasp_pose(robot, std::string(to_string(candidate.type)), contacts, object, X_WO, options);
