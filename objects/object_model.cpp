@@ -1,7 +1,5 @@
 #include "objects/object_model.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -10,6 +8,7 @@
 #include <set>
 
 #include "objects/error.hpp"
+#include "objects/yaml_reader.hpp"
 
 namespace graspsim {
 namespace {
@@ -20,66 +19,16 @@ using Eigen::Vector3d;
 // Reads one object YAML file; every error names the file and, where yaml-cpp knows it, the line.
 class ObjectFileReader {
  public:
-  explicit ObjectFileReader(std::string path) : path_(std::move(path)) {}
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& what) const {
-    const int line = node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
-    throw InputError(path_, what, line);
-  }
-
-  void require_map(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsMap()) fail(node, what + " must be a mapping");
-  }
-
-  void allow_keys(const YAML::Node& map, std::initializer_list<const char*> keys, const std::string& where) const {
-    for (const auto& entry : map) {
-      const std::string key = entry.first.as<std::string>();
-      if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; })) {
-        std::string message = "unknown key '" + key + "' in " + where + " (allowed:";
-        for (const char* k : keys) message.append(" ").append(k);
-        fail(entry.first, message + ")");
-      }
-    }
-  }
-
-  double number(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar()) fail(node, what + " must be a number");
-    double value;
-    if (!YAML::convert<double>::decode(node, value) || !std::isfinite(value))
-      fail(node, what + " must be a finite number, got '" + node.Scalar() + "'");
-    return value;
-  }
-
-  double positive(const YAML::Node& node, const std::string& what) const {
-    const double value = number(node, what);
-    if (!(value > 0)) fail(node, what + " must be positive, got " + node.Scalar());
-    return value;
-  }
-
-  Vector3d vector3(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsSequence() || node.size() != 3) fail(node, what + " must be a list of 3 numbers");
-    return Vector3d(number(node[0], what + "[0]"), number(node[1], what + "[1]"), number(node[2], what + "[2]"));
-  }
-
-  std::string text(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar()) fail(node, what + " must be a string");
-    return node.Scalar();
-  }
-
-  YAML::Node required(const YAML::Node& map, const char* key, const std::string& where) const {
-    const YAML::Node node = map[key];
-    if (!node) fail(map, where + " needs '" + key + "'");
-    return node;
-  }
+  explicit ObjectFileReader(std::string path) : y_(std::move(path)) {}
 
   Eigen::Isometry3d pose(const YAML::Node& node) const {
-    require_map(node, "pose");
-    allow_keys(node, {"xyz", "rpy"}, "pose");
+    y_.require_map(node, "pose");
+    y_.allow_keys(node, {"xyz", "rpy"}, "pose");
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    if (node["xyz"]) X.translation() = vector3(node["xyz"], "pose.xyz");
+    if (node["xyz"]) X.translation() = y_.vector<3>(node["xyz"], "pose.xyz");
     if (node["rpy"]) {
       // URDF convention: fixed-axis roll about x, then pitch about y, then yaw about z [rad].
-      const Vector3d rpy = vector3(node["rpy"], "pose.rpy");
+      const Vector3d rpy = y_.vector<3>(node["rpy"], "pose.rpy");
       X.linear() = (Eigen::AngleAxisd(rpy.z(), Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vector3d::UnitY()) *
                     Eigen::AngleAxisd(rpy.x(), Vector3d::UnitX()))
                        .toRotationMatrix();
@@ -88,102 +37,90 @@ class ObjectFileReader {
   }
 
   Primitive primitive(const YAML::Node& node) const {
-    require_map(node, "primitive");
-    const YAML::Node type_node = required(node, "type", "primitive");
-    const std::string type = text(type_node, "primitive.type");
+    y_.require_map(node, "primitive");
+    const YAML::Node type_node = y_.required(node, "type", "primitive");
+    const std::string type = y_.text(type_node, "primitive.type");
     const auto kind = primitive_kind_from_string(type);
-    if (!kind) fail(type_node, "unknown primitive type '" + type + "' (expected box, sphere, cylinder or cone)");
+    if (!kind) y_.fail(type_node, "unknown primitive type '" + type + "' (expected box, sphere, cylinder or cone)");
     const Eigen::Isometry3d X = node["pose"] ? pose(node["pose"]) : Eigen::Isometry3d::Identity();
     Primitive p;
     switch (*kind) {
       case PrimitiveKind::box: {
-        allow_keys(node, {"type", "half_extents", "pose"}, "box");
-        const YAML::Node h = required(node, "half_extents", "box");
-        const Vector3d half = vector3(h, "half_extents");
+        y_.allow_keys(node, {"type", "half_extents", "pose"}, "box");
+        const YAML::Node h = y_.required(node, "half_extents", "box");
+        const Vector3d half = y_.vector<3>(h, "half_extents");
         for (int k = 0; k < 3; ++k)
-          if (!(half[k] > 0)) fail(h, "half_extents[" + std::to_string(k) + "] must be positive");
+          if (!(half[k] > 0)) y_.fail(h, "half_extents[" + std::to_string(k) + "] must be positive");
         p = Primitive::box(half, X);
         break;
       }
       case PrimitiveKind::sphere:
-        allow_keys(node, {"type", "radius", "pose"}, "sphere");
-        p = Primitive::sphere(positive(required(node, "radius", "sphere"), "radius"), X);
+        y_.allow_keys(node, {"type", "radius", "pose"}, "sphere");
+        p = Primitive::sphere(y_.positive(y_.required(node, "radius", "sphere"), "radius"), X);
         break;
       case PrimitiveKind::cylinder:
       case PrimitiveKind::cone:
-        allow_keys(node, {"type", "radius", "height", "pose"}, type);
+        y_.allow_keys(node, {"type", "radius", "height", "pose"}, type);
         p = *kind == PrimitiveKind::cylinder
-                ? Primitive::cylinder(positive(required(node, "radius", type), "radius"),
-                                      positive(required(node, "height", type), "height"), X)
-                : Primitive::cone(positive(required(node, "radius", type), "radius"),
-                                  positive(required(node, "height", type), "height"), X);
+                ? Primitive::cylinder(y_.positive(y_.required(node, "radius", type), "radius"),
+                                      y_.positive(y_.required(node, "height", type), "height"), X)
+                : Primitive::cone(y_.positive(y_.required(node, "radius", type), "radius"),
+                                  y_.positive(y_.required(node, "height", type), "height"), X);
         break;
     }
-    validate(p, path_);
+    validate(p, y_.file());
     return p;
   }
 
   ObjectModel read() const {
-    std::error_code ec;
-    if (!fs::is_regular_file(path_, ec)) throw InputError(path_, "object file not found");
-    YAML::Node root;
-    try {
-      root = YAML::LoadFile(path_);
-    } catch (const YAML::ParserException& e) {
-      throw InputError(path_, "malformed YAML: " + e.msg, e.mark.line >= 0 ? e.mark.line + 1 : 0);
-    } catch (const YAML::Exception& e) {
-      throw InputError(path_, std::string("cannot read: ") + e.what());
-    }
-    if (!root.IsMap()) throw InputError(path_, "an object file must be a YAML mapping (primitive: or mesh:)");
-    allow_keys(root, {"name", "primitive", "mesh", "mass", "density", "friction"}, "object file");
+    const YAML::Node root = y_.load("object file not found");
+    if (!root.IsMap()) throw InputError(y_.file(), "an object file must be a YAML mapping (primitive: or mesh:)");
+    y_.allow_keys(root, {"name", "primitive", "mesh", "mass", "density", "friction"}, "object file");
     if (static_cast<bool>(root["primitive"]) == static_cast<bool>(root["mesh"]))
-      throw InputError(path_, "an object file needs exactly one of 'primitive' and 'mesh'");
+      throw InputError(y_.file(), "an object file needs exactly one of 'primitive' and 'mesh'");
 
-    const std::string name = root["name"] ? text(root["name"], "name") : fs::path(path_).stem().string();
+    const std::string name = root["name"] ? y_.text(root["name"], "name") : fs::path(y_.file()).stem().string();
     ObjectModel object;
     if (root["primitive"]) {
       object = make_primitive_object(primitive(root["primitive"]), name);
     } else {
       const YAML::Node m = root["mesh"];
-      require_map(m, "mesh");
-      allow_keys(m, {"path", "scale", "virtual_primitive"}, "mesh");
-      const YAML::Node path_node = required(m, "path", "mesh");
-      const fs::path relative = text(path_node, "mesh.path");
-      const fs::path mesh_path = relative.is_absolute() ? relative : fs::path(path_).parent_path() / relative;
+      y_.require_map(m, "mesh");
+      y_.allow_keys(m, {"path", "scale", "virtual_primitive"}, "mesh");
+      const YAML::Node path_node = y_.required(m, "path", "mesh");
+      const fs::path relative = y_.text(path_node, "mesh.path");
+      const fs::path mesh_path = relative.is_absolute() ? relative : fs::path(y_.file()).parent_path() / relative;
       Vector3d scale = Vector3d::Ones();
       if (const YAML::Node s = m["scale"]) {
         if (s.IsSequence()) {
-          scale = vector3(s, "mesh.scale");
+          scale = y_.vector<3>(s, "mesh.scale");
           for (int k = 0; k < 3; ++k)
-            if (!(scale[k] > 0)) fail(s, "mesh.scale[" + std::to_string(k) + "] must be positive");
+            if (!(scale[k] > 0)) y_.fail(s, "mesh.scale[" + std::to_string(k) + "] must be positive");
         } else {
-          scale = Vector3d::Constant(positive(s, "mesh.scale"));
+          scale = Vector3d::Constant(y_.positive(s, "mesh.scale"));
         }
       }
       std::optional<PrimitiveKind> forced;
       if (const YAML::Node vp = m["virtual_primitive"]) {
-        const std::string kind = text(vp, "mesh.virtual_primitive");
+        const std::string kind = y_.text(vp, "mesh.virtual_primitive");
         forced = primitive_kind_from_string(kind);
-        if (!forced) fail(vp, "unknown virtual_primitive '" + kind + "' (expected box, sphere, cylinder or cone)");
+        if (!forced) y_.fail(vp, "unknown virtual_primitive '" + kind + "' (expected box, sphere, cylinder or cone)");
       }
+      std::error_code ec;
       if (!fs::is_regular_file(mesh_path, ec))
-        fail(path_node, "mesh file '" + mesh_path.string() + "' not found");
+        y_.fail(path_node, "mesh file '" + mesh_path.string() + "' not found");
       auto mesh = std::make_shared<const TriangleMesh>(load_mesh(mesh_path.string(), scale));
       object = make_mesh_object(std::move(mesh), name, forced);
     }
-    object.source = path_;
-    if (const YAML::Node n = root["mass"]) object.mass_kg = positive(n, "mass");
-    if (const YAML::Node n = root["density"]) object.density_kg_m3 = positive(n, "density");
-    if (const YAML::Node n = root["friction"]) {
-      const double mu = number(n, "friction");
-      if (mu < 0) fail(n, "friction must not be negative, got " + n.Scalar());
-      object.friction = mu;
-    }
+    object.source = y_.file();
+    if (const YAML::Node n = root["mass"]) object.mass_kg = y_.positive(n, "mass");
+    if (const YAML::Node n = root["density"]) object.density_kg_m3 = y_.positive(n, "density");
+    if (const YAML::Node n = root["friction"]) object.friction = y_.non_negative(n, "friction");
     return object;
   }
 
  private:
-  std::string path_;
+  YamlReader y_;
 };
 
 std::string lower_extension(const std::string& path) {

@@ -1,13 +1,12 @@
 #include "planner/taxonomy.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <sstream>
 
 #include "objects/error.hpp"
+#include "objects/yaml_reader.hpp"
 
 namespace graspsim {
 
@@ -16,7 +15,7 @@ extern const char* const kDefaultTaxonomyYaml;
 
 namespace {
 
-int line_of(const YAML::Node& node) { return node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
+int line_of(const YAML::Node& node) { return YamlReader::line_of(node); }
 
 }  // namespace
 
@@ -53,12 +52,8 @@ const Taxonomy& default_taxonomy() {
 }
 
 Taxonomy parse_taxonomy(std::string_view yaml_text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(yaml_text));
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file, "malformed YAML: " + e.msg, e.mark.line >= 0 ? e.mark.line + 1 : 0);
-  }
+  const YamlReader reader(file);
+  const YAML::Node root = reader.parse(yaml_text);
   if (!root.IsDefined() || root.IsNull()) throw InputError(file, "taxonomy is empty (expected a mapping such as "
                                                                  "'box: [pinch, thumb_supported_pinch]')");
   if (!root.IsMap())
