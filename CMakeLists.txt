@@ -12,12 +12,13 @@ endif()
 option(GRASPSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GRASPSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GRASPSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(GRASPSIM_WERROR "Treat compiler warnings as errors (CI)" OFF)
 set(GRASPSIM_TESTDATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/testdata"
     CACHE PATH "Third-party test data (robot URDFs, YCB meshes); tests that need it skip when absent")
 
 # Warnings apply to our targets only (not to third-party headers, which are SYSTEM includes).
 add_library(graspsim_warnings INTERFACE)
-target_compile_options(graspsim_warnings INTERFACE -Wall -Wextra -Wpedantic)
+target_compile_options(graspsim_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${GRASPSIM_WERROR}>:-Werror>)
 if(GRASPSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

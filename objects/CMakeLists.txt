@@ -8,6 +8,7 @@ add_library(graspsim_objects
   solid_inertia.cpp
   yaml_reader.cpp
 )
+add_library(graspsim::objects ALIAS graspsim_objects)
 target_include_directories(graspsim_objects PUBLIC ${GRASPSIM_INCLUDE_ROOT})
 target_link_libraries(graspsim_objects
   PUBLIC Eigen3::Eigen

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "objects/error.hpp"
+#include "objects/grasp.hpp"
 #include "objects/yaml_reader.hpp"
 
 namespace graspsim {
@@ -167,6 +168,8 @@ std::optional<RayHit> cast_ray(const ObjectModel& object, const Ray& ray) {
   if (object.ray_caster) return object.ray_caster->intersect(ray);
   return std::nullopt;
 }
+
+double surface_friction(const ObjectModel& object) { return object.friction.value_or(kDefaultFriction); }
 
 double object_volume(const ObjectModel& object) {
   if (object.primitive) return volume(*object.primitive);

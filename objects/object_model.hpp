@@ -53,4 +53,7 @@ std::optional<RayHit> cast_ray(const ObjectModel& object, const Ray& ray);
 // Volume of the real object [m^3].
 double object_volume(const ObjectModel& object);
 
+// The Coulomb mu of the object's surface: its file's `friction`, else kDefaultFriction (objects/grasp.hpp).
+double surface_friction(const ObjectModel& object);
+
 }  // namespace graspsim

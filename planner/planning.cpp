@@ -153,7 +153,7 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
   result.virtual_primitive = object.virtual_primitive;
   const Primitive& vp = object.virtual_primitive.primitive;
   result.settings = planning_wrench_settings(vp, options.cone_edges);
-  result.friction = options.friction ? *options.friction : object.friction.value_or(0.5);
+  result.friction = options.friction ? *options.friction : surface_friction(object);
   result.types = options.types.empty() ? taxonomy.grasp_types(vp.kind) : options.types;
 
   Contact contact_template;

@@ -87,7 +87,7 @@ struct PlanOptions {
   int trials = 50;               // N: samples per grasp type (>= 1)
   int grasps = 5;                // K: accepted grasps to collect (>= 1)
   double min_J = 0.1;            // J threshold of step 5 (an unbounded J always passes)
-  std::optional<double> friction;  // mu of every contact; default: the object's friction, else 0.5
+  std::optional<double> friction;  // mu of every contact; default: surface_friction(object)
   int cone_edges = 8;            // friction cone edges (>= 3)
   ContactModel contact_model = ContactModel::point;
   double torsional_friction = 0.0;  // soft contacts only [m]
@@ -116,7 +116,7 @@ struct PlanTiming {
 struct PlanResult {
   PrimitiveFit virtual_primitive;
   WrenchSettings settings;
-  double friction = 0.5;
+  double friction = kDefaultFriction;
   std::vector<GraspType> types;           // the types to try, in order (reports: the ones tried)
   std::vector<PlannedGrasp> grasps;       // accepted, best first
   std::vector<RejectedSample> rejected;   // in sampling order, at most max_rejected

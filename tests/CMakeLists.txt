@@ -26,6 +26,8 @@ function(graspsim_add_benchmark name)
 endfunction()
 
 if(GRASPSIM_BUILD_TESTS)
+  add_test(NAME layering_includes
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_includes.cmake)
   add_subdirectory(objects)
   add_subdirectory(planner)
   add_subdirectory(robots)

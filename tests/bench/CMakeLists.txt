@@ -1,6 +1,6 @@
-# Each folder's benchmarks live in their own sub-folder.
-foreach(part objects quality planning robots sim)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
-endforeach()
+# Google Benchmark programs, one folder per module; built, never run by ctest (speed targets are measured by hand).
+add_subdirectory(objects)
+add_subdirectory(quality)
+add_subdirectory(planning)
+add_subdirectory(robots)
+add_subdirectory(sim)

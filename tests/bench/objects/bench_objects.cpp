@@ -1,4 +1,4 @@
-// Speed of the objects library: ray casting on a 50,000-triangle mesh (issue target: <= 2 us median per ray),
+// Speed of the objects library: ray casting on a 50,000-triangle mesh (target: <= 2 us median per ray),
 // analytic primitive rays, building the ray caster, and fitting virtual primitives.
 //   bench_objects --benchmark_filter=Ray
 // Counters median_ns / p99_ns time every ray on its own (steady_clock, ~20 ns overhead included).

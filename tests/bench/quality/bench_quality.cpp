@@ -1,5 +1,5 @@
 // Speed of force closure + J (dense-simplex ray shooting) and of the Ferrari-Canny epsilon, 3 contacts x 8 edges.
-// Targets (issue 2): force closure + J <= 20 us median; with epsilon <= 400 us.
+// Targets: force closure + J <= 20 us median; with epsilon <= 400 us.
 #include <benchmark/benchmark.h>
 
 #include <random>
