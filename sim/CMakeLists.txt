@@ -2,7 +2,9 @@
 add_library(graspsim_sim
   physics_settings.cpp
   shapes.cpp
+  world_model.cpp
   world.cpp
+  joint_motor.cpp
   trial.cpp
   grip.cpp
   scenario.cpp

@@ -6,7 +6,7 @@
 
 #include "objects/mesh.hpp"
 #include "robots/robot_model.hpp"
-#include "sim/world.hpp"
+#include "sim/world_model.hpp"
 
 namespace graspsim {
 

@@ -6,367 +6,36 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <optional>
 #include <set>
 #include <stdexcept>
 
-#include "objects/error.hpp"
-#include "robots/kinematics.hpp"
+#include "sim/bullet_convert.hpp"
+#include "sim/joint_motor.hpp"
 #include "sim/shapes.hpp"
 
 namespace graspsim {
 namespace {
+
+using bullet::bt;
+using bullet::btq;
+using bullet::eig;
 
 constexpr int kRobotGroup = 1 << 6;
 constexpr int kObjectGroup = 1 << 7;
 constexpr int kTableGroup = 1 << 8;
 constexpr int kObjectTag = -2;
 constexpr int kTableTag = -3;
-constexpr double kMinLinkMass = 1e-3;     // kg, for links the URDF gives no inertial
-constexpr double kMinLinkInertia = 1e-7;  // kg m^2
 constexpr double kTouchDistance = 5e-4;   // m: a manifold point this close counts as touching
 // Manifold points farther apart than this get no solver rows (Bullet's default: every point up to the contact
 // breaking threshold, about 2 mm, each costing a normal and two friction rows). A separated point's row only
 // acts when the bodies close the gap within one step (>= 0.3 m/s here), faster than anything a trial commands.
 constexpr double kContactProcessingThreshold = 3e-4;
 
-btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
-Eigen::Vector3d eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
-btMatrix3x3 bt(const Eigen::Matrix3d& m) {
-  return btMatrix3x3(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2));
-}
-Eigen::Matrix3d eig(const btMatrix3x3& m) {
-  Eigen::Matrix3d r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r(i, j) = m[i][j];
-  return r;
-}
-btQuaternion btq(const Eigen::Matrix3d& R) {
-  const Eigen::Quaterniond q(R);
-  return btQuaternion(q.x(), q.y(), q.z(), q.w());
-}
-btTransform bt(const Eigen::Isometry3d& X) { return btTransform(bt(Eigen::Matrix3d(X.linear())), bt(Eigen::Vector3d(X.translation()))); }
-Eigen::Isometry3d eig(const btTransform& t) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = eig(t.getBasis());
-  X.translation() = eig(t.getOrigin());
-  return X;
-}
-
-// btMultiBodyJointMotor's row with the same multibody also as body B: every row then pays a second
-// calcAccelerationDeltas (O(links)) and, each iteration, a second dot product and update over all DOFs, for a B
-// Jacobian that is zero. This motor has no body B (the solver's fixed body instead): the same row, the same
-// arithmetic on body A, and only exact zeros left out.
-class JointMotor : public btMultiBodyConstraint {
- public:
-  JointMotor(btMultiBody* body, int link, double max_impulse)
-      : btMultiBodyConstraint(body, nullptr, link, -1, 1, true, MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR) {
-    m_maxAppliedImpulse = max_impulse;
-    finalizeMultiDof();
-  }
-  void finalizeMultiDof() override {
-    allocateJacobiansMultiDof();
-    jacobianA(0)[6 + m_bodyA->getLink(m_linkA).m_dofOffset] = 1;
-    m_numDofsFinalized = m_jacSizeBoth;
-  }
-  int getIslandIdA() const override {
-    const btCollisionObject* col = m_bodyA->getLink(m_linkA).m_collider;
-    return col ? col->getIslandTag() : -1;
-  }
-  int getIslandIdB() const override { return getIslandIdA(); }
-  void setPositionTarget(double q, double kp) { q_ = q; kp_ = kp; }
-  void setVelocityTarget(double v, double kd) { v_ = v; kd_ = kd; }
-  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
-                            const btContactSolverInfo& info) override {
-    if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
-    if (m_maxAppliedImpulse == 0.0) return;
-    const btVector3 zero(0, 0, 0);
-    btMultiBodySolverConstraint& row = rows.expandNonInitializing();
-    row.m_solverBodyIdA = data.m_fixedBodyId;
-    row.m_solverBodyIdB = data.m_fixedBodyId;
-    const double q = m_bodyA->getJointPosMultiDof(m_linkA)[0];
-    const double qd = m_bodyA->getJointVelMultiDof(m_linkA)[0];
-    const double position_term = 1.0 * (q_ - q) / info.m_timeStep;  // erp 1, as btMultiBodyJointMotor
-    const double rhs = kp_ * position_term + qd + kd_ * (v_ - qd);
-    fillMultiBodyConstraint(row, data, jacobianA(0), jacobianB(0), zero, zero, zero, zero, 0.0, info,
-                            -m_maxAppliedImpulse, m_maxAppliedImpulse, false, 1, false, rhs);
-    row.m_orgConstraint = this;
-    row.m_orgDofIndex = 0;
-  }
-  void debugDraw(btIDebugDraw*) override {}
-
- private:
-  double q_ = 0.0, v_ = 0.0, kp_ = 0.0, kd_ = 1.0;
-};
-
-SimShape shape_from_geometry(const Geometry& g, const std::string& file, const std::string& link_name) {
-  SimShape s;
-  s.X_FS = g.X_LG;
-  switch (g.type) {
-    case Geometry::Type::box:
-      s.kind = SimShape::Kind::box;
-      s.half_extents = g.box_size / 2;
-      break;
-    case Geometry::Type::sphere:
-      s.kind = SimShape::Kind::sphere;
-      s.radius = g.radius;
-      break;
-    case Geometry::Type::cylinder:
-      s.kind = SimShape::Kind::cylinder;
-      s.radius = g.radius;
-      s.height = g.length;
-      break;
-    case Geometry::Type::mesh: {
-      if (!g.mesh) throw InputError(file, "link '" + link_name + "' collision mesh '" + g.mesh_path + "' is not loaded");
-      s.kind = SimShape::Kind::convex;
-      s.points = convex_hull_vertices(g.mesh->vertices);
-      if (s.points.size() < 4)
-        throw InputError(file, "link '" + link_name + "' collision mesh '" + g.mesh_path + "' is flat or empty");
-      break;
-    }
-  }
-  return s;
-}
-
-// Analytic mass properties of a primitive in its own frame (COM offset along z for the cone).
-void primitive_mass(const Primitive& p, double density, double& volume, Eigen::Vector3d& com_P, Eigen::Vector3d& I_unit) {
-  com_P.setZero();
-  switch (p.kind) {
-    case PrimitiveKind::box: {
-      const Eigen::Vector3d e = 2 * p.half_extents;
-      volume = e.prod();
-      I_unit = Eigen::Vector3d(e.y() * e.y() + e.z() * e.z(), e.x() * e.x() + e.z() * e.z(), e.x() * e.x() + e.y() * e.y()) / 12.0;
-      break;
-    }
-    case PrimitiveKind::sphere:
-      volume = 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius, 3);
-      I_unit = Eigen::Vector3d::Constant(0.4 * p.radius * p.radius);
-      break;
-    case PrimitiveKind::cylinder: {
-      volume = std::numbers::pi * p.radius * p.radius * p.height;
-      const double side = (3 * p.radius * p.radius + p.height * p.height) / 12.0;
-      I_unit = Eigen::Vector3d(side, side, 0.5 * p.radius * p.radius);
-      break;
-    }
-    case PrimitiveKind::cone: {
-      volume = std::numbers::pi * p.radius * p.radius * p.height / 3.0;
-      com_P = Eigen::Vector3d(0, 0, -p.height / 4.0);  // a quarter of the height above the base at -h/2
-      const double side = 3.0 / 20.0 * p.radius * p.radius + 3.0 / 80.0 * p.height * p.height;
-      I_unit = Eigen::Vector3d(side, side, 0.3 * p.radius * p.radius);
-      break;
-    }
-  }
-  (void)density;
-}
-
-}  // namespace
-
-ObjectPhysics object_physics(const ObjectModel& object, double default_density_kg_m3, double fallback_mass_kg) {
-  ObjectPhysics out;
-  double density = object.density_kg_m3.value_or(default_density_kg_m3);
-  if (object.primitive) {
-    const Primitive& p = *object.primitive;
-    double volume = 0.0;
-    Eigen::Vector3d com_P = Eigen::Vector3d::Zero(), I_unit = Eigen::Vector3d::Zero();
-    primitive_mass(p, density, volume, com_P, I_unit);
-    out.volume = volume;
-    out.mass = object.mass_kg.value_or(density * volume);
-    out.inertia = out.mass * I_unit;
-    out.X_OC = Eigen::Isometry3d::Identity();
-    out.X_OC.linear() = p.pose.linear();
-    out.X_OC.translation() = p.pose * com_P;
-    SimShape s;
-    s.X_FS = out.X_OC.inverse() * p.pose;
-    switch (p.kind) {
-      case PrimitiveKind::box: s.kind = SimShape::Kind::box; s.half_extents = p.half_extents; break;
-      case PrimitiveKind::sphere: s.kind = SimShape::Kind::sphere; s.radius = p.radius; break;
-      case PrimitiveKind::cylinder: s.kind = SimShape::Kind::cylinder; s.radius = p.radius; s.height = p.height; break;
-      case PrimitiveKind::cone: s.kind = SimShape::Kind::cone; s.radius = p.radius; s.height = p.height; break;
-    }
-    out.shapes.push_back(s);
-    out.convex_pieces = 1;
-    return out;
-  }
-  if (!object.mesh) throw InputError(object.source, "object has neither a primitive nor a mesh");
-  const TriangleMesh& mesh = *object.mesh;
-  MassProperties mp = mesh_mass_properties(mesh.vertices, mesh.triangles, 1.0);
-  const TriangleMesh hull = convex_hull_mesh(mesh.vertices);
-  const MassProperties hull_mp = mesh_mass_properties(hull.vertices, hull.triangles, 1.0);
-  if (hull_mp.volume <= 0.0) throw InputError(object.source, "object mesh is flat or empty");
-  const bool closed = mp.volume > 0.0;
-  if (!closed) mp = hull_mp;  // open mesh: use its hull for mass properties
-  out.volume = mp.volume;
-  out.mass = object.mass_kg.value_or(object.density_kg_m3 || object.mass_kg ? density * mp.volume
-                                                                            : default_density_kg_m3 * mp.volume);
-  if (!(out.mass > 0.0)) out.mass = fallback_mass_kg;
-  Eigen::Matrix3d R;
-  Eigen::Vector3d diag;
-  principal_axes(mp.inertia * (out.mass / mp.volume), R, diag);
-  out.inertia = diag.cwiseMax(1e-9);
-  out.X_OC = Eigen::Isometry3d::Identity();
-  out.X_OC.linear() = R;
-  out.X_OC.translation() = mp.centroid;
-  const Eigen::Isometry3d X_CO = out.X_OC.inverse();
-  std::vector<std::vector<Eigen::Vector3d>> pieces;
-  const bool convex = !closed || mp.volume >= 0.97 * hull_mp.volume;
-  if (convex) {
-    pieces.push_back(hull.vertices);
-  } else {
-    pieces = convex_decomposition(mesh);
-    if (pieces.empty()) pieces.push_back(hull.vertices);
-  }
-  for (auto& piece : pieces) {
-    SimShape s;
-    s.kind = SimShape::Kind::convex;
-    s.X_FS = Eigen::Isometry3d::Identity();
-    for (const Eigen::Vector3d& p : piece) s.points.push_back(X_CO * p);
-    out.shapes.push_back(std::move(s));
-  }
-  out.convex_pieces = static_cast<int>(out.shapes.size());
-  return out;
-}
-
-WorldModel make_world_model(std::shared_ptr<const RobotModel> robot_ptr, const ObjectModel& object,
-                            const WorldModelOptions& options) {
-  if (!robot_ptr) throw std::invalid_argument("make_world_model: no robot");
-  const RobotModel& robot = *robot_ptr;
-  WorldModel w;
-  w.robot = robot_ptr;
-  w.base_mode = options.base_mode;
-  w.physics = options.physics;
-  w.table = options.table;
-  w.object_friction = options.object_friction;
-  w.finger_friction = options.finger_friction;
-  w.spinning_friction = options.spinning_friction;
-  w.rolling_friction = options.rolling_friction;
-
-  const int root = options.base_mode == BaseMode::floating && options.floating_root_link >= 0 ? options.floating_root_link
-                                                                                            : robot.root_link;
-  if (options.base_mode == BaseMode::floating) {
-    w.X_WB0 = options.X_WB_floating;
-  } else {
-    w.X_WB0 = options.X_WR;
-    if (root != robot.root_link) throw std::invalid_argument("make_world_model: a fixed base starts at the root");
-  }
-  const std::vector<int> links = subtree_links(robot, root);
-  const std::set<int> hand(options.hand_links.begin(), options.hand_links.end());
-  // Links on fixed joints are merged into their parent's body (fewer multibody links: the solver's cost grows
-  // with them); X_BL keeps each link's frame in its body's link frame.
-  w.body_of_link.assign(robot.links.size(), -1);
-  w.X_BL.assign(robot.links.size(), Eigen::Isometry3d::Identity());
-  // Locked joints and their mimic followers, with their values.
-  std::map<int, double> locked = options.locked_joints;
-  for (const auto& [j, value] : options.locked_joints)
-    if (j < 0 || j >= static_cast<int>(robot.joints.size()) || robot.joints[j].type == JointType::fixed)
-      throw std::invalid_argument("make_world_model: cannot lock joint " + std::to_string(j));
-  for (std::size_t j = 0; j < robot.joints.size(); ++j)
-    if (const auto& mimic = robot.joints[j].mimic; mimic && locked.count(mimic->joint))
-      locked[static_cast<int>(j)] = mimic->multiplier * locked[mimic->joint] + mimic->offset;
-  for (int link_index : links) {
-    const Link& link = robot.links[link_index];
-    const int pj = link_index == root ? -1 : link.parent_joint;
-    if (pj >= 0 && (robot.joints[pj].type == JointType::fixed || locked.count(pj))) {
-      const Joint& joint = robot.joints[pj];
-      const int parent_link = joint.parent_link;
-      w.body_of_link[link_index] = w.body_of_link[parent_link];
-      w.X_BL[link_index] = w.X_BL[parent_link] * joint.X_PJ *
-                           (joint.type == JointType::fixed ? Eigen::Isometry3d::Identity() : joint_motion(joint, locked.at(pj)));
-      continue;
-    }
-    SimBody b;
-    b.link = link_index;
-    b.joint = pj;
-    b.parent_body = pj < 0 ? -1 : w.body_of_link[robot.joints[pj].parent_link];
-    w.body_of_link[link_index] = static_cast<int>(w.bodies.size());
-    w.bodies.push_back(std::move(b));
-  }
-  // Mass properties and shapes of each body from all its links.
-  std::vector<double> mass(w.bodies.size(), 0.0);
-  std::vector<Eigen::Vector3d> first(w.bodies.size(), Eigen::Vector3d::Zero());
-  for (int link_index : links) {
-    const Link& link = robot.links[link_index];
-    const int bi = w.body_of_link[link_index];
-    SimBody& b = w.bodies[bi];
-    if (hand.empty() || hand.count(link_index)) b.hand = true;
-    for (const Geometry& g : link.collisions) {
-      SimShape sh = shape_from_geometry(g, robot.urdf_path, link.name);
-      sh.X_FS = w.X_BL[link_index] * sh.X_FS;
-      b.shapes.push_back(std::move(sh));
-    }
-    if (link.inertial && link.inertial->mass > 0.0) {
-      mass[bi] += link.inertial->mass;
-      first[bi] += link.inertial->mass * (w.X_BL[link_index] * link.inertial->X_LI.translation());
-    }
-  }
-  for (SimBody& b : w.bodies) b.shapes = simplify_shapes(std::move(b.shapes));  // mass comes from the inertials
-  std::vector<Eigen::Matrix3d> inertia(w.bodies.size(), Eigen::Matrix3d::Zero());
-  for (int link_index : links) {
-    const Link& link = robot.links[link_index];
-    const int bi = w.body_of_link[link_index];
-    if (!(link.inertial && link.inertial->mass > 0.0)) continue;
-    const Eigen::Vector3d com = first[bi] / mass[bi];
-    const Eigen::Matrix3d R = w.X_BL[link_index].linear() * link.inertial->X_LI.linear();
-    const Eigen::Vector3d d = w.X_BL[link_index] * link.inertial->X_LI.translation() - com;
-    inertia[bi] += R * link.inertial->inertia * R.transpose() +
-                   link.inertial->mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
-  }
-  for (std::size_t bi = 0; bi < w.bodies.size(); ++bi) {
-    SimBody& b = w.bodies[bi];
-    if (mass[bi] > 0.0) {
-      Eigen::Matrix3d R;
-      Eigen::Vector3d d;
-      principal_axes(inertia[bi], R, d);
-      b.mass = mass[bi];
-      b.principal_inertia = d.cwiseMax(kMinLinkInertia);
-      b.X_LC = Eigen::Isometry3d::Identity();
-      b.X_LC.linear() = R;
-      b.X_LC.translation() = first[bi] / mass[bi];
-    } else {
-      b.mass = kMinLinkMass;
-      b.principal_inertia = Eigen::Vector3d::Constant(kMinLinkInertia);
-    }
-  }
-  w.joint_effort.assign(robot.joints.size(), 0.0);
-  for (std::size_t j = 0; j < robot.joints.size(); ++j) {
-    double e = robot.joints[j].effort;
-    if (auto it = options.effort_overrides.find(static_cast<int>(j)); it != options.effort_overrides.end()) e = it->second;
-    if (!(e > 0.0)) e = options.default_effort;
-    w.joint_effort[j] = e * options.effort_scale;
-  }
-
-  ObjectPhysics op = options.object_physics ? *options.object_physics
-                                            : object_physics(object, options.default_density_kg_m3, options.fallback_mass_kg);
-  w.object_name = object.name;
-  w.object_shapes = std::move(op.shapes);
-  w.X_OC = op.X_OC;
-  w.object_mass = op.mass;
-  w.object_inertia = op.inertia;
-  w.object_convex_pieces = op.convex_pieces;
-  if (object.primitive) {
-    const PrimitiveKind kind = object.primitive->kind;
-    w.object_symmetry = kind == PrimitiveKind::sphere ? WorldModel::Symmetry::full
-                        : kind == PrimitiveKind::box  ? WorldModel::Symmetry::none
-                                                      : WorldModel::Symmetry::axial;
-    w.object_axis_O = object.primitive->axis();
-  }
-  // Rest the object on the table: its lowest point on the top face.
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
-  X_WO.linear() = options.R_WO;
-  X_WO.translation() = Eigen::Vector3d(options.object_xy_W.x(), options.object_xy_W.y(), 0.0);
-  double lowest = std::numeric_limits<double>::infinity();
-  for (const SimShape& s : w.object_shapes) lowest = std::min(lowest, min_along(s, X_WO * w.X_OC, Eigen::Vector3d::UnitZ()));
-  X_WO.translation().z() = options.table.top_center_W.z() - lowest;
-  w.X_WO0 = X_WO;
-  return w;
-}
-
-// ------------------------------------------------------------------------------------------------------------
 // Bullet pre-allocates pools of 4,096 manifolds and collision algorithms per world (several MB, ~17 ms of page
 // faults for a fresh world); a grasp world has a few dozen pairs, and Bullet falls back to the heap past a pool.
 btDefaultCollisionConstructionInfo small_pools() {
@@ -375,6 +44,8 @@ btDefaultCollisionConstructionInfo small_pools() {
   info.m_defaultMaxCollisionAlgorithmPoolSize = 256;
   return info;
 }
+
+}  // namespace
 
 struct World::Impl {
   const WorldModel* m = nullptr;

@@ -1,124 +1,18 @@
 #pragma once
-// A physics world for one grasp trial: an immutable WorldModel (robot bodies, object, table, physics settings;
-// shared read-only between trials on any number of threads) and a World, the mutable Bullet state of one trial.
+// The Bullet world of one grasp trial: the mutable state (robot, object and table bodies, contacts, time) of a
+// WorldModel (sim/world_model.hpp), which it shares read-only with any number of other worlds on other threads.
 //
-// Frames: W is the world (z up, gravity -z); for a fixed-base robot W is the robot's root link frame unless
-// WorldModelOptions::X_WR says otherwise. O is the object frame (ObjectModel), C a body's centre-of-mass frame
-// (principal axes). Units: metres, kilograms, seconds, radians, N, N m.
+// Frames: W is the world (z up, gravity -z); O the object frame; L a robot link frame. Units: metres, kilograms,
+// seconds, radians, N, N m.
 // Bullet stays inside sim/*.cpp: nothing here includes a Bullet header.
 #include <Eigen/Geometry>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "objects/object_model.hpp"
-#include "robots/robot_model.hpp"
-#include "sim/physics_settings.hpp"
+#include "sim/world_model.hpp"
 
 namespace graspsim {
-
-// A collision shape prepared for Bullet: a native primitive or a convex hull, posed in its owner's frame.
-struct SimShape {
-  enum class Kind { box, sphere, cylinder, cone, capsule, convex };
-  Kind kind = Kind::box;
-  Eigen::Isometry3d X_FS = Eigen::Isometry3d::Identity();  // shape frame in the owner frame F
-  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  // box [m]
-  double radius = 0.0;                                     // sphere, cylinder, cone (base), capsule [m]
-  double height = 0.0;  // cylinder, cone: along local z; capsule: between its sphere centres, along z [m]
-  std::vector<Eigen::Vector3d> points;                     // convex: hull vertices in the shape frame [m]
-};
-
-// One link of the multibody, prepared from the RobotModel: a link and every link welded to it by fixed joints.
-struct SimBody {
-  int link = -1;         // RobotModel link
-  int parent_body = -1;  // index into WorldModel::bodies, -1 for the root
-  int joint = -1;        // RobotModel joint from the parent (-1 for the root)
-  double mass = 0.0;                                      // [kg]
-  Eigen::Vector3d principal_inertia = Eigen::Vector3d::Zero();  // about the COM, principal axes [kg m^2]
-  Eigen::Isometry3d X_LC = Eigen::Isometry3d::Identity();  // COM frame (principal axes) in the body link's frame
-  std::vector<SimShape> shapes;                            // in the body link's frame, merged links' included
-  bool hand = false;     // part of the hand (contacts with the object count for "held")
-};
-
-struct TableModel {
-  Eigen::Vector3d top_center_W = Eigen::Vector3d(0.6, 0.0, 0.0);  // centre of the top face [m]
-  Eigen::Vector3d half_extents = Eigen::Vector3d(0.3, 0.3, 0.02);  // [m]
-  double friction = 1.0;  // multiplied by the object's mu (Bullet multiplies the two values)
-};
-
-// Bullet shapes for an object, in its COM frame, plus its mass properties (object_physics below).
-struct ObjectPhysics {
-  std::vector<SimShape> shapes;
-  Eigen::Isometry3d X_OC = Eigen::Isometry3d::Identity();
-  double mass = 0.0;
-  Eigen::Vector3d inertia = Eigen::Vector3d::Zero();
-  int convex_pieces = 0;
-  double volume = 0.0;
-};
-enum class BaseMode { fixed, floating };
-
-struct WorldModelOptions {
-  BaseMode base_mode = BaseMode::fixed;
-  Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();  // fixed base: robot root link in W
-  // Floating base: the link that becomes the free-floating root (the hand); -1: the RobotModel root. Only the
-  // subtree below it is simulated. Its initial pose is X_WB_floating.
-  int floating_root_link = -1;
-  Eigen::Isometry3d X_WB_floating = Eigen::Isometry3d::Identity();
-  std::vector<int> hand_links;  // RobotModel links that form the hand (friction finger_friction, counted as "hand")
-  // Joints simulated as fixed at these values (RobotModel joint -> value; their mimic followers follow).
-  std::map<int, double> locked_joints;
-  std::map<int, double> effort_overrides;  // RobotModel joint -> effort limit [N m or N] replacing the URDF's
-  double default_effort = 1.0;             // for joints whose URDF effort is 0 and that have no override
-  double effort_scale = 1.0;               // multiplies every effort limit (e.g. a stronger arm)
-  // Object placement: its frame's orientation in W, and the xy of its origin; z is chosen so it rests on the
-  // table top (lowest point of its geometry on the top face).
-  Eigen::Matrix3d R_WO = Eigen::Matrix3d::Identity();
-  Eigen::Vector2d object_xy_W = Eigen::Vector2d(0.6, 0.0);
-  TableModel table;
-  PhysicsSettings physics;
-  double object_friction = 0.5;   // the planner's mu
-  double finger_friction = 1.0;   // Bullet multiplies: finger 1 x object mu = mu
-  double spinning_friction = 0.0; // soft-finger model only (torsional friction) [m]
-  double rolling_friction = 0.0;  // soft-finger model only
-  double default_density_kg_m3 = 500.0;  // when the object has neither mass nor density
-  double fallback_mass_kg = 0.3;         // when the volume cannot be computed
-  // The object's collision shapes and mass properties prepared once (object_physics below) for many worlds of
-  // the same object: a concave mesh's decomposition is not redone. Null: computed from the object.
-  std::shared_ptr<const ObjectPhysics> object_physics;
-};
-
-struct WorldModel {
-  std::shared_ptr<const RobotModel> robot;
-  BaseMode base_mode = BaseMode::fixed;
-  Eigen::Isometry3d X_WB0 = Eigen::Isometry3d::Identity();  // initial pose of the root link frame in W
-  std::vector<SimBody> bodies;     // root first, parents before children
-  std::vector<int> body_of_link;   // RobotModel link -> index into bodies, -1 when not simulated
-  std::vector<Eigen::Isometry3d> X_BL;  // RobotModel link frame in its body's link frame (fixed joints merged)
-  std::vector<double> joint_effort;  // per RobotModel joint: effort limit used by the motors [N m or N]
-  // Object: shapes in its COM frame C.
-  std::string object_name;
-  std::vector<SimShape> object_shapes;
-  Eigen::Isometry3d X_OC = Eigen::Isometry3d::Identity();  // COM frame in the object frame
-  double object_mass = 0.0;                                 // [kg]
-  Eigen::Vector3d object_inertia = Eigen::Vector3d::Zero(); // principal, about the COM [kg m^2]
-  int object_convex_pieces = 0;   // pieces of a concave mesh's decomposition (1 for convex)
-  // Symmetry of the object's shape: rotations it does not show are not counted as the object turning in the hand
-  // (a sphere rolling between the fingers is still held). none: meshes and boxes; axial: cylinder, cone.
-  enum class Symmetry { none, axial, full };
-  Symmetry object_symmetry = Symmetry::none;
-  Eigen::Vector3d object_axis_O = Eigen::Vector3d::UnitZ();  // unit, object frame (axial symmetry)
-  Eigen::Isometry3d X_WO0 = Eigen::Isometry3d::Identity();  // initial object pose, resting on the table
-  double object_friction = 0.5, finger_friction = 1.0, spinning_friction = 0.0, rolling_friction = 0.0;
-  TableModel table;
-  PhysicsSettings physics;
-};
-
-// Builds the world description. Throws InputError (robot or object file) when a body cannot be simulated.
-WorldModel make_world_model(std::shared_ptr<const RobotModel> robot, const ObjectModel& object,
-                            const WorldModelOptions& options);
-
-ObjectPhysics object_physics(const ObjectModel& object, double default_density_kg_m3, double fallback_mass_kg);
 
 // Contacts between the object and everything else, at the current step.
 struct ObjectContacts {
