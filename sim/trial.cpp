@@ -34,8 +34,9 @@ double angle_deg(const Eigen::Matrix3d& R) {
 
 class TrialRunner {
  public:
-  TrialRunner(std::shared_ptr<const WorldModel> model, const TrialGrasp& grasp, const TrialSettings& ts)
-      : model_(model), world_(model), g_(grasp), ts_(ts), robot_(*model->robot),
+  TrialRunner(std::shared_ptr<const WorldModel> model, const WorldStart& start, const TrialGrasp& grasp,
+              const TrialSettings& ts)
+      : model_(model), world_(model, start), g_(grasp), ts_(ts), robot_(*model->robot),
         floating_(model->base_mode == BaseMode::floating), dt_(model->physics.time_step_s) {
     if (g_.palm_link < 0 || model->body_of_link.at(g_.palm_link) < 0)
       throw std::invalid_argument("run_trial: the palm link is not simulated");
@@ -370,7 +371,7 @@ class TrialRunner {
     const Eigen::VectorXd q_before = q_cmd_;
     const int n = static_cast<int>(g_.arm_joints.size());
     for (int iter = 0; iter < 2; ++iter) {
-      const std::vector<Eigen::Isometry3d> X = forward_kinematics(robot_, q_cmd_, model_->X_WB0);
+      const std::vector<Eigen::Isometry3d> X = forward_kinematics(robot_, q_cmd_, model_->X_WR);
       const Eigen::Isometry3d& X_now = X[g_.palm_link];
       Eigen::Matrix<double, 6, 1> err;
       err.head<3>() = X_WP.translation() - X_now.translation();
@@ -499,19 +500,20 @@ class TrialRunner {
 
 }  // namespace
 
-std::map<int, double> spread_joint_values(const TrialGrasp& grasp, const RobotModel& robot) {
-  std::map<int, double> out;
+std::vector<int> spread_joints(const TrialGrasp& grasp, const RobotModel& robot) {
+  std::vector<int> out;
   for (const auto& [j, q] : grasp.finger_q) {
     const auto sign = grasp.closing_sign.find(j);
     if ((sign == grasp.closing_sign.end() || sign->second == 0) && !robot.joints.at(j).mimic &&
         robot.joints.at(j).type != JointType::fixed)
-      out[j] = q;
+      out.push_back(j);
   }
   return out;
 }
 
-TrialResult run_trial(std::shared_ptr<const WorldModel> model, const TrialGrasp& grasp, const TrialSettings& settings) {
-  TrialRunner runner(std::move(model), grasp, settings);
+TrialResult run_trial(std::shared_ptr<const WorldModel> model, const WorldStart& start, const TrialGrasp& grasp,
+                      const TrialSettings& settings) {
+  TrialRunner runner(std::move(model), start, grasp, settings);
   return runner.run();
 }
 

@@ -95,11 +95,13 @@ struct TrialResult {
   std::map<int, double> grip_torque;         // closing joint -> grip torque [N m or N], closing direction positive
 };
 
-// The grasp's finger joints that do not close (spread joints), at their grasp values: what
-// WorldModelOptions::locked_joints takes when PhysicsSettings::lock_spread_joints is set.
-std::map<int, double> spread_joint_values(const TrialGrasp& grasp, const RobotModel& robot);
+// The grasp's finger joints that do not close (spread joints), ascending: what WorldModelOptions::locked_joints
+// takes when PhysicsSettings::lock_spread_joints is set (the WorldStart then gives their grasp values).
+std::vector<int> spread_joints(const TrialGrasp& grasp, const RobotModel& robot);
 
-// Runs the trial in a fresh World of the model. Thread-safe (shares only the read-only model).
-TrialResult run_trial(std::shared_ptr<const WorldModel> model, const TrialGrasp& grasp, const TrialSettings& settings);
+// Runs the trial in a fresh World of the model from `start`. Thread-safe (shares only the read-only model). With
+// locked joints, start.q holds their values (those of the grasp, for spread joints).
+TrialResult run_trial(std::shared_ptr<const WorldModel> model, const WorldStart& start, const TrialGrasp& grasp,
+                      const TrialSettings& settings);
 
 }  // namespace graspsim

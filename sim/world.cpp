@@ -49,6 +49,7 @@ btDefaultCollisionConstructionInfo small_pools() {
 
 struct World::Impl {
   const WorldModel* m = nullptr;
+  BodyLayout layout;  // this start's link frames in their bodies, body masses and shapes
   btDefaultCollisionConfiguration config{small_pools()};
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
@@ -155,46 +156,51 @@ struct World::Impl {
   }
 };
 
-World::World(std::shared_ptr<const WorldModel> model) : model_(std::move(model)), impl_(std::make_unique<Impl>()) {
+World::World(std::shared_ptr<const WorldModel> model, const WorldStart& start)
+    : model_(std::move(model)), impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
   const WorldModel& m = *model_;
   const RobotModel& robot = *m.robot;
   s.m = model_.get();
+  s.layout = body_layout(m, start);
+  const BodyLayout& layout = s.layout;
   s.world = std::make_unique<btMultiBodyDynamicsWorld>(&s.dispatcher, &s.broadphase, &s.solver, &s.config);
   s.world->setGravity(btVector3(0, 0, -m.physics.gravity_mps2));
   s.world->getSolverInfo().m_numIterations = m.physics.solver_iterations;
 
   // --- robot ---
   const int n_links = static_cast<int>(m.bodies.size()) - 1;
-  const SimBody& root = m.bodies.front();
+  const SimBodyPhysics& root = layout.bodies.front();
   const bool fixed = m.base_mode == BaseMode::fixed;
+  const Eigen::Isometry3d X_WB0 = fixed ? m.X_WR : start.X_WB0;
   s.mb = std::make_unique<btMultiBody>(n_links, fixed ? 0.0 : root.mass,
                                        fixed ? btVector3(0, 0, 0) : bt(root.principal_inertia), fixed, false);
-  s.mb->setBaseWorldTransform(bt(Eigen::Isometry3d(m.X_WB0 * root.X_LC)));
+  s.mb->setBaseWorldTransform(bt(Eigen::Isometry3d(X_WB0 * root.X_LC)));
   for (int b = 1; b <= n_links; ++b) {
     const SimBody& body = m.bodies[b];
-    const SimBody& parent = m.bodies[body.parent_body];
+    const SimBodyPhysics& physics = layout.bodies[b];
+    const SimBodyPhysics& parent = layout.bodies[body.parent_body];
     const Joint& joint = robot.joints[body.joint];
     // Parent COM frame Cp, joint frame J (= child link frame at q = 0), child COM frame C.
-    const Eigen::Isometry3d X_CpJ = parent.X_LC.inverse() * m.X_BL[joint.parent_link] * joint.X_PJ;
-    const Eigen::Isometry3d X_CL = body.X_LC.inverse();
+    const Eigen::Isometry3d X_CpJ = parent.X_LC.inverse() * layout.X_BL[joint.parent_link] * joint.X_PJ;
+    const Eigen::Isometry3d X_CL = physics.X_LC.inverse();
     const Eigen::Matrix3d R_CCp = X_CL.linear() * X_CpJ.linear().transpose();
     const btQuaternion rot_parent_to_this = btq(R_CCp);
     const btVector3 parent_com_to_pivot = bt(Eigen::Vector3d(X_CpJ.translation()));
-    const btVector3 pivot_to_com = bt(Eigen::Vector3d(X_CL.linear() * body.X_LC.translation()));
+    const btVector3 pivot_to_com = bt(Eigen::Vector3d(X_CL.linear() * physics.X_LC.translation()));
     const btVector3 axis = bt(Eigen::Vector3d(X_CL.linear() * joint.axis));
     switch (joint.type) {
       case JointType::revolute:
       case JointType::continuous:
-        s.mb->setupRevolute(s.bt_link(b), body.mass, bt(body.principal_inertia), s.bt_link(body.parent_body),
+        s.mb->setupRevolute(s.bt_link(b), physics.mass, bt(physics.principal_inertia), s.bt_link(body.parent_body),
                             rot_parent_to_this, axis, parent_com_to_pivot, pivot_to_com, true);
         break;
       case JointType::prismatic:
-        s.mb->setupPrismatic(s.bt_link(b), body.mass, bt(body.principal_inertia), s.bt_link(body.parent_body),
+        s.mb->setupPrismatic(s.bt_link(b), physics.mass, bt(physics.principal_inertia), s.bt_link(body.parent_body),
                              rot_parent_to_this, axis, parent_com_to_pivot, pivot_to_com, true);
         break;
       case JointType::fixed:
-        s.mb->setupFixed(s.bt_link(b), body.mass, bt(body.principal_inertia), s.bt_link(body.parent_body),
+        s.mb->setupFixed(s.bt_link(b), physics.mass, bt(physics.principal_inertia), s.bt_link(body.parent_body),
                          rot_parent_to_this, parent_com_to_pivot, pivot_to_com);
         break;
     }
@@ -213,7 +219,8 @@ World::World(std::shared_ptr<const WorldModel> model) : model_(std::move(model))
     auto collider = std::make_unique<btMultiBodyLinkCollider>(s.mb.get(), s.bt_link(static_cast<int>(b)));
     int group = kRobotGroup, mask = robot_mask;
     if (b == 0 && fixed) mask = kObjectGroup;  // a fixed base standing in the table is harmless
-    if (body.shapes.empty()) {
+    const SimBodyPhysics& physics = layout.bodies[b];
+    if (physics.shapes.empty()) {
       // A link without a collider is left out of the solver: give it a tiny one that collides with nothing.
       SimShape tiny;
       tiny.kind = SimShape::Kind::sphere;
@@ -222,7 +229,7 @@ World::World(std::shared_ptr<const WorldModel> model) : model_(std::move(model))
       group = 0;
       mask = 0;
     } else {
-      collider->setCollisionShape(s.make_compound(body.shapes, body.X_LC));
+      collider->setCollisionShape(s.make_compound(physics.shapes, physics.X_LC));
     }
     collider->setUserIndex(body.link);
     collider->setFriction(body.hand ? m.finger_friction : 1.0);
@@ -279,7 +286,7 @@ World::World(std::shared_ptr<const WorldModel> model) : model_(std::move(model))
     s.motor_of_joint[j] = motor.get();
     s.constraints.push_back(std::move(motor));
   }
-  if (!fixed) s.base_target = m.X_WB0 * root.X_LC;
+  if (!fixed) s.base_target = X_WB0 * root.X_LC;
   s.update_link_transforms();
 
   // --- object ---
@@ -416,11 +423,11 @@ Eigen::Isometry3d World::link_pose(int link) const {
   const int b = link >= 0 && link < static_cast<int>(model_->body_of_link.size()) ? model_->body_of_link[link] : -1;
   if (b < 0) throw std::out_of_range("World: link " + std::to_string(link) + " is not simulated");
   const Eigen::Isometry3d X_WC = eig(impl_->colliders[b]->getWorldTransform());
-  return X_WC * model_->bodies[b].X_LC.inverse() * model_->X_BL[link];
+  return X_WC * impl_->layout.bodies[b].X_LC.inverse() * impl_->layout.X_BL[link];
 }
 
 Eigen::Isometry3d World::base_pose() const {
-  return eig(impl_->mb->getBaseWorldTransform()) * model_->bodies.front().X_LC.inverse();  // the root link's frame
+  return eig(impl_->mb->getBaseWorldTransform()) * impl_->layout.bodies.front().X_LC.inverse();  // the root link's frame
 }
 
 Eigen::Isometry3d World::object_pose() const {
@@ -431,7 +438,7 @@ Eigen::Vector3d World::object_velocity() const { return eig(impl_->object->getLi
 
 void World::set_base_target(const Eigen::Isometry3d& X_WB) {
   if (!impl_->base_target) throw std::logic_error("World: set_base_target needs a floating base");
-  impl_->base_target = X_WB * model_->bodies.front().X_LC;
+  impl_->base_target = X_WB * impl_->layout.bodies.front().X_LC;
 }
 
 void World::set_robot_object_collision(bool enabled) {
@@ -558,5 +565,6 @@ std::vector<World::ContactPair> World::contact_pairs() const {
 }
 
 const PhysicsHealth& World::health() const { return impl_->health; }
+const BodyLayout& World::layout() const { return impl_->layout; }
 
 }  // namespace graspsim

@@ -30,10 +30,10 @@ struct PhysicsHealth {
   double max_penetration_m = 0.0;  // deepest contact seen, any pair [m]
 };
 
-// The Bullet state of one trial. Not copyable; one per thread.
+// The Bullet state of one trial, built from the shared model and the trial's start. Not copyable; one per thread.
 class World {
  public:
-  explicit World(std::shared_ptr<const WorldModel> model);
+  World(std::shared_ptr<const WorldModel> model, const WorldStart& start);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -85,6 +85,7 @@ class World {
   };
   std::vector<ContactPair> contact_pairs() const;
   const PhysicsHealth& health() const;
+  const BodyLayout& layout() const;  // the bodies as this world's start placed them
 
  private:
   struct Impl;

@@ -160,35 +160,31 @@ WorldModel make_world_model(std::shared_ptr<const RobotModel> robot_ptr, const O
 
   const int root = options.base_mode == BaseMode::floating && options.floating_root_link >= 0 ? options.floating_root_link
                                                                                             : robot.root_link;
-  if (options.base_mode == BaseMode::floating) {
-    w.X_WB0 = options.X_WB_floating;
-  } else {
-    w.X_WB0 = options.X_WR;
+  if (options.base_mode == BaseMode::fixed) {
+    w.X_WR = options.X_WR;
     if (root != robot.root_link) throw std::invalid_argument("make_world_model: a fixed base starts at the root");
   }
-  const std::vector<int> links = subtree_links(robot, root);
+  w.links = subtree_links(robot, root);
   const std::set<int> hand(options.hand_links.begin(), options.hand_links.end());
   // Links on fixed joints are merged into their parent's body (fewer multibody links: the solver's cost grows
-  // with them); X_BL keeps each link's frame in its body's link frame.
+  // with them); so are links on locked joints, placed at each start's values (body_layout).
   w.body_of_link.assign(robot.links.size(), -1);
-  w.X_BL.assign(robot.links.size(), Eigen::Isometry3d::Identity());
-  // Locked joints and their mimic followers, with their values.
-  std::map<int, double> locked = options.locked_joints;
-  for (const auto& [j, value] : options.locked_joints)
+  // Locked joints and their mimic followers.
+  for (int j : options.locked_joints)
     if (j < 0 || j >= static_cast<int>(robot.joints.size()) || robot.joints[j].type == JointType::fixed)
       throw std::invalid_argument("make_world_model: cannot lock joint " + std::to_string(j));
+  w.locked_joints = options.locked_joints;
+  std::sort(w.locked_joints.begin(), w.locked_joints.end());
+  w.locked_joints.erase(std::unique(w.locked_joints.begin(), w.locked_joints.end()), w.locked_joints.end());
+  w.joint_locked.assign(robot.joints.size(), false);
+  for (int j : w.locked_joints) w.joint_locked[j] = true;
   for (std::size_t j = 0; j < robot.joints.size(); ++j)
-    if (const auto& mimic = robot.joints[j].mimic; mimic && locked.count(mimic->joint))
-      locked[static_cast<int>(j)] = mimic->multiplier * locked[mimic->joint] + mimic->offset;
-  for (int link_index : links) {
+    if (const auto& mimic = robot.joints[j].mimic; mimic && w.joint_locked[mimic->joint]) w.joint_locked[j] = true;
+  for (int link_index : w.links) {
     const Link& link = robot.links[link_index];
     const int pj = link_index == root ? -1 : link.parent_joint;
-    if (pj >= 0 && (robot.joints[pj].type == JointType::fixed || locked.count(pj))) {
-      const Joint& joint = robot.joints[pj];
-      const int parent_link = joint.parent_link;
-      w.body_of_link[link_index] = w.body_of_link[parent_link];
-      w.X_BL[link_index] = w.X_BL[parent_link] * joint.X_PJ *
-                           (joint.type == JointType::fixed ? Eigen::Isometry3d::Identity() : joint_motion(joint, locked.at(pj)));
+    if (pj >= 0 && (robot.joints[pj].type == JointType::fixed || w.joint_locked[pj])) {
+      w.body_of_link[link_index] = w.body_of_link[robot.joints[pj].parent_link];
       continue;
     }
     SimBody b;
@@ -198,56 +194,17 @@ WorldModel make_world_model(std::shared_ptr<const RobotModel> robot_ptr, const O
     w.body_of_link[link_index] = static_cast<int>(w.bodies.size());
     w.bodies.push_back(std::move(b));
   }
-  // Mass properties and shapes of each body from all its links.
-  std::vector<double> mass(w.bodies.size(), 0.0);
-  std::vector<Eigen::Vector3d> first(w.bodies.size(), Eigen::Vector3d::Zero());
-  for (int link_index : links) {
+  // Collision shapes of every link in its own frame (convex hulls of meshes computed once).
+  w.link_shapes.assign(robot.links.size(), {});
+  for (int link_index : w.links) {
     const Link& link = robot.links[link_index];
-    const int bi = w.body_of_link[link_index];
-    SimBody& b = w.bodies[bi];
-    if (hand.empty() || hand.count(link_index)) b.hand = true;
-    for (const Geometry& g : link.collisions) {
-      SimShape sh = shape_from_geometry(g, robot.urdf_path, link.name);
-      sh.X_FS = w.X_BL[link_index] * sh.X_FS;
-      b.shapes.push_back(std::move(sh));
-    }
-    if (link.inertial && link.inertial->mass > 0.0) {
-      mass[bi] += link.inertial->mass;
-      first[bi] += link.inertial->mass * (w.X_BL[link_index] * link.inertial->X_LI.translation());
-    }
-  }
-  for (SimBody& b : w.bodies) b.shapes = simplify_shapes(std::move(b.shapes));  // mass comes from the inertials
-  std::vector<Eigen::Matrix3d> inertia(w.bodies.size(), Eigen::Matrix3d::Zero());
-  for (int link_index : links) {
-    const Link& link = robot.links[link_index];
-    const int bi = w.body_of_link[link_index];
-    if (!(link.inertial && link.inertial->mass > 0.0)) continue;
-    const Eigen::Vector3d com = first[bi] / mass[bi];
-    const Eigen::Matrix3d R = w.X_BL[link_index].linear() * link.inertial->X_LI.linear();
-    const Eigen::Vector3d d = w.X_BL[link_index] * link.inertial->X_LI.translation() - com;
-    inertia[bi] += R * link.inertial->inertia * R.transpose() +
-                   link.inertial->mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
-  }
-  for (std::size_t bi = 0; bi < w.bodies.size(); ++bi) {
-    SimBody& b = w.bodies[bi];
-    if (mass[bi] > 0.0) {
-      Eigen::Matrix3d R;
-      Eigen::Vector3d d;
-      principal_axes(inertia[bi], R, d);
-      b.mass = mass[bi];
-      b.principal_inertia = d.cwiseMax(kMinLinkInertia);
-      b.X_LC = Eigen::Isometry3d::Identity();
-      b.X_LC.linear() = R;
-      b.X_LC.translation() = first[bi] / mass[bi];
-    } else {
-      b.mass = kMinLinkMass;
-      b.principal_inertia = Eigen::Vector3d::Constant(kMinLinkInertia);
-    }
+    if (hand.empty() || hand.count(link_index)) w.bodies[w.body_of_link[link_index]].hand = true;
+    for (const Geometry& g : link.collisions) w.link_shapes[link_index].push_back(shape_from_geometry(g, robot.urdf_path, link.name));
   }
   w.joint_effort.assign(robot.joints.size(), 0.0);
   for (std::size_t j = 0; j < robot.joints.size(); ++j) {
     double e = robot.joints[j].effort;
-    if (auto it = options.effort_overrides.find(static_cast<int>(j)); it != options.effort_overrides.end()) e = it->second;
+    if (j < options.effort_overrides.size() && !std::isnan(options.effort_overrides[j])) e = options.effort_overrides[j];
     if (!(e > 0.0)) e = options.default_effort;
     w.joint_effort[j] = e * options.effort_scale;
   }
@@ -276,6 +233,78 @@ WorldModel make_world_model(std::shared_ptr<const RobotModel> robot_ptr, const O
   X_WO.translation().z() = options.table.top_center_W.z() - lowest;
   w.X_WO0 = X_WO;
   return w;
+}
+
+BodyLayout body_layout(const WorldModel& w, const WorldStart& start) {
+  const RobotModel& robot = *w.robot;
+  if (!w.locked_joints.empty() && start.q.size() != robot.nq)
+    throw std::invalid_argument("World: the start gives " + std::to_string(start.q.size()) + " joint values for " +
+                                std::to_string(robot.nq) + " (locked joints need theirs)");
+  BodyLayout out;
+  // Locked joints' values: the start's, and their mimic followers'.
+  std::vector<double> locked(robot.joints.size(), 0.0);
+  for (int j : w.locked_joints) locked[j] = start.q[robot.joints[j].q_index];
+  for (std::size_t j = 0; j < robot.joints.size(); ++j)
+    if (const auto& mimic = robot.joints[j].mimic; mimic && w.joint_locked[mimic->joint])
+      locked[j] = mimic->multiplier * locked[mimic->joint] + mimic->offset;
+  const int root = w.bodies.front().link;
+  out.X_BL.assign(robot.links.size(), Eigen::Isometry3d::Identity());
+  for (int link_index : w.links) {
+    const Link& link = robot.links[link_index];
+    const int pj = link_index == root ? -1 : link.parent_joint;
+    if (pj >= 0 && (robot.joints[pj].type == JointType::fixed || w.joint_locked[pj])) {
+      const Joint& joint = robot.joints[pj];
+      const int parent_link = joint.parent_link;
+      out.X_BL[link_index] = out.X_BL[parent_link] * joint.X_PJ *
+                             (joint.type == JointType::fixed ? Eigen::Isometry3d::Identity() : joint_motion(joint, locked[pj]));
+    }
+  }
+  // Mass properties and shapes of each body from all its links.
+  out.bodies.resize(w.bodies.size());
+  std::vector<double> mass(w.bodies.size(), 0.0);
+  std::vector<Eigen::Vector3d> first(w.bodies.size(), Eigen::Vector3d::Zero());
+  for (int link_index : w.links) {
+    const Link& link = robot.links[link_index];
+    const int bi = w.body_of_link[link_index];
+    SimBodyPhysics& b = out.bodies[bi];
+    for (SimShape sh : w.link_shapes[link_index]) {
+      sh.X_FS = out.X_BL[link_index] * sh.X_FS;
+      b.shapes.push_back(std::move(sh));
+    }
+    if (link.inertial && link.inertial->mass > 0.0) {
+      mass[bi] += link.inertial->mass;
+      first[bi] += link.inertial->mass * (out.X_BL[link_index] * link.inertial->X_LI.translation());
+    }
+  }
+  for (SimBodyPhysics& b : out.bodies) b.shapes = simplify_shapes(std::move(b.shapes));  // mass comes from the inertials
+  std::vector<Eigen::Matrix3d> inertia(w.bodies.size(), Eigen::Matrix3d::Zero());
+  for (int link_index : w.links) {
+    const Link& link = robot.links[link_index];
+    const int bi = w.body_of_link[link_index];
+    if (!(link.inertial && link.inertial->mass > 0.0)) continue;
+    const Eigen::Vector3d com = first[bi] / mass[bi];
+    const Eigen::Matrix3d R = out.X_BL[link_index].linear() * link.inertial->X_LI.linear();
+    const Eigen::Vector3d d = out.X_BL[link_index] * link.inertial->X_LI.translation() - com;
+    inertia[bi] += R * link.inertial->inertia * R.transpose() +
+                   link.inertial->mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  }
+  for (std::size_t bi = 0; bi < w.bodies.size(); ++bi) {
+    SimBodyPhysics& b = out.bodies[bi];
+    if (mass[bi] > 0.0) {
+      Eigen::Matrix3d R;
+      Eigen::Vector3d d;
+      principal_axes(inertia[bi], R, d);
+      b.mass = mass[bi];
+      b.principal_inertia = d.cwiseMax(kMinLinkInertia);
+      b.X_LC = Eigen::Isometry3d::Identity();
+      b.X_LC.linear() = R;
+      b.X_LC.translation() = first[bi] / mass[bi];
+    } else {
+      b.mass = kMinLinkMass;
+      b.principal_inertia = Eigen::Vector3d::Constant(kMinLinkInertia);
+    }
+  }
+  return out;
 }
 
 }  // namespace graspsim

@@ -7,7 +7,6 @@
 // (principal axes). Units: metres, kilograms, seconds, radians, N, N m.
 // No Bullet types here.
 #include <Eigen/Geometry>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,16 +28,21 @@ struct SimShape {
   std::vector<Eigen::Vector3d> points;                     // convex: hull vertices in the shape frame [m]
 };
 
-// One link of the multibody, prepared from the RobotModel: a link and every link welded to it by fixed joints.
+// One link of the multibody, prepared from the RobotModel: a link and every link welded to it by fixed joints or
+// locked joints. Its mass properties and shapes are in SimBodyPhysics (they depend on the locked joints' values).
 struct SimBody {
   int link = -1;         // RobotModel link
   int parent_body = -1;  // index into WorldModel::bodies, -1 for the root
   int joint = -1;        // RobotModel joint from the parent (-1 for the root)
+  bool hand = false;     // part of the hand (contacts with the object count for "held")
+};
+
+// A body's mass properties and collision shapes, for one WorldStart (body_layout below).
+struct SimBodyPhysics {
   double mass = 0.0;                                      // [kg]
   Eigen::Vector3d principal_inertia = Eigen::Vector3d::Zero();  // about the COM, principal axes [kg m^2]
   Eigen::Isometry3d X_LC = Eigen::Isometry3d::Identity();  // COM frame (principal axes) in the body link's frame
   std::vector<SimShape> shapes;                            // in the body link's frame, merged links' included
-  bool hand = false;     // part of the hand (contacts with the object count for "held")
 };
 
 struct TableModel {
@@ -62,13 +66,13 @@ struct WorldModelOptions {
   BaseMode base_mode = BaseMode::fixed;
   Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();  // fixed base: robot root link in W
   // Floating base: the link that becomes the free-floating root (the hand); -1: the RobotModel root. Only the
-  // subtree below it is simulated. Its initial pose is X_WB_floating.
+  // subtree below it is simulated. Its initial pose is WorldStart::X_WB0.
   int floating_root_link = -1;
-  Eigen::Isometry3d X_WB_floating = Eigen::Isometry3d::Identity();
   std::vector<int> hand_links;  // RobotModel links that form the hand (friction finger_friction, counted as "hand")
-  // Joints simulated as fixed at these values (RobotModel joint -> value; their mimic followers follow).
-  std::map<int, double> locked_joints;
-  std::map<int, double> effort_overrides;  // RobotModel joint -> effort limit [N m or N] replacing the URDF's
+  // RobotModel joints simulated as fixed (welded at their WorldStart::q values; their mimic followers follow).
+  std::vector<int> locked_joints;
+  // Per RobotModel joint (or empty): an effort limit [N m or N] replacing the URDF's; NaN keeps the URDF's.
+  std::vector<double> effort_overrides;
   double default_effort = 1.0;             // for joints whose URDF effort is 0 and that have no override
   double effort_scale = 1.0;               // multiplies every effort limit (e.g. a stronger arm)
   // Object placement: its frame's orientation in W, and the xy of its origin; z is chosen so it rests on the
@@ -91,10 +95,13 @@ struct WorldModelOptions {
 struct WorldModel {
   std::shared_ptr<const RobotModel> robot;
   BaseMode base_mode = BaseMode::fixed;
-  Eigen::Isometry3d X_WB0 = Eigen::Isometry3d::Identity();  // initial pose of the root link frame in W
+  Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();  // fixed base: pose of the root link frame in W
   std::vector<SimBody> bodies;     // root first, parents before children
   std::vector<int> body_of_link;   // RobotModel link -> index into bodies, -1 when not simulated
-  std::vector<Eigen::Isometry3d> X_BL;  // RobotModel link frame in its body's link frame (fixed joints merged)
+  std::vector<int> links;          // the simulated RobotModel links, parents first (the root's subtree)
+  std::vector<int> locked_joints;  // WorldModelOptions::locked_joints: their values come from WorldStart::q
+  std::vector<bool> joint_locked;  // per RobotModel joint: welded (locked_joints and their mimic followers)
+  std::vector<std::vector<SimShape>> link_shapes;  // per RobotModel link: collision shapes in the link frame
   std::vector<double> joint_effort;  // per RobotModel joint: effort limit used by the motors [N m or N]
   // Object: shapes in its COM frame C.
   std::string object_name;
@@ -114,9 +121,27 @@ struct WorldModel {
   PhysicsSettings physics;
 };
 
+// The state a World starts from, per trial; the WorldModel stays the same for every trial of a run.
+struct WorldStart {
+  // Floating base: initial pose of the root link frame in W. A fixed base stands at WorldModel::X_WR.
+  Eigen::Isometry3d X_WB0 = Eigen::Isometry3d::Identity();
+  // RobotModel::nq values by Joint::q_index: the locked joints are welded at theirs (mimic followers at
+  // multiplier x value + offset); other entries are not read. May be empty when no joint is locked.
+  Eigen::VectorXd q;
+};
+
 // Builds the world description. Throws InputError (robot or object file) when a body cannot be simulated.
 WorldModel make_world_model(std::shared_ptr<const RobotModel> robot, const ObjectModel& object,
                             const WorldModelOptions& options);
+
+// The bodies as one start places them: each link's frame in its body's link frame (fixed joints and locked
+// joints, at the start's values, merge links) and each body's mass properties and shapes.
+struct BodyLayout {
+  std::vector<Eigen::Isometry3d> X_BL;  // per RobotModel link: its frame in its body's link frame
+  std::vector<SimBodyPhysics> bodies;   // per WorldModel body
+};
+// Throws std::invalid_argument when a joint is locked and start.q is not of size nq.
+BodyLayout body_layout(const WorldModel& model, const WorldStart& start);
 
 ObjectPhysics object_physics(const ObjectModel& object, double default_density_kg_m3, double fallback_mass_kg);
 

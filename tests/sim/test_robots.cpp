@@ -34,7 +34,7 @@ double palm_drift(const RobotDescription& d, const std::map<int, double>& q, dou
   opt.effort_scale = effort_scale;
   opt.hand_links = subtree_links(d.model, d.palm.link);
   auto model = std::make_shared<WorldModel>(make_world_model(std::make_shared<RobotModel>(d.model), small_box(), opt));
-  World world(model);
+  World world(model, WorldStart{});
   for (const auto& [j, v] : q) {
     world.reset_joint(j, v);
     world.set_position_target(j, v, 0.0, 0.1);
@@ -64,7 +64,7 @@ double max_fk_mismatch(const RobotDescription& d) {
   opt.object_xy_W = Eigen::Vector2d(1.5, 0);
   auto robot = std::make_shared<RobotModel>(d.model);
   auto model = std::make_shared<WorldModel>(make_world_model(robot, small_box(), opt));
-  World world(model);
+  World world(model, WorldStart{});
   std::mt19937_64 rng(7);
   const Eigen::VectorXd q = random_configuration(d.model, rng);
   for (std::size_t j = 0; j < d.model.joints.size(); ++j)
@@ -130,14 +130,15 @@ TEST(Robots, GraspsimPhalangesAreCapsulesInBullet) {
   WorldModelOptions opt;
   opt.hand_links = subtree_links(d.model, d.palm.link);
   const WorldModel w = make_world_model(std::make_shared<RobotModel>(d.model), small_box(), opt);
+  const BodyLayout layout = body_layout(w, WorldStart{});
   for (const FingerDescription& f : d.fingers) {
     const int tip_body = w.body_of_link[f.tip_link];
     ASSERT_GE(tip_body, 0);
-    ASSERT_EQ(w.bodies[tip_body].shapes.size(), 1u) << f.name;
-    EXPECT_EQ(w.bodies[tip_body].shapes[0].kind, SimShape::Kind::capsule) << f.name;
+    ASSERT_EQ(layout.bodies[tip_body].shapes.size(), 1u) << f.name;
+    EXPECT_EQ(layout.bodies[tip_body].shapes[0].kind, SimShape::Kind::capsule) << f.name;
     const int proximal_body = w.bodies[tip_body].parent_body;
-    ASSERT_EQ(w.bodies[proximal_body].shapes.size(), 1u) << f.name;
-    EXPECT_EQ(w.bodies[proximal_body].shapes[0].kind, SimShape::Kind::capsule) << f.name;
+    ASSERT_EQ(layout.bodies[proximal_body].shapes.size(), 1u) << f.name;
+    EXPECT_EQ(layout.bodies[proximal_body].shapes[0].kind, SimShape::Kind::capsule) << f.name;
   }
 }
 

@@ -27,19 +27,25 @@ ObjectModel sphere_object(double r, double mass = 0.2) {
   return o;
 }
 
-std::shared_ptr<const WorldModel> floating_world(std::shared_ptr<const RobotModel> robot, const ObjectModel& object,
-                                                 double mu, const TrialGrasp& g, double table_friction = 1.0) {
+// A floating-hand world and the trial's start: the hand at the pre-grasp above the object.
+struct FloatingWorld {
+  std::shared_ptr<const WorldModel> model;
+  WorldStart start;
+};
+
+FloatingWorld floating_world(std::shared_ptr<const RobotModel> robot, const ObjectModel& object, double mu,
+                             const TrialGrasp& g, double table_friction = 1.0) {
   WorldModelOptions opt;
   opt.table.friction = table_friction;
   opt.base_mode = BaseMode::floating;
   opt.object_friction = mu;
   opt.table.top_center_W = Eigen::Vector3d(0.6, 0, 0.0);
   opt.object_xy_W = Eigen::Vector2d(0.6, 0.0);
-  auto model = std::make_shared<WorldModel>(make_world_model(robot, object, opt));
-  // Start the hand at the pre-grasp above the object.
-  model->X_WB0 = model->X_WO0 * g.X_OP;
-  model->X_WB0.translation() += Eigen::Vector3d(0, 0, 0.06);
-  return model;
+  FloatingWorld w;
+  w.model = std::make_shared<const WorldModel>(make_world_model(robot, object, opt));
+  w.start.X_WB0 = w.model->X_WO0 * g.X_OP;
+  w.start.X_WB0.translation() += Eigen::Vector3d(0, 0, 0.06);
+  return w;
 }
 
 void print(const char* name, const TrialResult& r) {
@@ -55,8 +61,8 @@ void print(const char* name, const TrialResult& r) {
 TEST(Trial, ForceClosurePinchOnABoxIsHeldThroughLiftGravityAndShake) {
   auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
   const TrialGrasp g = testing::top_grasp(*robot, 0.10);
-  auto model = floating_world(robot, box_object({0.025, 0.04, 0.05}), 0.5, g);
-  const TrialResult r = run_trial(model, g, TrialSettings{});
+  const FloatingWorld w = floating_world(robot, box_object({0.025, 0.04, 0.05}), 0.5, g);
+  const TrialResult r = run_trial(w.model, w.start, g, TrialSettings{});
   print("pinch", r);
   EXPECT_TRUE(r.held_after_lift);
   EXPECT_TRUE(r.held_after_gravity);
@@ -71,11 +77,11 @@ TEST(Trial, ForceClosurePinchOnABoxIsHeldThroughLiftGravityAndShake) {
 TEST(Trial, GripKeepsTheObjectInPlaceWhenLifted) {
   auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
   const TrialGrasp g = testing::top_grasp(*robot, 0.10);
-  auto model = floating_world(robot, box_object({0.025, 0.04, 0.05}), 0.5, g);
+  const FloatingWorld w = floating_world(robot, box_object({0.025, 0.04, 0.05}), 0.5, g);
   const testing::TestHandJoints j = testing::test_hand_joints(*robot);
   TrialSettings settings;
   settings.gravity_test = settings.shake_test = false;
-  const TrialResult balanced = run_trial(model, g, settings);
+  const TrialResult balanced = run_trial(w.model, w.start, g, settings);
   print("balanced", balanced);
   ASSERT_TRUE(balanced.held_after_lift);
   EXPECT_LT(balanced.phases.at(1).slip_m, 0.001);
@@ -83,23 +89,23 @@ TEST(Trial, GripKeepsTheObjectInPlaceWhenLifted) {
   // The most loaded closing joint pushes with exactly the grip effort, no joint with more.
   double most = 0.0;
   for (const auto& [joint, torque] : balanced.grip_torque) {
-    const double share = std::abs(torque) / (settings.grip_effort_fraction * model->joint_effort[joint]);
+    const double share = std::abs(torque) / (settings.grip_effort_fraction * w.model->joint_effort[joint]);
     EXPECT_LE(share, 1.0 + 1e-9);
     most = std::max(most, share);
   }
   EXPECT_NEAR(most, 1.0, 1e-9);
   settings.balanced_grip = false;
-  const TrialResult plain = run_trial(model, g, settings);
+  const TrialResult plain = run_trial(w.model, w.start, g, settings);
   for (int joint : {j.f1_proximal, j.f1_distal, j.thumb_proximal, j.thumb_distal})
-    EXPECT_NEAR(plain.grip_torque.at(joint), settings.grip_effort_fraction * model->joint_effort[joint], 1e-12);
+    EXPECT_NEAR(plain.grip_torque.at(joint), settings.grip_effort_fraction * w.model->joint_effort[joint], 1e-12);
   EXPECT_TRUE(plain.held_after_lift);
 }
 
 TEST(Trial, SphericalGraspOnASphereIsHeldThroughLiftGravityAndShake) {
   auto robot = std::make_shared<RobotModel>(testing::make_test_hand(0.045, 0.035));
   const TrialGrasp g = testing::top_grasp(*robot, 0.07, 0.51, 0.0, 0.5);
-  auto model = floating_world(robot, sphere_object(0.04), 0.5, g);
-  const TrialResult r = run_trial(model, g, TrialSettings{});
+  const FloatingWorld w = floating_world(robot, sphere_object(0.04), 0.5, g);
+  const TrialResult r = run_trial(w.model, w.start, g, TrialSettings{});
   print("spherical", r);
   EXPECT_TRUE(r.held_after_lift);
   EXPECT_TRUE(r.held_after_gravity);
@@ -113,8 +119,8 @@ TEST(Trial, CrisscrossedPinchDropsOrTwistsOut) {
   auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
   const TrialGrasp g = testing::top_grasp(*robot, 0.10, 0.0, 0.0, 0.0, 0.7);
   // A grippy table keeps the box from turning into line with the fingers while they close on it.
-  auto model = floating_world(robot, box_object({0.025, 0.08, 0.05}), 0.5, g, 6.0);
-  const TrialResult r = run_trial(model, g, TrialSettings{});
+  const FloatingWorld w = floating_world(robot, box_object({0.025, 0.08, 0.05}), 0.5, g, 6.0);
+  const TrialResult r = run_trial(w.model, w.start, g, TrialSettings{});
   print("crisscross", r);
   EXPECT_FALSE(r.held_after_shake);
   EXPECT_TRUE(r.drop_reason == "rotation" || r.drop_reason == "slip" || r.drop_reason == "table" ||
@@ -124,10 +130,12 @@ TEST(Trial, CrisscrossedPinchDropsOrTwistsOut) {
 TEST(Trial, LowFrictionPinchSlipsAndHighFrictionPinchHolds) {
   auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
   const TrialGrasp g = testing::top_grasp(*robot, 0.10);
-  const TrialResult slippery = run_trial(floating_world(robot, box_object({0.025, 0.04, 0.05}), 0.05, g), g, TrialSettings{});
+  const FloatingWorld w_slippery = floating_world(robot, box_object({0.025, 0.04, 0.05}), 0.05, g);
+  const TrialResult slippery = run_trial(w_slippery.model, w_slippery.start, g, TrialSettings{});
   print("mu 0.05", slippery);
   EXPECT_FALSE(slippery.held_after_shake);
-  const TrialResult grippy = run_trial(floating_world(robot, box_object({0.025, 0.04, 0.05}), 1.0, g), g, TrialSettings{});
+  const FloatingWorld w_grippy = floating_world(robot, box_object({0.025, 0.04, 0.05}), 1.0, g);
+  const TrialResult grippy = run_trial(w_grippy.model, w_grippy.start, g, TrialSettings{});
   print("mu 1", grippy);
   EXPECT_TRUE(grippy.held_after_shake);
   EXPECT_LT(grippy.slip_m, 0.01);
@@ -137,8 +145,8 @@ TEST(Trial, LiftingTheEmptyHandLiftsNothing) {
   auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
   TrialGrasp g = testing::top_grasp(*robot, 0.10);
   g.X_OP.translation().x() += 0.25;  // beside the object
-  auto model = floating_world(robot, box_object({0.025, 0.04, 0.05}), 0.5, g);
-  const TrialResult r = run_trial(model, g, TrialSettings{});
+  const FloatingWorld w = floating_world(robot, box_object({0.025, 0.04, 0.05}), 0.5, g);
+  const TrialResult r = run_trial(w.model, w.start, g, TrialSettings{});
   print("empty", r);
   EXPECT_FALSE(r.held_after_lift);
   EXPECT_EQ(r.drop_reason, "contacts");
@@ -148,12 +156,12 @@ TEST(Trial, LiftingTheEmptyHandLiftsNothing) {
 TEST(Trial, SameInputsGiveBitIdenticalResults) {
   auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
   const TrialGrasp g = testing::top_grasp(*robot, 0.10);
-  auto model = floating_world(robot, box_object({0.025, 0.04, 0.05}), 0.5, g);
+  const FloatingWorld w = floating_world(robot, box_object({0.025, 0.04, 0.05}), 0.5, g);
   TrialSettings ts;
   ts.gravity_test = false;
   ts.hold_s = 0.5;
-  const TrialResult a = run_trial(model, g, ts);
-  const TrialResult b = run_trial(model, g, ts);
+  const TrialResult a = run_trial(w.model, w.start, g, ts);
+  const TrialResult b = run_trial(w.model, w.start, g, ts);
   EXPECT_EQ(a.slip_m, b.slip_m);
   EXPECT_EQ(a.rotation_deg, b.rotation_deg);
   EXPECT_EQ(a.max_penetration_m, b.max_penetration_m);

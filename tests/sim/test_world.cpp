@@ -21,10 +21,9 @@ ObjectModel box_object(const Eigen::Vector3d& half, double mass = 0.3, double mu
   return o;
 }
 
-WorldModelOptions floating_options(const Eigen::Isometry3d& X_WB) {
+WorldModelOptions floating_options() {
   WorldModelOptions opt;
   opt.base_mode = BaseMode::floating;
-  opt.X_WB_floating = X_WB;
   opt.table.top_center_W = Eigen::Vector3d(0.6, 0, 0.0);
   opt.object_xy_W = Eigen::Vector2d(0.6, 0.0);
   return opt;
@@ -94,9 +93,9 @@ TEST(World, ObjectRestsOnTheTableWithNoGrasp) {
   auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   X_WB.translation() = Eigen::Vector3d(0.0, 0.0, 0.5);  // hand far away
-  auto model = std::make_shared<WorldModel>(make_world_model(robot, box_object({0.025, 0.04, 0.05}), floating_options(X_WB)));
+  auto model = std::make_shared<WorldModel>(make_world_model(robot, box_object({0.025, 0.04, 0.05}), floating_options()));
   EXPECT_NEAR(model->X_WO0.translation().z(), 0.05, 1e-12);
-  World world(model);
+  World world(model, WorldStart{X_WB, {}});
   const Eigen::Isometry3d start = world.object_pose();
   for (int i = 0; i < 2000; ++i) world.step();
   const Eigen::Isometry3d end = world.object_pose();
@@ -112,8 +111,8 @@ TEST(World, FloatingHandHoldsItsPoseAndFingersHoldTheirTargets) {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   X_WB.translation() = Eigen::Vector3d(0.2, 0.1, 0.4);
   X_WB.linear() = Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix();
-  auto model = std::make_shared<WorldModel>(make_world_model(robot, box_object({0.025, 0.04, 0.05}), floating_options(X_WB)));
-  World world(model);
+  auto model = std::make_shared<WorldModel>(make_world_model(robot, box_object({0.025, 0.04, 0.05}), floating_options()));
+  World world(model, WorldStart{X_WB, {}});
   const testing::TestHandJoints j = testing::test_hand_joints(*robot);
   world.reset_joint(j.f1_proximal, 0.4);
   world.set_position_target(j.f1_proximal, 0.4);
@@ -135,8 +134,8 @@ TEST(World, BaseTargetMovesTheHand) {
   auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   X_WB.translation() = Eigen::Vector3d(0.0, 0.0, 0.5);
-  auto model = std::make_shared<WorldModel>(make_world_model(robot, box_object({0.025, 0.04, 0.05}), floating_options(X_WB)));
-  World world(model);
+  auto model = std::make_shared<WorldModel>(make_world_model(robot, box_object({0.025, 0.04, 0.05}), floating_options()));
+  World world(model, WorldStart{X_WB, {}});
   Eigen::Isometry3d target = X_WB;
   target.translation() += Eigen::Vector3d(0.05, 0, 0);
   target.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -152,8 +151,8 @@ TEST(World, FloatingBaseTracksAMovingTarget) {
   auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   X_WB.translation() = Eigen::Vector3d(0.0, 0.0, 0.5);
-  auto model = std::make_shared<WorldModel>(make_world_model(robot, box_object({0.025, 0.04, 0.05}), floating_options(X_WB)));
-  World world(model);
+  auto model = std::make_shared<WorldModel>(make_world_model(robot, box_object({0.025, 0.04, 0.05}), floating_options()));
+  World world(model, WorldStart{X_WB, {}});
   const double dt = model->physics.time_step_s, speed = 0.15;
   double worst = 0.0;
   Eigen::Isometry3d target = X_WB;
@@ -176,19 +175,19 @@ TEST(World, LockedJointsAreWeldedAtTheirValues) {
   const testing::TestHandJoints j = testing::test_hand_joints(*robot);
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   X_WB.translation() = Eigen::Vector3d(0.0, 0.0, 0.5);
-  WorldModelOptions options = floating_options(X_WB);
+  WorldModelOptions options = floating_options();
   const auto free_model = make_world_model(robot, box_object({0.025, 0.04, 0.05}), options);
-  options.locked_joints = {{j.f1_spread, 0.4}, {j.f2_spread, -0.3}};
+  options.locked_joints = {j.f1_spread, j.f2_spread};
   auto model = std::make_shared<WorldModel>(make_world_model(robot, box_object({0.025, 0.04, 0.05}), options));
   EXPECT_EQ(model->bodies.size() + 2, free_model.bodies.size());
-  World world(model);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(robot->nq);
+  q[robot->joints[j.f1_spread].q_index] = 0.4;
+  q[robot->joints[j.f2_spread].q_index] = -0.3;
+  World world(model, WorldStart{X_WB, q});
   EXPECT_FALSE(world.simulated(j.f1_spread));
   EXPECT_TRUE(world.simulated(j.f1_proximal));
   world.set_base_target(X_WB);
   for (int i = 0; i < 200; ++i) world.step();
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(robot->nq);
-  q[robot->joints[j.f1_spread].q_index] = 0.4;
-  q[robot->joints[j.f2_spread].q_index] = -0.3;
   const std::vector<Eigen::Isometry3d> X = forward_kinematics(*robot, q);
   const Eigen::Isometry3d X_WP = world.link_pose(robot->link_index("palm"));
   for (const char* name : {"f1_proximal", "f2_proximal"}) {
@@ -198,10 +197,49 @@ TEST(World, LockedJointsAreWeldedAtTheirValues) {
   }
   EXPECT_THROW(make_world_model(robot, box_object({0.025, 0.04, 0.05}), [&] {
                  WorldModelOptions bad = options;
-                 bad.locked_joints = {{static_cast<int>(robot->joints.size()), 0.0}};
+                 bad.locked_joints = {static_cast<int>(robot->joints.size())};
                  return bad;
                }()),
                std::invalid_argument);
+  // Locked joints need their values.
+  EXPECT_THROW(World(model, WorldStart{X_WB, {}}), std::invalid_argument);
+}
+
+// One model serves trials that start differently: each World shows its own start, the floating base where the
+// start puts it and the locked spread joints' links at the start's values, exactly as forward kinematics of them.
+TEST(World, OneModelServesWorldsWithDifferentStarts) {
+  auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
+  const testing::TestHandJoints j = testing::test_hand_joints(*robot);
+  WorldModelOptions options = floating_options();
+  options.locked_joints = {j.f1_spread, j.f2_spread};
+  const auto model = std::make_shared<const WorldModel>(make_world_model(robot, box_object({0.025, 0.04, 0.05}), options));
+  const int palm = robot->link_index("palm");
+  struct Case {
+    Eigen::Vector3d p_WB;
+    double yaw, f1_spread, f2_spread;
+  };
+  for (const Case& c : {Case{{0.0, 0.0, 0.5}, 0.0, 0.4, -0.3}, Case{{0.2, -0.1, 0.4}, 0.7, -0.2, 0.5}}) {
+    WorldStart start;
+    start.X_WB0.translation() = c.p_WB;
+    start.X_WB0.linear() = Eigen::AngleAxisd(c.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    start.q = Eigen::VectorXd::Zero(robot->nq);
+    start.q[robot->joints[j.f1_spread].q_index] = c.f1_spread;
+    start.q[robot->joints[j.f2_spread].q_index] = c.f2_spread;
+    World world(model, start);
+    EXPECT_LT((world.base_pose().translation() - c.p_WB).norm(), 1e-12);
+    EXPECT_LT(Eigen::AngleAxisd(world.base_pose().linear().transpose() * start.X_WB0.linear()).angle(), 1e-9);
+    const std::vector<Eigen::Isometry3d> X = forward_kinematics(*robot, start.q);
+    for (const char* name : {"f1_base", "f1_proximal", "f2_base", "f2_distal"}) {
+      const int link = robot->link_index(name);
+      const Eigen::Isometry3d expected = start.X_WB0 * X[palm].inverse() * X[link];
+      EXPECT_LT((world.link_pose(link).translation() - expected.translation()).norm(), 1e-12) << name;
+      EXPECT_LT(Eigen::AngleAxisd(world.link_pose(link).linear().transpose() * expected.linear()).angle(), 1e-9) << name;
+    }
+    // The locked spread's link frame in its body is the joint's motion at the start's value.
+    const Joint& spread = robot->joints[j.f1_spread];
+    const Eigen::Isometry3d X_PB = spread.X_PJ * joint_motion(spread, c.f1_spread);
+    EXPECT_LT((world.layout().X_BL[spread.child_link].matrix() - X_PB.matrix()).norm(), 1e-15);
+  }
 }
 
 }  // namespace

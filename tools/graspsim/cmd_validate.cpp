@@ -251,7 +251,7 @@ int run_validate(const ValidateArgs& a) {
   }
   for (std::size_t i = 0; i < trials.size(); ++i) trials[i].seed = sc.seed * 1000003ULL + i;
 
-  // The world description, shared read-only by every trial (floating mode: a copy per trial for its start pose).
+  // The world description, shared read-only by every trial; each trial starts from its own WorldStart.
   WorldModelOptions wopt;
   wopt.base_mode = floating ? BaseMode::floating : BaseMode::fixed;
   wopt.floating_root_link = floating ? hand_root_link(desc) : -1;
@@ -265,10 +265,10 @@ int run_validate(const ValidateArgs& a) {
   // One decomposition of the object for every trial's world.
   wopt.object_physics = std::make_shared<const ObjectPhysics>(
       object_physics(object, wopt.default_density_kg_m3, wopt.fallback_mass_kg));
+  // Spread joints welded, at each trial's grasp values (every grasp has the description's finger joints and signs).
+  if (sc.physics.lock_spread_joints && !trials.empty()) wopt.locked_joints = spread_joints(trials.front().grasp, desc.model);
   const auto robot_model = std::make_shared<const RobotModel>(desc.model);
-  // Shared by every trial unless each needs its own (spread joints welded at its grasp, a floating start pose);
-  // built in any case, so that a robot or object Bullet cannot take is reported (status 2) before any trial.
-  const bool own_models = floating || sc.physics.lock_spread_joints;
+  // Built before any trial, so that a robot or object Bullet cannot take is reported (status 2) first.
   const auto shared_model = std::make_shared<const WorldModel>(make_world_model(robot_model, object, wopt));
 
   // Run the trials on `jobs` threads; results land by index, so the order never depends on scheduling.
@@ -280,16 +280,11 @@ int run_validate(const ValidateArgs& a) {
     for (std::size_t i = next++; i < trials.size(); i = next++) {
       const auto t0 = std::chrono::steady_clock::now();
       try {
-        // A world of its own where the trial changes the model: spread joints welded at its grasp, the floating
-        // hand's start pose.
-        std::shared_ptr<const WorldModel> model = shared_model;
-        if (own_models) {
-          WorldModelOptions own = wopt;
-          if (sc.physics.lock_spread_joints) own.locked_joints = spread_joint_values(trials[i].grasp, desc.model);
-          auto m = std::make_shared<WorldModel>(make_world_model(robot_model, object, own));
-          if (floating) m->X_WB0 = trials[i].X_WB0;
-          model = m;
-        }
+        // The trial's start: the floating hand's pose, the grasp's values for welded spread joints.
+        WorldStart start;
+        if (floating) start.X_WB0 = trials[i].X_WB0;
+        start.q = Eigen::VectorXd::Zero(desc.model.nq);
+        for (const auto& [j, q] : trials[i].grasp.finger_q) start.q[desc.model.joints[j].q_index] = q;
         TrialSettings trial_settings = ts;
         trial_settings.pregrasp_backoff_m = trials[i].pre_grasp_distance_m;
         // GRASPSIM_TRACE=<trial index>: a line every 100 steps on stderr (diagnostics, never in results).
@@ -311,7 +306,7 @@ int run_validate(const ValidateArgs& a) {
                          pairs.c_str());
           };
         }
-        results[i] = run_trial(model, trials[i].grasp, trial_settings);
+        results[i] = run_trial(shared_model, start, trials[i].grasp, trial_settings);
       } catch (const std::exception& e) {
         errors[i] = e.what();
       }

@@ -29,6 +29,7 @@ struct Setup {
   RobotDescription desc;
   ObjectModel object;
   std::shared_ptr<const WorldModel> model;
+  WorldStart start;
   TrialGrasp grasp;
   TrialSettings settings;
 };
@@ -69,12 +70,13 @@ Setup make_setup(bool floating) {
   wopt.object_xy_W = X_WO.translation().head<2>();
   wopt.table.top_center_W = Eigen::Vector3d(placement.table_center_xy_W.x(), placement.table_center_xy_W.y(), placement.table_top_z);
   wopt.table.half_extents = placement.table_half_extents;
-  if (wopt.physics.lock_spread_joints) wopt.locked_joints = spread_joint_values(g, s.desc.model);  // as validate
+  if (wopt.physics.lock_spread_joints) wopt.locked_joints = spread_joints(g, s.desc.model);  // as validate
   auto model = std::make_shared<WorldModel>(make_world_model(std::make_shared<RobotModel>(s.desc.model), s.object, wopt));
+  s.start.q = pose.q;
   s.settings.pregrasp_backoff_m = gopt.pre_grasp_distance_m;
   if (floating) {
     const std::vector<Eigen::Isometry3d> X = forward_kinematics(s.desc.model, pose.q);
-    model->X_WB0 = pose.pre_grasp_X_WP * X[s.desc.palm.link].inverse() * X[hand_root];
+    s.start.X_WB0 = pose.pre_grasp_X_WP * X[s.desc.palm.link].inverse() * X[hand_root];
   } else {
     const Eigen::VectorXd home = default_arm_posture(s.desc);
     for (int j : s.desc.arm_joints) {
@@ -100,7 +102,7 @@ void run_trials(benchmark::State& state, bool floating) {
   for (auto _ : state) {
     const double c0 = cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
-    const TrialResult r = run_trial(s.model, s.grasp, s.settings);
+    const TrialResult r = run_trial(s.model, s.start, s.grasp, s.settings);
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     cpu += cpu_seconds() - c0;
     sim += r.sim_time_s;
@@ -125,7 +127,7 @@ void BM_TrialsOnTwoThreads(benchmark::State& state) {
     std::vector<std::thread> pool;
     for (int t = 0; t < threads; ++t)
       pool.emplace_back([&, t] {
-        for (int i = t; i < 4; i += threads) run_trial(s.model, s.grasp, s.settings);
+        for (int i = t; i < 4; i += threads) run_trial(s.model, s.start, s.grasp, s.settings);
       });
     for (auto& th : pool) th.join();
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
