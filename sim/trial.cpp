@@ -48,14 +48,33 @@ class TrialRunner {
     }
   }
 
+  // The phases, in order; each reads and leaves the state the next one needs (the grasp, pre-grasp and lift
+  // poses, the closing reference).
   TrialResult run() {
-    const Eigen::Isometry3d X_WO_nominal = model_->X_WO0;
-    Eigen::Isometry3d X_WP_grasp = X_WO_nominal * g_.X_OP;
-    const Eigen::Vector3d approach_W0 = X_WP_grasp.linear() * g_.approach_P.normalized();
-    Eigen::Isometry3d X_WP_pre = X_WP_grasp;
-    X_WP_pre.translation() -= ts_.pregrasp_backoff_m * approach_W0;
+    start();
+    settle();
+    if (!floating_) to_pregrasp();
+    approach();
+    close();
+    grip();
+    lift();
+    gravity();
+    shake();
+    return finish();
+  }
 
-    // Initial configuration: fingers open, arm at home or the hand at the pre-grasp.
+ private:
+  // The palm's grasp and pre-grasp poses for the object at X_WO.
+  void place_grasp(const Eigen::Isometry3d& X_WO) {
+    X_WP_grasp_ = X_WO * g_.X_OP;
+    const Eigen::Vector3d approach_W = X_WP_grasp_.linear() * g_.approach_P.normalized();
+    X_WP_pre_ = X_WP_grasp_;
+    X_WP_pre_.translation() -= ts_.pregrasp_backoff_m * approach_W;
+  }
+
+  // Initial configuration: fingers open, arm at home or the hand at the pre-grasp.
+  void start() {
+    place_grasp(model_->X_WO0);
     for (const auto& [j, q] : g_.finger_q) {
       if (!world_.simulated(j) || robot_.joints[j].mimic) continue;
       const double open = open_value(j, q);
@@ -64,7 +83,7 @@ class TrialRunner {
     }
     if (floating_) {
       X_PB_ = world_.link_pose(g_.palm_link).inverse() * world_.base_pose();
-      command_palm(X_WP_pre);
+      command_palm(X_WP_pre_);
     } else {
       for (std::size_t i = 0; i < g_.arm_joints.size(); ++i) {
         world_.reset_joint(g_.arm_joints[i], g_.q_arm_home[i]);
@@ -72,46 +91,45 @@ class TrialRunner {
       }
       command_arm(g_.q_arm_home, Eigen::VectorXd::Zero(g_.arm_joints.size()));
     }
+  }
 
-    // Settle the object on the table, the robot not touching it until the approach.
+  // Settle the object on the table, the robot not touching it until the approach; the grasp follows the object.
+  void settle() {
     world_.set_robot_object_collision(false);
     run_for(ts_.settle_s, [](double) {});
-    const Eigen::Isometry3d X_WO_settled = world_.object_pose();
-    X_WP_grasp = X_WO_settled * g_.X_OP;
-    const Eigen::Vector3d approach_W = X_WP_grasp.linear() * g_.approach_P.normalized();
-    X_WP_pre = X_WP_grasp;
-    X_WP_pre.translation() -= ts_.pregrasp_backoff_m * approach_W;
+    place_grasp(world_.object_pose());
+  }
 
-    if (!floating_) {
-      // Home to pre-grasp on a smooth joint-space trajectory.
-      phase_name_ = "to_pregrasp";
-      const Eigen::VectorXd q0 = g_.q_arm_home, q1 = g_.q_arm_pregrasp;
-      const double T = std::max(ts_.home_to_pregrasp_s, dt_);
-      run_for(T, [&](double t) {
-        const double s = smooth_step(t / T);
-        const double ds = (smooth_step((t + dt_) / T) - s) / dt_;
-        command_arm(q0 + s * (q1 - q0), ds * (q1 - q0));
-      });
-      for (std::size_t i = 0; i < g_.arm_joints.size(); ++i) q_cmd_[robot_.joints[g_.arm_joints[i]].q_index] = q1[i];
-      // Hold a moment at the pre-grasp, tracking the Cartesian pre-grasp pose from here on.
-      run_for(0.1, [&](double) { command_palm(X_WP_pre); });
-    }
+  // Arm: home to pre-grasp on a smooth joint-space trajectory, then a moment at the pre-grasp, tracking the
+  // Cartesian pre-grasp pose from there on.
+  void to_pregrasp() {
+    phase_name_ = "to_pregrasp";
+    const Eigen::VectorXd q0 = g_.q_arm_home, q1 = g_.q_arm_pregrasp;
+    const double T = std::max(ts_.home_to_pregrasp_s, dt_);
+    run_for(T, [&](double t) {
+      const double s = smooth_step(t / T);
+      const double ds = (smooth_step((t + dt_) / T) - s) / dt_;
+      command_arm(q0 + s * (q1 - q0), ds * (q1 - q0));
+    });
+    for (std::size_t i = 0; i < g_.arm_joints.size(); ++i) q_cmd_[robot_.joints[g_.arm_joints[i]].q_index] = q1[i];
+    run_for(ts_.pregrasp_hold_s, [&](double) { command_palm(X_WP_pre_); });
+  }
 
-    // Approach along a straight line.
+  // Approach along a straight line.
+  void approach() {
     phase_name_ = "approach";
     world_.set_robot_object_collision(true);
-    {
-      const double T = std::max(ts_.approach_s, dt_);
-      run_for(T, [&](double t) {
-        command_palm(interpolate(X_WP_pre, X_WP_grasp, smooth_step((t + dt_) / T)));
-        result_.palm_tracking_error_m = std::max(
-            result_.palm_tracking_error_m,
-            (world_.link_pose(g_.palm_link).translation() - interpolate(X_WP_pre, X_WP_grasp, smooth_step(t / T)).translation()).norm());
-      });
-    }
+    const double T = std::max(ts_.approach_s, dt_);
+    run_for(T, [&](double t) {
+      command_palm(interpolate(X_WP_pre_, X_WP_grasp_, smooth_step((t + dt_) / T)));
+      result_.palm_tracking_error_m = std::max(
+          result_.palm_tracking_error_m,
+          (world_.link_pose(g_.palm_link).translation() - interpolate(X_WP_pre_, X_WP_grasp_, smooth_step(t / T)).translation()).norm());
+    });
+  }
 
-    // Close until contact, then grip.
-    PhaseObservation close{"close"};
+  // Close until contact.
+  void close() {
     phase_name_ = "close";
     {
       // Each finger's joints close at speeds in proportion to how far they were opened (a joint opened less
@@ -129,72 +147,78 @@ class TrialRunner {
         world_.set_velocity_target(j, g_.closing_sign.at(j) * ts_.close_speed_rad_s * ratio, touch_effort(j));
       }
     }
-    {
-      // A closing joint stops once a link it moves touches the object: it becomes a spring pushing with the touch
-      // effort where it touched, so the finger presses but does not keep curling (which squeezes objects out).
-      // A proximal link touching first stops only the joints up to it: the distal joint closes on until its own
-      // link touches, as a hand wraps rather than levering the object on one edge.
-      std::vector<std::vector<int>> fingers = g_.fingers;
-      if (fingers.empty())
-        for (const auto& [j, sign] : g_.closing_sign) fingers.push_back({j});
-      std::map<int, std::vector<int>> moved_bodies;  // closing joint -> bodies of its finger from its child on
-      for (const std::vector<int>& finger : fingers)
-        for (std::size_t k = 0; k < finger.size(); ++k) {
-          const auto it = g_.closing_sign.find(finger[k]);
-          if (it == g_.closing_sign.end() || it->second == 0 || !world_.simulated(finger[k]) ||
-              robot_.joints[finger[k]].mimic)
-            continue;
-          for (std::size_t m = k; m < finger.size(); ++m)
-            if (world_.simulated(finger[m]))
-              moved_bodies[finger[k]].push_back(model_->body_of_link[robot_.joints[finger[m]].child_link]);
-        }
-      double still_since = -1.0;
-      const double t0 = world_.time();
-      while (world_.time() - t0 < ts_.close_max_s) {
-        command_palm(X_WP_grasp);
-        step();
-        const double t = world_.time() - t0;
-        const std::vector<int> touching = world_.object_contact_bodies();
-        for (auto& [j, bodies] : moved_bodies) {
-          if (springs_.count(j)) continue;
-          const bool touch = std::any_of(bodies.begin(), bodies.end(), [&](int b) {
-            return std::find(touching.begin(), touching.end(), b) != touching.end();
-          });
-          if (touch) hold_spring(j, ts_.touch_effort_fraction / ts_.grip_effort_fraction);
-        }
-        bool still = true;
-        for (const auto& [j, sign] : g_.closing_sign)
-          if (world_.simulated(j) && sign != 0 && std::abs(world_.joint_velocity(j)) > 0.02) still = false;
-        if (!still) still_since = -1.0;
-        else if (still_since < 0.0) still_since = t;
-        if (t >= ts_.close_min_s && still_since >= 0.0 && t - still_since >= 0.1) break;
+    // A closing joint stops once a link it moves touches the object: it becomes a spring pushing with the touch
+    // effort where it touched, so the finger presses but does not keep curling (which squeezes objects out).
+    // A proximal link touching first stops only the joints up to it: the distal joint closes on until its own
+    // link touches, as a hand wraps rather than levering the object on one edge.
+    std::vector<std::vector<int>> fingers = g_.fingers;
+    if (fingers.empty())
+      for (const auto& [j, sign] : g_.closing_sign) fingers.push_back({j});
+    std::map<int, std::vector<int>> moved_bodies;  // closing joint -> bodies of its finger from its child on
+    for (const std::vector<int>& finger : fingers)
+      for (std::size_t k = 0; k < finger.size(); ++k) {
+        const auto it = g_.closing_sign.find(finger[k]);
+        if (it == g_.closing_sign.end() || it->second == 0 || !world_.simulated(finger[k]) ||
+            robot_.joints[finger[k]].mimic)
+          continue;
+        for (std::size_t m = k; m < finger.size(); ++m)
+          if (world_.simulated(finger[m]))
+            moved_bodies[finger[k]].push_back(model_->body_of_link[robot_.joints[finger[m]].child_link]);
       }
+    double still_since = -1.0;
+    const double t0 = world_.time();
+    while (world_.time() - t0 < ts_.close_max_s) {
+      command_palm(X_WP_grasp_);
+      step();
+      const double t = world_.time() - t0;
+      const std::vector<int> touching = world_.object_contact_bodies();
+      for (auto& [j, bodies] : moved_bodies) {
+        if (springs_.count(j)) continue;
+        const bool touch = std::any_of(bodies.begin(), bodies.end(), [&](int b) {
+          return std::find(touching.begin(), touching.end(), b) != touching.end();
+        });
+        if (touch) hold_spring(j, ts_.touch_effort_fraction / ts_.grip_effort_fraction);
+      }
+      bool still = true;
+      for (const auto& [j, sign] : g_.closing_sign)
+        if (world_.simulated(j) && sign != 0 && std::abs(world_.joint_velocity(j)) > ts_.close_still_speed_rad_s)
+          still = false;
+      if (!still) still_since = -1.0;
+      else if (still_since < 0.0) still_since = t;
+      if (t >= ts_.close_min_s && still_since >= 0.0 && t - still_since >= ts_.close_still_s) break;
     }
+  }
+
+  // Grip, the object still on the table; the reference for slip and rotation is taken at its end.
+  void grip() {
     apply_grip();
-    run_for(ts_.grip_settle_s, [&](double) { command_palm(X_WP_grasp); });
+    run_for(ts_.grip_settle_s, [&](double) { command_palm(X_WP_grasp_); });
     X_PO_ref_ = world_.link_pose(g_.palm_link).inverse() * world_.object_pose();
+    PhaseObservation close{"close"};
     fill(close, world_.object_contacts());
     close.held = close.hand_links_touching >= ts_.min_hand_links;
     close.ran = true;
     result_.phases.push_back(close);
-    const double z_before_lift = world_.object_pose().translation().z();
+  }
 
-    // Lift, then hold.
+  // Lift, then hold.
+  void lift() {
+    const double z_before_lift = world_.object_pose().translation().z();
     monitoring_ = true;
     begin_phase("lift");
-    Eigen::Isometry3d X_WP_lift = X_WP_grasp;
-    X_WP_lift.translation().z() += ts_.lift_m;
-    {
-      const double T = std::max(ts_.lift_s, dt_);
-      run_for(T, [&](double t) { command_palm(interpolate(X_WP_grasp, X_WP_lift, smooth_step((t + dt_) / T))); });
-      table_check_ = true;
-      run_for(ts_.hold_s, [&](double) { command_palm(X_WP_lift); });
-    }
+    X_WP_lift_ = X_WP_grasp_;
+    X_WP_lift_.translation().z() += ts_.lift_m;
+    const double T = std::max(ts_.lift_s, dt_);
+    run_for(T, [&](double t) { command_palm(interpolate(X_WP_grasp_, X_WP_lift_, smooth_step((t + dt_) / T))); });
+    table_check_ = true;
+    run_for(ts_.hold_s, [&](double) { command_palm(X_WP_lift_); });
     result_.object_lift_m = world_.object_pose().translation().z() - z_before_lift;
     end_phase();
     result_.held_after_lift = !dropped_;
+  }
 
-    // Gravity along the six palm axes.
+  // Gravity along the six palm axes.
+  void gravity() {
     begin_phase("gravity");
     if (ts_.gravity_test && !(dropped_ && ts_.stop_after_drop)) {
       const Eigen::Matrix3d R_WP = world_.link_pose(g_.palm_link).linear();
@@ -203,24 +227,26 @@ class TrialRunner {
         for (double sign : {1.0, -1.0}) {
           if (dropped_ && ts_.stop_after_drop) break;
           world_.set_gravity(gmag * sign * R_WP.col(axis));
-          run_for(ts_.gravity_phase_s, [&](double) { command_palm(X_WP_lift); });
+          run_for(ts_.gravity_phase_s, [&](double) { command_palm(X_WP_lift_); });
         }
       }
       world_.set_gravity(Eigen::Vector3d(0, 0, -gmag));
-      run_for(0.2, [&](double) { command_palm(X_WP_lift); });
+      run_for(ts_.gravity_restore_s, [&](double) { command_palm(X_WP_lift_); });
     }
     end_phase();
     result_.held_after_gravity = !dropped_ && result_.held_after_lift;
+  }
 
-    // Shake: translations along, then rotations about, the three palm axes.
+  // Shake: translations along, then rotations about, the three palm axes.
+  void shake() {
     begin_phase("shake");
     if (ts_.shake_test && !(dropped_ && ts_.stop_after_drop)) {
       const double two_pi = 2.0 * std::numbers::pi;
       for (int axis = 0; axis < 3 && !(dropped_ && ts_.stop_after_drop); ++axis) {
         const double T = ts_.shake_cycles / ts_.shake_translation_hz;
         run_for(T, [&](double t) {
-          Eigen::Isometry3d X = X_WP_lift;
-          X.translation() += X_WP_lift.linear().col(axis) * ts_.shake_translation_m *
+          Eigen::Isometry3d X = X_WP_lift_;
+          X.translation() += X_WP_lift_.linear().col(axis) * ts_.shake_translation_m *
                              std::sin(two_pi * ts_.shake_translation_hz * (t + dt_));
           command_palm(X);
         });
@@ -229,18 +255,20 @@ class TrialRunner {
         const double T = ts_.shake_cycles / ts_.shake_rotation_hz;
         const double amplitude = ts_.shake_rotation_deg * std::numbers::pi / 180.0;
         run_for(T, [&](double t) {
-          Eigen::Isometry3d X = X_WP_lift;
+          Eigen::Isometry3d X = X_WP_lift_;
           const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis);
-          X.linear() = X_WP_lift.linear() *
+          X.linear() = X_WP_lift_.linear() *
                        Eigen::AngleAxisd(amplitude * std::sin(two_pi * ts_.shake_rotation_hz * (t + dt_)), e).toRotationMatrix();
           command_palm(X);
         });
       }
-      run_for(0.2, [&](double) { command_palm(X_WP_lift); });
+      run_for(ts_.shake_settle_s, [&](double) { command_palm(X_WP_lift_); });
     }
     end_phase();
     result_.held_after_shake = !dropped_ && result_.held_after_gravity;
+  }
 
+  TrialResult finish() {
     if (!dropped_) {
       const auto [slip, rot] = relative_motion();
       result_.slip_m = slip;
@@ -253,7 +281,6 @@ class TrialRunner {
     return std::move(result_);
   }
 
- private:
   double open_value(int j, double q) const {
     auto it = g_.closing_sign.find(j);
     if (it == g_.closing_sign.end() || it->second == 0) return q;
@@ -490,6 +517,8 @@ class TrialRunner {
   };
   std::map<int, Spring> springs_;  // gripping joints
   Eigen::Isometry3d X_PO_ref_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WP_grasp_ = Eigen::Isometry3d::Identity(), X_WP_pre_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WP_lift_ = Eigen::Isometry3d::Identity();
   bool monitoring_ = false, table_check_ = false, dropped_ = false;
   double lost_since_ = -1.0;
   PhaseObservation phase_;

@@ -32,12 +32,15 @@ struct TrialGrasp {
 struct TrialSettings {
   double settle_s = 0.3;            // object settles on the table (hand held at the pre-grasp / arm at home)
   double home_to_pregrasp_s = 0.5;  // arm: joint-space move (kept short so trials are cheap)
+  double pregrasp_hold_s = 0.1;     // arm: held at the pre-grasp before the approach
   double pregrasp_backoff_m = 0.06; // pre-grasp = grasp backed off along -approach
   double approach_s = 0.5;
   double finger_open_rad = 0.35;    // closing joints start this far open from the grasp values
   double close_speed_rad_s = 1.5;   // of the joints opened widest; the others in proportion to their opening,
   double min_close_speed_ratio = 0.25;  // but at least this fraction
   double close_min_s = 0.3, close_max_s = 1.5;
+  // Closing ends (after close_min_s) once every closing joint has been slower than this for close_still_s.
+  double close_still_speed_rad_s = 0.02, close_still_s = 0.1;
   double touch_effort_fraction = 0.2;  // of each closing joint's effort limit, while closing until contact
   double squeeze_rad = 0.1;         // gripping joints are springs: this far from their target they push with the
                                     // grip effort
@@ -52,10 +55,12 @@ struct TrialSettings {
   double lift_m = 0.15, lift_s = 1.0, hold_s = 2.0;
   bool gravity_test = true;
   double gravity_phase_s = 1.0;     // per direction: +x, -x, +y, -y, +z, -z of the palm frame
+  double gravity_restore_s = 0.2;   // gravity back to -z, the palm held still, before the shake
   bool shake_test = true;
   double shake_translation_m = 0.03, shake_translation_hz = 2.0;
   double shake_rotation_deg = 15.0, shake_rotation_hz = 1.0;
   int shake_cycles = 1;             // full periods per axis
+  double shake_settle_s = 0.2;      // the palm held still after shaking
   double drop_distance_m = 0.02, drop_rotation_deg = 15.0;  // relative to the palm since closing
   int min_hand_links = 2;
   double contact_loss_grace_s = 0.1;  // fewer hand links than min for longer than this = dropped
