@@ -32,6 +32,14 @@ double angle_deg(const Eigen::Matrix3d& R) {
   return Eigen::AngleAxisd(R).angle() * 180.0 / std::numbers::pi;
 }
 
+// Per RobotModel joint: whether it is a joint of one of the grasp's fingers.
+std::vector<bool> finger_joints(const TrialGrasp& grasp, const RobotModel& robot) {
+  std::vector<bool> out(robot.joints.size(), false);
+  for (const std::vector<int>& finger : grasp.fingers)
+    for (int j : finger) out.at(j) = true;
+  return out;
+}
+
 class TrialRunner {
  public:
   TrialRunner(std::shared_ptr<const WorldModel> model, const WorldStart& start, const TrialGrasp& grasp,
@@ -46,6 +54,11 @@ class TrialRunner {
         throw std::invalid_argument("run_trial: arm mode needs home and pre-grasp arm joints");
       q_cmd_ = Eigen::VectorXd::Zero(robot_.nq);
     }
+    if (g_.q.size() != robot_.nq) throw std::invalid_argument("run_trial: the grasp configuration q needs nq values");
+    if (!g_.closing_sign.empty() && g_.closing_sign.size() != robot_.joints.size())
+      throw std::invalid_argument("run_trial: closing_sign needs one sign per joint");
+    finger_joint_ = finger_joints(g_, robot_);
+    result_.grip_torque.assign(robot_.joints.size(), 0.0);
   }
 
   // The phases, in order; each reads and leaves the state the next one needs (the grasp, pre-grasp and lift
@@ -69,14 +82,15 @@ class TrialRunner {
     X_WP_grasp_ = X_WO * g_.X_OP;
     const Eigen::Vector3d approach_W = X_WP_grasp_.linear() * g_.approach_P.normalized();
     X_WP_pre_ = X_WP_grasp_;
-    X_WP_pre_.translation() -= ts_.pregrasp_backoff_m * approach_W;
+    X_WP_pre_.translation() -= g_.pre_grasp_distance_m * approach_W;
   }
 
   // Initial configuration: fingers open, arm at home or the hand at the pre-grasp.
   void start() {
     place_grasp(model_->X_WO0);
-    for (const auto& [j, q] : g_.finger_q) {
-      if (!world_.simulated(j) || robot_.joints[j].mimic) continue;
+    for (int j = 0; j < static_cast<int>(robot_.joints.size()); ++j) {
+      if (!finger_joint_[j] || !world_.simulated(j) || robot_.joints[j].mimic) continue;
+      const double q = grasp_value(j);
       const double open = open_value(j, q);
       world_.reset_joint(j, open);
       world_.set_position_target(j, open, 0.0, ts_.hand_position_gain_per_s * dt_);
@@ -137,30 +151,24 @@ class TrialRunner {
       // planned contact with every joint at its grasp value, rather than sweeping its tip past the contact.
       std::map<int, double> opened;
       double widest = 0.0;
-      for (const auto& [j, sign] : g_.closing_sign) {
-        if (!world_.simulated(j) || robot_.joints[j].mimic || sign == 0) continue;
-        opened[j] = std::abs(g_.finger_q.count(j) ? g_.finger_q.at(j) - open_value(j, g_.finger_q.at(j)) : ts_.finger_open_rad);
+      for (int j = 0; j < static_cast<int>(robot_.joints.size()); ++j) {
+        if (!world_.simulated(j) || robot_.joints[j].mimic || sign(j) == 0) continue;
+        opened[j] = std::abs(finger_joint_[j] ? grasp_value(j) - open_value(j, grasp_value(j)) : g_.pre_grasp_opening_rad);
         widest = std::max(widest, opened[j]);
       }
       for (const auto& [j, distance] : opened) {
         const double ratio = widest > 0.0 ? std::max(distance / widest, ts_.min_close_speed_ratio) : 1.0;
-        world_.set_velocity_target(j, g_.closing_sign.at(j) * ts_.close_speed_rad_s * ratio, touch_effort(j));
+        world_.set_velocity_target(j, sign(j) * ts_.close_speed_rad_s * ratio, touch_effort(j));
       }
     }
     // A closing joint stops once a link it moves touches the object: it becomes a spring pushing with the touch
     // effort where it touched, so the finger presses but does not keep curling (which squeezes objects out).
     // A proximal link touching first stops only the joints up to it: the distal joint closes on until its own
     // link touches, as a hand wraps rather than levering the object on one edge.
-    std::vector<std::vector<int>> fingers = g_.fingers;
-    if (fingers.empty())
-      for (const auto& [j, sign] : g_.closing_sign) fingers.push_back({j});
     std::map<int, std::vector<int>> moved_bodies;  // closing joint -> bodies of its finger from its child on
-    for (const std::vector<int>& finger : fingers)
+    for (const std::vector<int>& finger : g_.fingers)
       for (std::size_t k = 0; k < finger.size(); ++k) {
-        const auto it = g_.closing_sign.find(finger[k]);
-        if (it == g_.closing_sign.end() || it->second == 0 || !world_.simulated(finger[k]) ||
-            robot_.joints[finger[k]].mimic)
-          continue;
+        if (sign(finger[k]) == 0 || !world_.simulated(finger[k]) || robot_.joints[finger[k]].mimic) continue;
         for (std::size_t m = k; m < finger.size(); ++m)
           if (world_.simulated(finger[m]))
             moved_bodies[finger[k]].push_back(model_->body_of_link[robot_.joints[finger[m]].child_link]);
@@ -180,8 +188,8 @@ class TrialRunner {
         if (touch) hold_spring(j, ts_.touch_effort_fraction / ts_.grip_effort_fraction);
       }
       bool still = true;
-      for (const auto& [j, sign] : g_.closing_sign)
-        if (world_.simulated(j) && sign != 0 && std::abs(world_.joint_velocity(j)) > ts_.close_still_speed_rad_s)
+      for (int j = 0; j < static_cast<int>(robot_.joints.size()); ++j)
+        if (world_.simulated(j) && sign(j) != 0 && std::abs(world_.joint_velocity(j)) > ts_.close_still_speed_rad_s)
           still = false;
       if (!still) still_since = -1.0;
       else if (still_since < 0.0) still_since = t;
@@ -281,11 +289,13 @@ class TrialRunner {
     return std::move(result_);
   }
 
+  int sign(int j) const { return g_.closing_sign.empty() ? 0 : g_.closing_sign[j]; }
+  double grasp_value(int j) const { return g_.q[robot_.joints[j].q_index]; }
+
   double open_value(int j, double q) const {
-    auto it = g_.closing_sign.find(j);
-    if (it == g_.closing_sign.end() || it->second == 0) return q;
+    if (sign(j) == 0) return q;
     const Joint& joint = robot_.joints[j];
-    double open = q - it->second * ts_.finger_open_rad;
+    double open = q - sign(j) * g_.pre_grasp_opening_rad;
     if (joint.lower < joint.upper) open = std::clamp(open, joint.lower, joint.upper);
     return open;
   }
@@ -299,7 +309,7 @@ class TrialRunner {
   // proximal joint curling in while the object pushes the distal one open, and roll its tip off the contact.
   void hold_spring(int j, double share) {
     const double stiffness = grip_effort(j) / ts_.squeeze_rad;
-    springs_[j] = {world_.joint_position(j) + g_.closing_sign.at(j) * share * ts_.squeeze_rad, stiffness};
+    springs_[j] = {world_.joint_position(j) + sign(j) * share * ts_.squeeze_rad, stiffness};
   }
   void update_springs() {
     for (const auto& [j, spring] : springs_) {
@@ -317,8 +327,8 @@ class TrialRunner {
   // every closing joint pushes with the plain grip effort.
   void apply_grip() {
     std::map<int, double> torque;  // closing joint -> torque, closing direction positive
-    for (const auto& [j, sign] : g_.closing_sign)
-      if (world_.simulated(j) && !robot_.joints[j].mimic && sign != 0) torque[j] = 0.0;
+    for (int j = 0; j < static_cast<int>(robot_.joints.size()); ++j)
+      if (world_.simulated(j) && !robot_.joints[j].mimic && sign(j) != 0) torque[j] = 0.0;
     if (ts_.balanced_grip) {
       // A touching body's finger is the root-most closing joint above it; its chain, every closing joint above it.
       std::map<int, std::vector<int>> chain_of_body;
@@ -365,7 +375,7 @@ class TrialRunner {
             const Eigen::Vector3d axis = X_WJ.linear() * joint.axis;
             const Eigen::Vector3d column =
                 joint.type == JointType::prismatic ? axis : Eigen::Vector3d(axis.cross(c.point_W - X_WJ.translation()));
-            torque[j] += g_.closing_sign.at(j) * column.dot(force);
+            torque[j] += sign(j) * column.dot(force);
           }
         }
       }
@@ -510,6 +520,7 @@ class TrialRunner {
   const RobotModel& robot_;
   bool floating_;
   double dt_;
+  std::vector<bool> finger_joint_;  // per RobotModel joint: in one of the grasp's fingers
   Eigen::Isometry3d X_PB_ = Eigen::Isometry3d::Identity();
   Eigen::VectorXd q_cmd_;
   struct Spring {
@@ -530,10 +541,11 @@ class TrialRunner {
 }  // namespace
 
 std::vector<int> spread_joints(const TrialGrasp& grasp, const RobotModel& robot) {
+  const std::vector<bool> finger = finger_joints(grasp, robot);
   std::vector<int> out;
-  for (const auto& [j, q] : grasp.finger_q) {
-    const auto sign = grasp.closing_sign.find(j);
-    if ((sign == grasp.closing_sign.end() || sign->second == 0) && !robot.joints.at(j).mimic &&
+  for (int j = 0; j < static_cast<int>(robot.joints.size()); ++j) {
+    const int sign = j < static_cast<int>(grasp.closing_sign.size()) ? grasp.closing_sign[j] : 0;
+    if (finger[j] && sign == 0 && !robot.joints.at(j).mimic &&
         robot.joints.at(j).type != JointType::fixed)
       out.push_back(j);
   }

@@ -7,7 +7,6 @@
 // caller carries the prediction (force closure, J, epsilon) alongside.
 #include <Eigen/Geometry>
 #include <functional>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,14 +15,23 @@
 
 namespace graspsim {
 
-// What to execute. Joint indices are RobotModel joints.
+// What to execute. Joint indices are RobotModel joints; configurations are RobotModel::nq vectors by
+// Joint::q_index, as in robots/.
 struct TrialGrasp {
   int palm_link = -1;
   Eigen::Isometry3d X_OP = Eigen::Isometry3d::Identity();  // palm link frame at the grasp, in the object frame
   Eigen::Vector3d approach_P = Eigen::Vector3d::UnitZ();   // unit: the palm moves along it to the object (palm frame)
-  std::map<int, double> finger_q;   // finger joints at the grasp (spread joints are held at these values)
-  std::map<int, int> closing_sign;  // closing finger joints: +1 / -1, the direction that closes
-  std::vector<std::vector<int>> fingers;  // joints of each finger (stops closing once it touches); empty: per joint
+  Eigen::VectorXd q;  // the grasp configuration (nq); its finger joints' entries are used (spread joints held there)
+  // Per RobotModel joint: +1 / -1, the direction that closes; 0 for a joint that does not close (spread joints,
+  // joints outside the fingers). Empty: none closes.
+  std::vector<int> closing_sign;
+  // The joints of each finger, base to tip: the finger joints. A closing joint stops closing once a link of its
+  // finger from its own on touches the object.
+  std::vector<std::vector<int>> fingers;
+  // The pre-grasp (robots/ GraspPose): the palm backed off from the grasp along -approach by this distance, the
+  // closing joints opened by this angle (within their limits).
+  double pre_grasp_distance_m = 0.06;
+  double pre_grasp_opening_rad = 0.35;
   // Fixed base (arm) only: the arm joints, base to tool, and their values at home and at the pre-grasp.
   std::vector<int> arm_joints;
   Eigen::VectorXd q_arm_home, q_arm_pregrasp;
@@ -33,9 +41,7 @@ struct TrialSettings {
   double settle_s = 0.3;            // object settles on the table (hand held at the pre-grasp / arm at home)
   double home_to_pregrasp_s = 0.5;  // arm: joint-space move (kept short so trials are cheap)
   double pregrasp_hold_s = 0.1;     // arm: held at the pre-grasp before the approach
-  double pregrasp_backoff_m = 0.06; // pre-grasp = grasp backed off along -approach
   double approach_s = 0.5;
-  double finger_open_rad = 0.35;    // closing joints start this far open from the grasp values
   double close_speed_rad_s = 1.5;   // of the joints opened widest; the others in proportion to their opening,
   double min_close_speed_ratio = 0.25;  // but at least this fraction
   double close_min_s = 0.3, close_max_s = 1.5;
@@ -97,7 +103,9 @@ struct TrialResult {
   PhysicsHealth health;
   double palm_tracking_error_m = 0.0;        // largest palm position error during approach (arm mode)
   double object_lift_m = 0.0;                // object height gain at the end of the lift
-  std::map<int, double> grip_torque;         // closing joint -> grip torque [N m or N], closing direction positive
+  // Per RobotModel joint: the grip torque [N m or N] of a gripping (closing) joint, closing direction positive; 0
+  // for the others.
+  std::vector<double> grip_torque;
 };
 
 // The grasp's finger joints that do not close (spread joints), ascending: what WorldModelOptions::locked_joints

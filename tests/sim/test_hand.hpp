@@ -118,10 +118,16 @@ inline TrialGrasp top_grasp(const RobotModel& m, double height, double spread = 
                      Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY())).toRotationMatrix();
   g.X_OP.translation() = Eigen::Vector3d(0, 0, height);
   g.approach_P = Eigen::Vector3d::UnitZ();
-  g.finger_q = {{j.f1_spread, spread}, {j.f2_spread, -spread}, {j.f1_proximal, proximal}, {j.f2_proximal, proximal},
-                {j.thumb_proximal, proximal}, {j.f1_distal, distal}, {j.f2_distal, distal}, {j.thumb_distal, distal}};
-  g.closing_sign = {{j.f1_proximal, 1}, {j.f2_proximal, 1}, {j.thumb_proximal, 1},
-                    {j.f1_distal, 1},   {j.f2_distal, 1},   {j.thumb_distal, 1}};
+  g.q = Eigen::VectorXd::Zero(m.nq);
+  const std::pair<int, double> values[] = {{j.f1_spread, spread},         {j.f2_spread, -spread},   {j.f1_proximal, proximal},
+                                           {j.f2_proximal, proximal},     {j.thumb_proximal, proximal},
+                                           {j.f1_distal, distal},         {j.f2_distal, distal},    {j.thumb_distal, distal}};
+  for (const auto& [joint, value] : values) g.q[m.joints[joint].q_index] = value;
+  g.closing_sign.assign(m.joints.size(), 0);
+  for (int joint : {j.f1_proximal, j.f2_proximal, j.thumb_proximal, j.f1_distal, j.f2_distal, j.thumb_distal})
+    g.closing_sign[joint] = 1;
+  // Every joint a finger of its own: a touch stops only the joint whose own link touched.
+  for (const auto& [joint, value] : values) g.fingers.push_back({joint});
   return g;
 }
 

@@ -88,7 +88,9 @@ TEST(Trial, GripKeepsTheObjectInPlaceWhenLifted) {
   EXPECT_LT(balanced.phases.at(1).rotation_deg, 1.0);
   // The most loaded closing joint pushes with exactly the grip effort, no joint with more.
   double most = 0.0;
-  for (const auto& [joint, torque] : balanced.grip_torque) {
+  for (std::size_t joint = 0; joint < balanced.grip_torque.size(); ++joint) {
+    if (g.closing_sign[joint] == 0) continue;  // not a gripping joint
+    const double torque = balanced.grip_torque[joint];
     const double share = std::abs(torque) / (settings.grip_effort_fraction * w.model->joint_effort[joint]);
     EXPECT_LE(share, 1.0 + 1e-9);
     most = std::max(most, share);

@@ -55,7 +55,6 @@ struct TrialJob {
   Quality quality;
   TrialGrasp grasp;
   Eigen::Isometry3d X_WB0 = Eigen::Isometry3d::Identity();  // floating hand: initial base pose
-  double pre_grasp_distance_m = 0.0;  // the solver's back-off for this grasp (shortened where the arm needs it)
   unsigned long long seed = 0;
 };
 
@@ -86,7 +85,8 @@ json physics_json(const PhysicsSettings& p) {
           {"lock_spread_joints", p.lock_spread_joints}};
 }
 
-json trial_settings_json(const TrialSettings& t) {
+// pregrasp_backoff_m: the grasp pose solver's pre-grasp distance (each grasp's own may be shorter).
+json trial_settings_json(const TrialSettings& t, double pregrasp_backoff_m) {
   return {{"grip_effort_fraction", t.grip_effort_fraction}, {"touch_effort_fraction", t.touch_effort_fraction},
           {"balanced_grip", t.balanced_grip}, {"squeeze_rad", t.squeeze_rad}, {"lift_m", t.lift_m}, {"hold_s", t.hold_s},
           {"gravity_test", t.gravity_test}, {"gravity_phase_s", t.gravity_phase_s}, {"shake_test", t.shake_test},
@@ -94,7 +94,7 @@ json trial_settings_json(const TrialSettings& t) {
           {"shake_rotation_deg", t.shake_rotation_deg}, {"shake_rotation_hz", t.shake_rotation_hz},
           {"shake_cycles", t.shake_cycles}, {"drop_distance_m", t.drop_distance_m},
           {"drop_rotation_deg", t.drop_rotation_deg}, {"min_hand_links", t.min_hand_links},
-          {"approach_s", t.approach_s}, {"pregrasp_backoff_m", t.pregrasp_backoff_m},
+          {"approach_s", t.approach_s}, {"pregrasp_backoff_m", pregrasp_backoff_m},
           {"home_to_pregrasp_s", t.home_to_pregrasp_s}};
 }
 
@@ -159,8 +159,6 @@ int run_validate(const ValidateArgs& a) {
   gopt.solve_arm = !floating;
   gopt.seed = sc.seed;
   TrialSettings ts = sc.trial;
-  ts.pregrasp_backoff_m = gopt.pre_grasp_distance_m;
-  ts.finger_open_rad = gopt.pre_grasp_opening_rad;
   json infeasible = json::array();
   std::vector<TrialJob> trials;
   const Eigen::VectorXd q_home = default_arm_posture(desc);
@@ -176,19 +174,20 @@ int run_validate(const ValidateArgs& a) {
     job.source = source;
     job.candidate = cand;
     job.quality = q;
-    job.pre_grasp_distance_m = pose.pre_grasp_distance_m;
     TrialGrasp& g = job.grasp;
     g.palm_link = desc.palm.link;
     g.X_OP = X_WO.inverse() * pose.X_WP;
     g.approach_P = pose.X_WP.linear().transpose() * pose.approach_W;
+    g.q = pose.q;
+    g.closing_sign.assign(desc.model.joints.size(), 0);
     for (const FingerDescription& f : desc.fingers) {
       g.fingers.push_back(f.joints);
-      for (std::size_t k = 0; k < f.joints.size(); ++k) {
-        const int j = f.joints[k];
-        g.finger_q[j] = pose.q[desc.model.joints[j].q_index];
-        if (f.closing_sign[k] != 0) g.closing_sign[j] = f.closing_sign[k];
-      }
+      for (std::size_t k = 0; k < f.joints.size(); ++k)
+        if (f.closing_sign[k] != 0) g.closing_sign[f.joints[k]] = f.closing_sign[k];
     }
+    // The solver's pre-grasp (its distance shortened where the arm needs it).
+    g.pre_grasp_distance_m = pose.pre_grasp_distance_m;
+    g.pre_grasp_opening_rad = gopt.pre_grasp_opening_rad;
     if (!floating) {
       g.arm_joints = desc.arm_joints;
       g.q_arm_home.resize(desc.arm_joints.size());
@@ -283,10 +282,8 @@ int run_validate(const ValidateArgs& a) {
         // The trial's start: the floating hand's pose, the grasp's values for welded spread joints.
         WorldStart start;
         if (floating) start.X_WB0 = trials[i].X_WB0;
-        start.q = Eigen::VectorXd::Zero(desc.model.nq);
-        for (const auto& [j, q] : trials[i].grasp.finger_q) start.q[desc.model.joints[j].q_index] = q;
+        start.q = trials[i].grasp.q;
         TrialSettings trial_settings = ts;
-        trial_settings.pregrasp_backoff_m = trials[i].pre_grasp_distance_m;
         // GRASPSIM_TRACE=<trial index>: a line every 100 steps on stderr (diagnostics, never in results).
         if (const char* trace = std::getenv("GRASPSIM_TRACE"); trace && std::to_string(i) == trace) {
           const int palm = trials[i].grasp.palm_link;
@@ -433,7 +430,7 @@ int run_validate(const ValidateArgs& a) {
        {{"wall_s", total_wall}, {"trials_wall_s", sim_wall}, {"trial_wall_sum_s", wall_total}, {"sim_time_s", sim_total},
         {"real_time_factor_per_trial", wall_total > 0 ? json(sim_total / wall_total) : json(nullptr)}, {"jobs", jobs}}},
       {"physics", physics_json(sc.physics)},
-      {"test", trial_settings_json(ts)}};
+      {"test", trial_settings_json(ts, gopt.pre_grasp_distance_m)}};
   write_json(summary, (std::filesystem::path(a.out) / "summary.json").string());
   return 0;
 }

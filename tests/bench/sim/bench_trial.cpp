@@ -55,13 +55,15 @@ Setup make_setup(bool floating) {
   g.palm_link = s.desc.palm.link;
   g.X_OP = X_WO.inverse() * pose.X_WP;
   g.approach_P = pose.X_WP.linear().transpose() * pose.approach_W;
+  g.q = pose.q;
+  g.closing_sign.assign(s.desc.model.joints.size(), 0);
   for (const FingerDescription& f : s.desc.fingers) {
     g.fingers.push_back(f.joints);
-    for (std::size_t k = 0; k < f.joints.size(); ++k) {
-      g.finger_q[f.joints[k]] = pose.q[s.desc.model.joints[f.joints[k]].q_index];
+    for (std::size_t k = 0; k < f.joints.size(); ++k)
       if (f.closing_sign[k] != 0) g.closing_sign[f.joints[k]] = f.closing_sign[k];
-    }
   }
+  g.pre_grasp_distance_m = gopt.pre_grasp_distance_m;
+  g.pre_grasp_opening_rad = gopt.pre_grasp_opening_rad;
   const int hand_root = s.desc.model.joints[s.desc.arm_joints.back()].child_link;
   WorldModelOptions wopt;
   wopt.base_mode = floating ? BaseMode::floating : BaseMode::fixed;
@@ -73,7 +75,6 @@ Setup make_setup(bool floating) {
   if (wopt.physics.lock_spread_joints) wopt.locked_joints = spread_joints(g, s.desc.model);  // as validate
   auto model = std::make_shared<WorldModel>(make_world_model(std::make_shared<RobotModel>(s.desc.model), s.object, wopt));
   s.start.q = pose.q;
-  s.settings.pregrasp_backoff_m = gopt.pre_grasp_distance_m;
   if (floating) {
     const std::vector<Eigen::Isometry3d> X = forward_kinematics(s.desc.model, pose.q);
     s.start.X_WB0 = pose.pre_grasp_X_WP * X[s.desc.palm.link].inverse() * X[hand_root];
