@@ -4,6 +4,7 @@ add_library(graspsim_sim
   shapes.cpp
   world_model.cpp
   world.cpp
+  world_contacts.cpp
   joint_motor.cpp
   trial.cpp
   grip.cpp

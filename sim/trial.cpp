@@ -1,3 +1,6 @@
+// One grasp trial (TrialRunner): its phases in order, and the motion commands, grip springs and drop monitoring
+// they share. Over 500 lines for a reason: the phases and helpers are one class over one trial's state, and splitting
+// them across files would hide the order of the phases from the helpers they depend on.
 #include "sim/trial.hpp"
 
 #include <Eigen/Dense>
