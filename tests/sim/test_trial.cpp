@@ -5,6 +5,7 @@
 
 #include <iostream>
 
+#include "robots/kinematics.hpp"
 #include "test_hand.hpp"
 
 
@@ -168,6 +169,49 @@ TEST(Trial, SameInputsGiveBitIdenticalResults) {
   EXPECT_EQ(a.rotation_deg, b.rotation_deg);
   EXPECT_EQ(a.max_penetration_m, b.max_penetration_m);
   EXPECT_EQ(a.steps, b.steps);
+}
+
+// One model, locked spreads, serves trials that start differently: each trial's World shows its own start (the
+// floating hand where the start put it, the spread links welded at the start's values).
+TEST(Trial, TrialsFromOneModelStartFromTheirOwnStarts) {
+  auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
+  const testing::TestHandJoints j = testing::test_hand_joints(*robot);
+  WorldModelOptions opt;
+  opt.base_mode = BaseMode::floating;
+  opt.table.top_center_W = Eigen::Vector3d(0.6, 0, 0.0);
+  opt.object_xy_W = Eigen::Vector2d(0.6, 0.0);
+  opt.locked_joints = spread_joints(testing::top_grasp(*robot, 0.10), *robot);
+  ASSERT_EQ(opt.locked_joints, (std::vector<int>{j.f1_spread, j.f2_spread}));
+  const auto model = std::make_shared<const WorldModel>(make_world_model(robot, box_object({0.025, 0.04, 0.05}), opt));
+  const int palm = robot->link_index("palm"), f1_base = robot->link_index("f1_base");
+  for (const auto& [spread, rise] : {std::pair{0.0, 0.06}, std::pair{0.15, 0.09}}) {
+    const TrialGrasp g = testing::top_grasp(*robot, 0.10, spread);
+    WorldStart start;
+    start.X_WB0 = model->X_WO0 * g.X_OP;
+    start.X_WB0.translation().z() += rise;
+    start.q = g.q;
+    TrialSettings ts;
+    ts.gravity_test = ts.shake_test = false;
+    ts.hold_s = 0.2;
+    bool checked = false;
+    ts.on_step = [&](const World& w, const std::string&, const Eigen::Isometry3d&) {
+      if (checked) return;
+      checked = true;
+      EXPECT_FALSE(w.simulated(j.f1_spread));
+      const std::vector<Eigen::Isometry3d> X = forward_kinematics(*robot, start.q);
+      const Eigen::Isometry3d expected = X[palm].inverse() * X[f1_base];
+      const Eigen::Isometry3d shown = w.link_pose(palm).inverse() * w.link_pose(f1_base);
+      EXPECT_LT((shown.translation() - expected.translation()).norm(), 1e-9) << spread;
+      EXPECT_LT(Eigen::AngleAxisd(shown.linear().transpose() * expected.linear()).angle(), 1e-9) << spread;
+      // One step from its start the base has removed base_tracking_gain of its distance to the pre-grasp
+      // (0.06 m above the grasp), as its start set it.
+      const double moved = (w.base_pose().translation() - start.X_WB0.translation()).norm();
+      EXPECT_NEAR(moved, model->physics.base_tracking_gain * std::abs(rise - g.pre_grasp_distance_m), 1e-3) << spread;
+    };
+    const TrialResult r = run_trial(model, start, g, ts);
+    EXPECT_TRUE(checked);
+    EXPECT_GT(r.steps, 0);
+  }
 }
 
 }  // namespace
