@@ -2,7 +2,10 @@
 add_library(graspsim_sim
   physics_settings.cpp
   shapes.cpp
+  world_model.cpp
   world.cpp
+  world_contacts.cpp
+  joint_motor.cpp
   trial.cpp
   grip.cpp
   scenario.cpp

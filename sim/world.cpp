@@ -1,529 +1,66 @@
 #include "sim/world.hpp"
 
-#include <btBulletDynamicsCommon.h>
-#include <BulletDynamics/Featherstone/btMultiBody.h>
-#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
-#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
-#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
-#include <optional>
 #include <set>
 #include <stdexcept>
 
-#include "objects/error.hpp"
-#include "robots/kinematics.hpp"
-#include "sim/shapes.hpp"
+#include "sim/world_impl.hpp"
 
 namespace graspsim {
-namespace {
 
-constexpr int kRobotGroup = 1 << 6;
-constexpr int kObjectGroup = 1 << 7;
-constexpr int kTableGroup = 1 << 8;
-constexpr int kObjectTag = -2;
-constexpr int kTableTag = -3;
-constexpr double kMinLinkMass = 1e-3;     // kg, for links the URDF gives no inertial
-constexpr double kMinLinkInertia = 1e-7;  // kg m^2
-constexpr double kTouchDistance = 5e-4;   // m: a manifold point this close counts as touching
-// Manifold points farther apart than this get no solver rows (Bullet's default: every point up to the contact
-// breaking threshold, about 2 mm, each costing a normal and two friction rows). A separated point's row only
-// acts when the bodies close the gap within one step (>= 0.3 m/s here), faster than anything a trial commands.
-constexpr double kContactProcessingThreshold = 3e-4;
+using bullet::bt;
+using bullet::btq;
+using bullet::eig;
+using namespace world_detail;
 
-btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
-Eigen::Vector3d eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
-btMatrix3x3 bt(const Eigen::Matrix3d& m) {
-  return btMatrix3x3(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2));
-}
-Eigen::Matrix3d eig(const btMatrix3x3& m) {
-  Eigen::Matrix3d r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r(i, j) = m[i][j];
-  return r;
-}
-btQuaternion btq(const Eigen::Matrix3d& R) {
-  const Eigen::Quaterniond q(R);
-  return btQuaternion(q.x(), q.y(), q.z(), q.w());
-}
-btTransform bt(const Eigen::Isometry3d& X) { return btTransform(bt(Eigen::Matrix3d(X.linear())), bt(Eigen::Vector3d(X.translation()))); }
-Eigen::Isometry3d eig(const btTransform& t) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = eig(t.getBasis());
-  X.translation() = eig(t.getOrigin());
-  return X;
-}
-
-// btMultiBodyJointMotor's row with the same multibody also as body B: every row then pays a second
-// calcAccelerationDeltas (O(links)) and, each iteration, a second dot product and update over all DOFs, for a B
-// Jacobian that is zero. This motor has no body B (the solver's fixed body instead): the same row, the same
-// arithmetic on body A, and only exact zeros left out.
-class JointMotor : public btMultiBodyConstraint {
- public:
-  JointMotor(btMultiBody* body, int link, double max_impulse)
-      : btMultiBodyConstraint(body, nullptr, link, -1, 1, true, MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR) {
-    m_maxAppliedImpulse = max_impulse;
-    finalizeMultiDof();
-  }
-  void finalizeMultiDof() override {
-    allocateJacobiansMultiDof();
-    jacobianA(0)[6 + m_bodyA->getLink(m_linkA).m_dofOffset] = 1;
-    m_numDofsFinalized = m_jacSizeBoth;
-  }
-  int getIslandIdA() const override {
-    const btCollisionObject* col = m_bodyA->getLink(m_linkA).m_collider;
-    return col ? col->getIslandTag() : -1;
-  }
-  int getIslandIdB() const override { return getIslandIdA(); }
-  void setPositionTarget(double q, double kp) { q_ = q; kp_ = kp; }
-  void setVelocityTarget(double v, double kd) { v_ = v; kd_ = kd; }
-  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
-                            const btContactSolverInfo& info) override {
-    if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
-    if (m_maxAppliedImpulse == 0.0) return;
-    const btVector3 zero(0, 0, 0);
-    btMultiBodySolverConstraint& row = rows.expandNonInitializing();
-    row.m_solverBodyIdA = data.m_fixedBodyId;
-    row.m_solverBodyIdB = data.m_fixedBodyId;
-    const double q = m_bodyA->getJointPosMultiDof(m_linkA)[0];
-    const double qd = m_bodyA->getJointVelMultiDof(m_linkA)[0];
-    const double position_term = 1.0 * (q_ - q) / info.m_timeStep;  // erp 1, as btMultiBodyJointMotor
-    const double rhs = kp_ * position_term + qd + kd_ * (v_ - qd);
-    fillMultiBodyConstraint(row, data, jacobianA(0), jacobianB(0), zero, zero, zero, zero, 0.0, info,
-                            -m_maxAppliedImpulse, m_maxAppliedImpulse, false, 1, false, rhs);
-    row.m_orgConstraint = this;
-    row.m_orgDofIndex = 0;
-  }
-  void debugDraw(btIDebugDraw*) override {}
-
- private:
-  double q_ = 0.0, v_ = 0.0, kp_ = 0.0, kd_ = 1.0;
-};
-
-SimShape shape_from_geometry(const Geometry& g, const std::string& file, const std::string& link_name) {
-  SimShape s;
-  s.X_FS = g.X_LG;
-  switch (g.type) {
-    case Geometry::Type::box:
-      s.kind = SimShape::Kind::box;
-      s.half_extents = g.box_size / 2;
-      break;
-    case Geometry::Type::sphere:
-      s.kind = SimShape::Kind::sphere;
-      s.radius = g.radius;
-      break;
-    case Geometry::Type::cylinder:
-      s.kind = SimShape::Kind::cylinder;
-      s.radius = g.radius;
-      s.height = g.length;
-      break;
-    case Geometry::Type::mesh: {
-      if (!g.mesh) throw InputError(file, "link '" + link_name + "' collision mesh '" + g.mesh_path + "' is not loaded");
-      s.kind = SimShape::Kind::convex;
-      s.points = convex_hull_vertices(g.mesh->vertices);
-      if (s.points.size() < 4)
-        throw InputError(file, "link '" + link_name + "' collision mesh '" + g.mesh_path + "' is flat or empty");
-      break;
-    }
-  }
-  return s;
-}
-
-// Analytic mass properties of a primitive in its own frame (COM offset along z for the cone).
-void primitive_mass(const Primitive& p, double density, double& volume, Eigen::Vector3d& com_P, Eigen::Vector3d& I_unit) {
-  com_P.setZero();
-  switch (p.kind) {
-    case PrimitiveKind::box: {
-      const Eigen::Vector3d e = 2 * p.half_extents;
-      volume = e.prod();
-      I_unit = Eigen::Vector3d(e.y() * e.y() + e.z() * e.z(), e.x() * e.x() + e.z() * e.z(), e.x() * e.x() + e.y() * e.y()) / 12.0;
-      break;
-    }
-    case PrimitiveKind::sphere:
-      volume = 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius, 3);
-      I_unit = Eigen::Vector3d::Constant(0.4 * p.radius * p.radius);
-      break;
-    case PrimitiveKind::cylinder: {
-      volume = std::numbers::pi * p.radius * p.radius * p.height;
-      const double side = (3 * p.radius * p.radius + p.height * p.height) / 12.0;
-      I_unit = Eigen::Vector3d(side, side, 0.5 * p.radius * p.radius);
-      break;
-    }
-    case PrimitiveKind::cone: {
-      volume = std::numbers::pi * p.radius * p.radius * p.height / 3.0;
-      com_P = Eigen::Vector3d(0, 0, -p.height / 4.0);  // a quarter of the height above the base at -h/2
-      const double side = 3.0 / 20.0 * p.radius * p.radius + 3.0 / 80.0 * p.height * p.height;
-      I_unit = Eigen::Vector3d(side, side, 0.3 * p.radius * p.radius);
-      break;
-    }
-  }
-  (void)density;
-}
-
-}  // namespace
-
-ObjectPhysics object_physics(const ObjectModel& object, double default_density_kg_m3, double fallback_mass_kg) {
-  ObjectPhysics out;
-  double density = object.density_kg_m3.value_or(default_density_kg_m3);
-  if (object.primitive) {
-    const Primitive& p = *object.primitive;
-    double volume = 0.0;
-    Eigen::Vector3d com_P = Eigen::Vector3d::Zero(), I_unit = Eigen::Vector3d::Zero();
-    primitive_mass(p, density, volume, com_P, I_unit);
-    out.volume = volume;
-    out.mass = object.mass_kg.value_or(density * volume);
-    out.inertia = out.mass * I_unit;
-    out.X_OC = Eigen::Isometry3d::Identity();
-    out.X_OC.linear() = p.pose.linear();
-    out.X_OC.translation() = p.pose * com_P;
-    SimShape s;
-    s.X_FS = out.X_OC.inverse() * p.pose;
-    switch (p.kind) {
-      case PrimitiveKind::box: s.kind = SimShape::Kind::box; s.half_extents = p.half_extents; break;
-      case PrimitiveKind::sphere: s.kind = SimShape::Kind::sphere; s.radius = p.radius; break;
-      case PrimitiveKind::cylinder: s.kind = SimShape::Kind::cylinder; s.radius = p.radius; s.height = p.height; break;
-      case PrimitiveKind::cone: s.kind = SimShape::Kind::cone; s.radius = p.radius; s.height = p.height; break;
-    }
-    out.shapes.push_back(s);
-    out.convex_pieces = 1;
-    return out;
-  }
-  if (!object.mesh) throw InputError(object.source, "object has neither a primitive nor a mesh");
-  const TriangleMesh& mesh = *object.mesh;
-  MassProperties mp = mesh_mass_properties(mesh.vertices, mesh.triangles, 1.0);
-  const TriangleMesh hull = convex_hull_mesh(mesh.vertices);
-  const MassProperties hull_mp = mesh_mass_properties(hull.vertices, hull.triangles, 1.0);
-  if (hull_mp.volume <= 0.0) throw InputError(object.source, "object mesh is flat or empty");
-  const bool closed = mp.volume > 0.0;
-  if (!closed) mp = hull_mp;  // open mesh: use its hull for mass properties
-  out.volume = mp.volume;
-  out.mass = object.mass_kg.value_or(object.density_kg_m3 || object.mass_kg ? density * mp.volume
-                                                                            : default_density_kg_m3 * mp.volume);
-  if (!(out.mass > 0.0)) out.mass = fallback_mass_kg;
-  Eigen::Matrix3d R;
-  Eigen::Vector3d diag;
-  principal_axes(mp.inertia * (out.mass / mp.volume), R, diag);
-  out.inertia = diag.cwiseMax(1e-9);
-  out.X_OC = Eigen::Isometry3d::Identity();
-  out.X_OC.linear() = R;
-  out.X_OC.translation() = mp.centroid;
-  const Eigen::Isometry3d X_CO = out.X_OC.inverse();
-  std::vector<std::vector<Eigen::Vector3d>> pieces;
-  const bool convex = !closed || mp.volume >= 0.97 * hull_mp.volume;
-  if (convex) {
-    pieces.push_back(hull.vertices);
-  } else {
-    pieces = convex_decomposition(mesh);
-    if (pieces.empty()) pieces.push_back(hull.vertices);
-  }
-  for (auto& piece : pieces) {
-    SimShape s;
-    s.kind = SimShape::Kind::convex;
-    s.X_FS = Eigen::Isometry3d::Identity();
-    for (const Eigen::Vector3d& p : piece) s.points.push_back(X_CO * p);
-    out.shapes.push_back(std::move(s));
-  }
-  out.convex_pieces = static_cast<int>(out.shapes.size());
-  return out;
-}
-
-WorldModel make_world_model(std::shared_ptr<const RobotModel> robot_ptr, const ObjectModel& object,
-                            const WorldModelOptions& options) {
-  if (!robot_ptr) throw std::invalid_argument("make_world_model: no robot");
-  const RobotModel& robot = *robot_ptr;
-  WorldModel w;
-  w.robot = robot_ptr;
-  w.base_mode = options.base_mode;
-  w.physics = options.physics;
-  w.table = options.table;
-  w.object_friction = options.object_friction;
-  w.finger_friction = options.finger_friction;
-  w.spinning_friction = options.spinning_friction;
-  w.rolling_friction = options.rolling_friction;
-
-  const int root = options.base_mode == BaseMode::floating && options.floating_root_link >= 0 ? options.floating_root_link
-                                                                                            : robot.root_link;
-  if (options.base_mode == BaseMode::floating) {
-    w.X_WB0 = options.X_WB_floating;
-  } else {
-    w.X_WB0 = options.X_WR;
-    if (root != robot.root_link) throw std::invalid_argument("make_world_model: a fixed base starts at the root");
-  }
-  const std::vector<int> links = subtree_links(robot, root);
-  const std::set<int> hand(options.hand_links.begin(), options.hand_links.end());
-  // Links on fixed joints are merged into their parent's body (fewer multibody links: the solver's cost grows
-  // with them); X_BL keeps each link's frame in its body's link frame.
-  w.body_of_link.assign(robot.links.size(), -1);
-  w.X_BL.assign(robot.links.size(), Eigen::Isometry3d::Identity());
-  // Locked joints and their mimic followers, with their values.
-  std::map<int, double> locked = options.locked_joints;
-  for (const auto& [j, value] : options.locked_joints)
-    if (j < 0 || j >= static_cast<int>(robot.joints.size()) || robot.joints[j].type == JointType::fixed)
-      throw std::invalid_argument("make_world_model: cannot lock joint " + std::to_string(j));
-  for (std::size_t j = 0; j < robot.joints.size(); ++j)
-    if (const auto& mimic = robot.joints[j].mimic; mimic && locked.count(mimic->joint))
-      locked[static_cast<int>(j)] = mimic->multiplier * locked[mimic->joint] + mimic->offset;
-  for (int link_index : links) {
-    const Link& link = robot.links[link_index];
-    const int pj = link_index == root ? -1 : link.parent_joint;
-    if (pj >= 0 && (robot.joints[pj].type == JointType::fixed || locked.count(pj))) {
-      const Joint& joint = robot.joints[pj];
-      const int parent_link = joint.parent_link;
-      w.body_of_link[link_index] = w.body_of_link[parent_link];
-      w.X_BL[link_index] = w.X_BL[parent_link] * joint.X_PJ *
-                           (joint.type == JointType::fixed ? Eigen::Isometry3d::Identity() : joint_motion(joint, locked.at(pj)));
-      continue;
-    }
-    SimBody b;
-    b.link = link_index;
-    b.joint = pj;
-    b.parent_body = pj < 0 ? -1 : w.body_of_link[robot.joints[pj].parent_link];
-    w.body_of_link[link_index] = static_cast<int>(w.bodies.size());
-    w.bodies.push_back(std::move(b));
-  }
-  // Mass properties and shapes of each body from all its links.
-  std::vector<double> mass(w.bodies.size(), 0.0);
-  std::vector<Eigen::Vector3d> first(w.bodies.size(), Eigen::Vector3d::Zero());
-  for (int link_index : links) {
-    const Link& link = robot.links[link_index];
-    const int bi = w.body_of_link[link_index];
-    SimBody& b = w.bodies[bi];
-    if (hand.empty() || hand.count(link_index)) b.hand = true;
-    for (const Geometry& g : link.collisions) {
-      SimShape sh = shape_from_geometry(g, robot.urdf_path, link.name);
-      sh.X_FS = w.X_BL[link_index] * sh.X_FS;
-      b.shapes.push_back(std::move(sh));
-    }
-    if (link.inertial && link.inertial->mass > 0.0) {
-      mass[bi] += link.inertial->mass;
-      first[bi] += link.inertial->mass * (w.X_BL[link_index] * link.inertial->X_LI.translation());
-    }
-  }
-  for (SimBody& b : w.bodies) b.shapes = simplify_shapes(std::move(b.shapes));  // mass comes from the inertials
-  std::vector<Eigen::Matrix3d> inertia(w.bodies.size(), Eigen::Matrix3d::Zero());
-  for (int link_index : links) {
-    const Link& link = robot.links[link_index];
-    const int bi = w.body_of_link[link_index];
-    if (!(link.inertial && link.inertial->mass > 0.0)) continue;
-    const Eigen::Vector3d com = first[bi] / mass[bi];
-    const Eigen::Matrix3d R = w.X_BL[link_index].linear() * link.inertial->X_LI.linear();
-    const Eigen::Vector3d d = w.X_BL[link_index] * link.inertial->X_LI.translation() - com;
-    inertia[bi] += R * link.inertial->inertia * R.transpose() +
-                   link.inertial->mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
-  }
-  for (std::size_t bi = 0; bi < w.bodies.size(); ++bi) {
-    SimBody& b = w.bodies[bi];
-    if (mass[bi] > 0.0) {
-      Eigen::Matrix3d R;
-      Eigen::Vector3d d;
-      principal_axes(inertia[bi], R, d);
-      b.mass = mass[bi];
-      b.principal_inertia = d.cwiseMax(kMinLinkInertia);
-      b.X_LC = Eigen::Isometry3d::Identity();
-      b.X_LC.linear() = R;
-      b.X_LC.translation() = first[bi] / mass[bi];
-    } else {
-      b.mass = kMinLinkMass;
-      b.principal_inertia = Eigen::Vector3d::Constant(kMinLinkInertia);
-    }
-  }
-  w.joint_effort.assign(robot.joints.size(), 0.0);
-  for (std::size_t j = 0; j < robot.joints.size(); ++j) {
-    double e = robot.joints[j].effort;
-    if (auto it = options.effort_overrides.find(static_cast<int>(j)); it != options.effort_overrides.end()) e = it->second;
-    if (!(e > 0.0)) e = options.default_effort;
-    w.joint_effort[j] = e * options.effort_scale;
-  }
-
-  ObjectPhysics op = options.object_physics ? *options.object_physics
-                                            : object_physics(object, options.default_density_kg_m3, options.fallback_mass_kg);
-  w.object_name = object.name;
-  w.object_shapes = std::move(op.shapes);
-  w.X_OC = op.X_OC;
-  w.object_mass = op.mass;
-  w.object_inertia = op.inertia;
-  w.object_convex_pieces = op.convex_pieces;
-  if (object.primitive) {
-    const PrimitiveKind kind = object.primitive->kind;
-    w.object_symmetry = kind == PrimitiveKind::sphere ? WorldModel::Symmetry::full
-                        : kind == PrimitiveKind::box  ? WorldModel::Symmetry::none
-                                                      : WorldModel::Symmetry::axial;
-    w.object_axis_O = object.primitive->axis();
-  }
-  // Rest the object on the table: its lowest point on the top face.
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
-  X_WO.linear() = options.R_WO;
-  X_WO.translation() = Eigen::Vector3d(options.object_xy_W.x(), options.object_xy_W.y(), 0.0);
-  double lowest = std::numeric_limits<double>::infinity();
-  for (const SimShape& s : w.object_shapes) lowest = std::min(lowest, min_along(s, X_WO * w.X_OC, Eigen::Vector3d::UnitZ()));
-  X_WO.translation().z() = options.table.top_center_W.z() - lowest;
-  w.X_WO0 = X_WO;
-  return w;
-}
-
-// ------------------------------------------------------------------------------------------------------------
-// Bullet pre-allocates pools of 4,096 manifolds and collision algorithms per world (several MB, ~17 ms of page
-// faults for a fresh world); a grasp world has a few dozen pairs, and Bullet falls back to the heap past a pool.
-btDefaultCollisionConstructionInfo small_pools() {
-  btDefaultCollisionConstructionInfo info;
-  info.m_defaultMaxPersistentManifoldPoolSize = 256;
-  info.m_defaultMaxCollisionAlgorithmPoolSize = 256;
-  return info;
-}
-
-struct World::Impl {
-  const WorldModel* m = nullptr;
-  btDefaultCollisionConfiguration config{small_pools()};
-  btCollisionDispatcher dispatcher{&config};
-  btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
-  std::unique_ptr<btMultiBodyDynamicsWorld> world;
-  std::vector<std::unique_ptr<btCollisionShape>> shapes;
-  std::unique_ptr<btMultiBody> mb;
-  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // per body
-  std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
-  std::vector<JointMotor*> motor_of_joint;  // per RobotModel joint, null if none
-  std::vector<std::vector<int>> followers;             // per RobotModel joint: mimic followers
-  std::optional<Eigen::Isometry3d> base_target;  // floating base: COM frame pose it is driven to
-  struct Limit {
-    std::unique_ptr<btMultiBodyJointLimitConstraint> c;
-    int link = 0;
-    double lower = 0.0, upper = 0.0;
-    bool active = false;
-  };
-  std::vector<Limit> limits;
-  std::unique_ptr<btRigidBody> object;
-  std::unique_ptr<btRigidBody> table;
-  btAlignedObjectArray<btQuaternion> scratch_q;
-  btAlignedObjectArray<btVector3> scratch_v;
-  long steps = 0;
-  PhysicsHealth health;
-
-  int bt_link(int body) const { return body - 1; }  // body 0 is the base (-1)
-
-  btCollisionShape* make_shape(const SimShape& s) {
-    std::unique_ptr<btCollisionShape> shape;
-    switch (s.kind) {
-      case SimShape::Kind::box: shape = std::make_unique<btBoxShape>(bt(s.half_extents)); break;
-      case SimShape::Kind::sphere: shape = std::make_unique<btSphereShape>(s.radius); break;
-      case SimShape::Kind::cylinder:
-        shape = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, s.height / 2));
-        break;
-      case SimShape::Kind::cone: shape = std::make_unique<btConeShapeZ>(s.radius, s.height); break;
-      case SimShape::Kind::capsule: shape = std::make_unique<btCapsuleShapeZ>(s.radius, s.height); break;
-      case SimShape::Kind::convex: {
-        auto hull = std::make_unique<btConvexHullShape>();
-        for (const Eigen::Vector3d& p : s.points) hull->addPoint(bt(p), false);
-        hull->recalcLocalAabb();
-        hull->setMargin(0.001);
-        shape = std::move(hull);
-        break;
-      }
-    }
-    if (s.kind == SimShape::Kind::box || s.kind == SimShape::Kind::cylinder || s.kind == SimShape::Kind::cone)
-      shape->setMargin(std::min<double>(0.001, shape->getMargin()));
-    btCollisionShape* raw = shape.get();
-    shapes.push_back(std::move(shape));
-    return raw;
-  }
-
-  // A compound of the shapes (frames in F), expressed in frame C (X_FC given); a lone shape already posed at C
-  // stays itself (Bullet's compound algorithms cost a good share of a step's collision detection).
-  btCollisionShape* make_compound(const std::vector<SimShape>& list, const Eigen::Isometry3d& X_FC) {
-    if (list.size() == 1 && (X_FC.inverse() * list[0].X_FS).isApprox(Eigen::Isometry3d::Identity(), 1e-12))
-      return make_shape(list[0]);
-    auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(list.size()));
-    const Eigen::Isometry3d X_CF = X_FC.inverse();
-    for (const SimShape& s : list) {
-      btCollisionShape* child = make_shape(s);
-      compound->addChildShape(bt(Eigen::Isometry3d(X_CF * s.X_FS * Eigen::Isometry3d::Identity())), child);
-    }
-    btCollisionShape* raw = compound.get();
-    shapes.push_back(std::move(compound));
-    return raw;
-  }
-
-  // A joint limit constraint is in the solver while its joint is within kLimitMargin of a limit (or past it).
-  void update_limits() {
-    constexpr double kLimitMargin = 0.03;  // rad or m: > 10 steps at the fastest joint speeds used
-    for (Limit& l : limits) {
-      const double q = mb->getJointPos(l.link);
-      const bool near = q < l.lower + kLimitMargin || q > l.upper - kLimitMargin;
-      if (near == l.active) continue;
-      if (near) world->addMultiBodyConstraint(l.c.get());
-      else world->removeMultiBodyConstraint(l.c.get());
-      l.active = near;
-    }
-  }
-
-  void update_link_transforms() {
-    mb->forwardKinematics(scratch_q, scratch_v);
-    mb->updateCollisionObjectWorldTransforms(scratch_q, scratch_v);
-  }
-
-  void record_penetration() {
-    const int n = dispatcher.getNumManifolds();
-    double deepest = 0.0;
-    for (int i = 0; i < n; ++i) {
-      const btPersistentManifold* pm = dispatcher.getManifoldByIndexInternal(i);
-      for (int k = 0; k < pm->getNumContacts(); ++k) deepest = std::max(deepest, -pm->getContactPoint(k).getDistance());
-    }
-    health.max_penetration_m = std::max(health.max_penetration_m, deepest);
-    if (deepest > m->physics.deep_penetration_m) ++health.deep_penetration_steps;
-    const btVector3 p = object->getWorldTransform().getOrigin();
-    bool finite = std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
-    const btVector3 b = mb->getBaseWorldTransform().getOrigin();
-    finite = finite && std::isfinite(b.x()) && std::isfinite(b.y()) && std::isfinite(b.z());
-    for (int l = 0; l < mb->getNumLinks() && finite; ++l) finite = std::isfinite(mb->getJointPos(l));
-    if (!finite) ++health.nan_steps;
-  }
-};
-
-World::World(std::shared_ptr<const WorldModel> model) : model_(std::move(model)), impl_(std::make_unique<Impl>()) {
+World::World(std::shared_ptr<const WorldModel> model, const WorldStart& start)
+    : model_(std::move(model)), impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
   const WorldModel& m = *model_;
   const RobotModel& robot = *m.robot;
   s.m = model_.get();
+  s.layout = body_layout(m, start);
+  const BodyLayout& layout = s.layout;
   s.world = std::make_unique<btMultiBodyDynamicsWorld>(&s.dispatcher, &s.broadphase, &s.solver, &s.config);
   s.world->setGravity(btVector3(0, 0, -m.physics.gravity_mps2));
   s.world->getSolverInfo().m_numIterations = m.physics.solver_iterations;
 
   // --- robot ---
   const int n_links = static_cast<int>(m.bodies.size()) - 1;
-  const SimBody& root = m.bodies.front();
+  const SimBodyPhysics& root = layout.bodies.front();
   const bool fixed = m.base_mode == BaseMode::fixed;
+  const Eigen::Isometry3d X_WB0 = fixed ? m.X_WR : start.X_WB0;
   s.mb = std::make_unique<btMultiBody>(n_links, fixed ? 0.0 : root.mass,
                                        fixed ? btVector3(0, 0, 0) : bt(root.principal_inertia), fixed, false);
-  s.mb->setBaseWorldTransform(bt(Eigen::Isometry3d(m.X_WB0 * root.X_LC)));
+  s.mb->setBaseWorldTransform(bt(Eigen::Isometry3d(X_WB0 * root.X_LC)));
   for (int b = 1; b <= n_links; ++b) {
     const SimBody& body = m.bodies[b];
-    const SimBody& parent = m.bodies[body.parent_body];
+    const SimBodyPhysics& physics = layout.bodies[b];
+    const SimBodyPhysics& parent = layout.bodies[body.parent_body];
     const Joint& joint = robot.joints[body.joint];
     // Parent COM frame Cp, joint frame J (= child link frame at q = 0), child COM frame C.
-    const Eigen::Isometry3d X_CpJ = parent.X_LC.inverse() * m.X_BL[joint.parent_link] * joint.X_PJ;
-    const Eigen::Isometry3d X_CL = body.X_LC.inverse();
+    const Eigen::Isometry3d X_CpJ = parent.X_LC.inverse() * layout.X_BL[joint.parent_link] * joint.X_PJ;
+    const Eigen::Isometry3d X_CL = physics.X_LC.inverse();
     const Eigen::Matrix3d R_CCp = X_CL.linear() * X_CpJ.linear().transpose();
     const btQuaternion rot_parent_to_this = btq(R_CCp);
     const btVector3 parent_com_to_pivot = bt(Eigen::Vector3d(X_CpJ.translation()));
-    const btVector3 pivot_to_com = bt(Eigen::Vector3d(X_CL.linear() * body.X_LC.translation()));
+    const btVector3 pivot_to_com = bt(Eigen::Vector3d(X_CL.linear() * physics.X_LC.translation()));
     const btVector3 axis = bt(Eigen::Vector3d(X_CL.linear() * joint.axis));
     switch (joint.type) {
       case JointType::revolute:
       case JointType::continuous:
-        s.mb->setupRevolute(s.bt_link(b), body.mass, bt(body.principal_inertia), s.bt_link(body.parent_body),
+        s.mb->setupRevolute(s.bt_link(b), physics.mass, bt(physics.principal_inertia), s.bt_link(body.parent_body),
                             rot_parent_to_this, axis, parent_com_to_pivot, pivot_to_com, true);
         break;
       case JointType::prismatic:
-        s.mb->setupPrismatic(s.bt_link(b), body.mass, bt(body.principal_inertia), s.bt_link(body.parent_body),
+        s.mb->setupPrismatic(s.bt_link(b), physics.mass, bt(physics.principal_inertia), s.bt_link(body.parent_body),
                              rot_parent_to_this, axis, parent_com_to_pivot, pivot_to_com, true);
         break;
       case JointType::fixed:
-        s.mb->setupFixed(s.bt_link(b), body.mass, bt(body.principal_inertia), s.bt_link(body.parent_body),
+        s.mb->setupFixed(s.bt_link(b), physics.mass, bt(physics.principal_inertia), s.bt_link(body.parent_body),
                          rot_parent_to_this, parent_com_to_pivot, pivot_to_com);
         break;
     }
@@ -542,7 +79,8 @@ World::World(std::shared_ptr<const WorldModel> model) : model_(std::move(model))
     auto collider = std::make_unique<btMultiBodyLinkCollider>(s.mb.get(), s.bt_link(static_cast<int>(b)));
     int group = kRobotGroup, mask = robot_mask;
     if (b == 0 && fixed) mask = kObjectGroup;  // a fixed base standing in the table is harmless
-    if (body.shapes.empty()) {
+    const SimBodyPhysics& physics = layout.bodies[b];
+    if (physics.shapes.empty()) {
       // A link without a collider is left out of the solver: give it a tiny one that collides with nothing.
       SimShape tiny;
       tiny.kind = SimShape::Kind::sphere;
@@ -551,7 +89,7 @@ World::World(std::shared_ptr<const WorldModel> model) : model_(std::move(model))
       group = 0;
       mask = 0;
     } else {
-      collider->setCollisionShape(s.make_compound(body.shapes, body.X_LC));
+      collider->setCollisionShape(s.make_compound(physics.shapes, physics.X_LC));
     }
     collider->setUserIndex(body.link);
     collider->setFriction(body.hand ? m.finger_friction : 1.0);
@@ -608,7 +146,7 @@ World::World(std::shared_ptr<const WorldModel> model) : model_(std::move(model))
     s.motor_of_joint[j] = motor.get();
     s.constraints.push_back(std::move(motor));
   }
-  if (!fixed) s.base_target = m.X_WB0 * root.X_LC;
+  if (!fixed) s.base_target = X_WB0 * root.X_LC;
   s.update_link_transforms();
 
   // --- object ---
@@ -745,11 +283,11 @@ Eigen::Isometry3d World::link_pose(int link) const {
   const int b = link >= 0 && link < static_cast<int>(model_->body_of_link.size()) ? model_->body_of_link[link] : -1;
   if (b < 0) throw std::out_of_range("World: link " + std::to_string(link) + " is not simulated");
   const Eigen::Isometry3d X_WC = eig(impl_->colliders[b]->getWorldTransform());
-  return X_WC * model_->bodies[b].X_LC.inverse() * model_->X_BL[link];
+  return X_WC * impl_->layout.bodies[b].X_LC.inverse() * impl_->layout.X_BL[link];
 }
 
 Eigen::Isometry3d World::base_pose() const {
-  return eig(impl_->mb->getBaseWorldTransform()) * model_->bodies.front().X_LC.inverse();  // the root link's frame
+  return eig(impl_->mb->getBaseWorldTransform()) * impl_->layout.bodies.front().X_LC.inverse();  // the root link's frame
 }
 
 Eigen::Isometry3d World::object_pose() const {
@@ -760,7 +298,7 @@ Eigen::Vector3d World::object_velocity() const { return eig(impl_->object->getLi
 
 void World::set_base_target(const Eigen::Isometry3d& X_WB) {
   if (!impl_->base_target) throw std::logic_error("World: set_base_target needs a floating base");
-  impl_->base_target = X_WB * model_->bodies.front().X_LC;
+  impl_->base_target = X_WB * impl_->layout.bodies.front().X_LC;
 }
 
 void World::set_robot_object_collision(bool enabled) {
@@ -774,118 +312,7 @@ void World::set_gravity(const Eigen::Vector3d& g_W) {
   impl_->object->setGravity(bt(g_W));
 }
 
-ObjectContacts World::object_contacts() const {
-  ObjectContacts out;
-  const Impl& s = *impl_;
-  std::set<int> links;
-  const double dt = model_->physics.time_step_s;
-  const int n = s.dispatcher.getNumManifolds();
-  for (int i = 0; i < n; ++i) {
-    const btPersistentManifold* pm = s.dispatcher.getManifoldByIndexInternal(i);
-    const btCollisionObject* a = pm->getBody0();
-    const btCollisionObject* b = pm->getBody1();
-    const btCollisionObject* other = nullptr;
-    if (a == s.object.get()) other = b;
-    else if (b == s.object.get()) other = a;
-    if (!other) continue;
-    for (int k = 0; k < pm->getNumContacts(); ++k) {
-      const btManifoldPoint& pt = pm->getContactPoint(k);
-      if (pt.getDistance() > kTouchDistance) continue;
-      out.max_penetration_m = std::max(out.max_penetration_m, -static_cast<double>(pt.getDistance()));
-      if (other->getUserIndex() == kTableTag) {
-        out.table_touching = true;
-        continue;
-      }
-      const int link = other->getUserIndex();
-      if (link < 0 || link >= static_cast<int>(model_->body_of_link.size())) continue;
-      const int body = model_->body_of_link[link];
-      if (body < 0 || !model_->bodies[body].hand) continue;
-      ++out.hand_points;
-      links.insert(link);
-      const btVector3 f = (pt.m_normalWorldOnB * pt.m_appliedImpulse + pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
-                           pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2) / dt;
-      out.hand_force_n += f.length();
-    }
-  }
-  out.hand_links_touching = static_cast<int>(links.size());
-  return out;
-}
-
-std::vector<int> World::object_contact_bodies() const {
-  const Impl& s = *impl_;
-  std::vector<int> out;
-  for (int i = 0; i < s.dispatcher.getNumManifolds(); ++i) {
-    const btPersistentManifold* pm = s.dispatcher.getManifoldByIndexInternal(i);
-    const btCollisionObject* other = pm->getBody0() == s.object.get()   ? pm->getBody1()
-                                     : pm->getBody1() == s.object.get() ? pm->getBody0()
-                                                                        : nullptr;
-    if (!other) continue;
-    const int link = other->getUserIndex();
-    if (link < 0 || link >= static_cast<int>(model_->body_of_link.size())) continue;
-    bool touching = false;
-    for (int k = 0; k < pm->getNumContacts(); ++k) touching = touching || pm->getContactPoint(k).getDistance() <= kTouchDistance;
-    if (touching) out.push_back(model_->body_of_link[link]);
-  }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
-}
-
-std::vector<World::ContactPoint> World::object_contact_points() const {
-  const Impl& s = *impl_;
-  std::vector<ContactPoint> out;
-  for (int i = 0; i < s.dispatcher.getNumManifolds(); ++i) {
-    const btPersistentManifold* pm = s.dispatcher.getManifoldByIndexInternal(i);
-    const bool object_is_a = pm->getBody0() == s.object.get();
-    if (!object_is_a && pm->getBody1() != s.object.get()) continue;
-    const btCollisionObject* other = object_is_a ? pm->getBody1() : pm->getBody0();
-    const int link = other->getUserIndex();
-    if (link < 0 || link >= static_cast<int>(model_->body_of_link.size())) continue;
-    const int body = model_->body_of_link[link];
-    if (body < 0 || !model_->bodies[body].hand) continue;
-    for (int k = 0; k < pm->getNumContacts(); ++k) {
-      const btManifoldPoint& pt = pm->getContactPoint(k);
-      if (pt.getDistance() > kTouchDistance) continue;
-      ContactPoint c;
-      c.body = body;
-      // Bullet's normal is on body B and points toward A.
-      c.point_W = eig(object_is_a ? pt.getPositionWorldOnB() : pt.getPositionWorldOnA());
-      c.normal_W = object_is_a ? eig(pt.m_normalWorldOnB) : Eigen::Vector3d(-eig(pt.m_normalWorldOnB));
-      c.distance_m = pt.getDistance();
-      c.normal_force_n = pt.m_appliedImpulse / model_->physics.time_step_s;
-      out.push_back(c);
-    }
-  }
-  return out;
-}
-
-std::vector<World::ContactPair> World::contact_pairs() const {
-  const Impl& s = *impl_;
-  auto name = [&](const btCollisionObject* o) -> std::string {
-    const int tag = o->getUserIndex();
-    if (tag == kObjectTag) return "object";
-    if (tag == kTableTag) return "table";
-    if (tag >= 0 && tag < static_cast<int>(model_->robot->links.size())) return model_->robot->links[tag].name;
-    return "?";
-  };
-  std::vector<ContactPair> out;
-  for (int i = 0; i < s.dispatcher.getNumManifolds(); ++i) {
-    const btPersistentManifold* pm = s.dispatcher.getManifoldByIndexInternal(i);
-    ContactPair p{name(pm->getBody0()), name(pm->getBody1()), -1e9, 0};
-    for (int k = 0; k < pm->getNumContacts(); ++k) {
-      const double d = pm->getContactPoint(k).getDistance();
-      if (d > kTouchDistance) continue;
-      ++p.points;
-      p.penetration_m = std::max(p.penetration_m, -d);
-    }
-    if (p.points > 0) out.push_back(p);
-  }
-  std::sort(out.begin(), out.end(), [](const ContactPair& x, const ContactPair& y) {
-    return x.penetration_m != y.penetration_m ? x.penetration_m > y.penetration_m : x.a + x.b < y.a + y.b;
-  });
-  return out;
-}
-
 const PhysicsHealth& World::health() const { return impl_->health; }
+const BodyLayout& World::layout() const { return impl_->layout; }
 
 }  // namespace graspsim

@@ -55,7 +55,6 @@ struct TrialJob {
   Quality quality;
   TrialGrasp grasp;
   Eigen::Isometry3d X_WB0 = Eigen::Isometry3d::Identity();  // floating hand: initial base pose
-  double pre_grasp_distance_m = 0.0;  // the solver's back-off for this grasp (shortened where the arm needs it)
   unsigned long long seed = 0;
 };
 
@@ -86,7 +85,8 @@ json physics_json(const PhysicsSettings& p) {
           {"lock_spread_joints", p.lock_spread_joints}};
 }
 
-json trial_settings_json(const TrialSettings& t) {
+// pregrasp_backoff_m: the grasp pose solver's pre-grasp distance (each grasp's own may be shorter).
+json trial_settings_json(const TrialSettings& t, double pregrasp_backoff_m) {
   return {{"grip_effort_fraction", t.grip_effort_fraction}, {"touch_effort_fraction", t.touch_effort_fraction},
           {"balanced_grip", t.balanced_grip}, {"squeeze_rad", t.squeeze_rad}, {"lift_m", t.lift_m}, {"hold_s", t.hold_s},
           {"gravity_test", t.gravity_test}, {"gravity_phase_s", t.gravity_phase_s}, {"shake_test", t.shake_test},
@@ -94,7 +94,7 @@ json trial_settings_json(const TrialSettings& t) {
           {"shake_rotation_deg", t.shake_rotation_deg}, {"shake_rotation_hz", t.shake_rotation_hz},
           {"shake_cycles", t.shake_cycles}, {"drop_distance_m", t.drop_distance_m},
           {"drop_rotation_deg", t.drop_rotation_deg}, {"min_hand_links", t.min_hand_links},
-          {"approach_s", t.approach_s}, {"pregrasp_backoff_m", t.pregrasp_backoff_m},
+          {"approach_s", t.approach_s}, {"pregrasp_backoff_m", pregrasp_backoff_m},
           {"home_to_pregrasp_s", t.home_to_pregrasp_s}};
 }
 
@@ -159,8 +159,6 @@ int run_validate(const ValidateArgs& a) {
   gopt.solve_arm = !floating;
   gopt.seed = sc.seed;
   TrialSettings ts = sc.trial;
-  ts.pregrasp_backoff_m = gopt.pre_grasp_distance_m;
-  ts.finger_open_rad = gopt.pre_grasp_opening_rad;
   json infeasible = json::array();
   std::vector<TrialJob> trials;
   const Eigen::VectorXd q_home = default_arm_posture(desc);
@@ -176,19 +174,20 @@ int run_validate(const ValidateArgs& a) {
     job.source = source;
     job.candidate = cand;
     job.quality = q;
-    job.pre_grasp_distance_m = pose.pre_grasp_distance_m;
     TrialGrasp& g = job.grasp;
     g.palm_link = desc.palm.link;
     g.X_OP = X_WO.inverse() * pose.X_WP;
     g.approach_P = pose.X_WP.linear().transpose() * pose.approach_W;
+    g.q = pose.q;
+    g.closing_sign.assign(desc.model.joints.size(), 0);
     for (const FingerDescription& f : desc.fingers) {
       g.fingers.push_back(f.joints);
-      for (std::size_t k = 0; k < f.joints.size(); ++k) {
-        const int j = f.joints[k];
-        g.finger_q[j] = pose.q[desc.model.joints[j].q_index];
-        if (f.closing_sign[k] != 0) g.closing_sign[j] = f.closing_sign[k];
-      }
+      for (std::size_t k = 0; k < f.joints.size(); ++k)
+        if (f.closing_sign[k] != 0) g.closing_sign[f.joints[k]] = f.closing_sign[k];
     }
+    // The solver's pre-grasp (its distance shortened where the arm needs it).
+    g.pre_grasp_distance_m = pose.pre_grasp_distance_m;
+    g.pre_grasp_opening_rad = gopt.pre_grasp_opening_rad;
     if (!floating) {
       g.arm_joints = desc.arm_joints;
       g.q_arm_home.resize(desc.arm_joints.size());
@@ -251,7 +250,7 @@ int run_validate(const ValidateArgs& a) {
   }
   for (std::size_t i = 0; i < trials.size(); ++i) trials[i].seed = sc.seed * 1000003ULL + i;
 
-  // The world description, shared read-only by every trial (floating mode: a copy per trial for its start pose).
+  // The world description, shared read-only by every trial; each trial starts from its own WorldStart.
   WorldModelOptions wopt;
   wopt.base_mode = floating ? BaseMode::floating : BaseMode::fixed;
   wopt.floating_root_link = floating ? hand_root_link(desc) : -1;
@@ -265,10 +264,10 @@ int run_validate(const ValidateArgs& a) {
   // One decomposition of the object for every trial's world.
   wopt.object_physics = std::make_shared<const ObjectPhysics>(
       object_physics(object, wopt.default_density_kg_m3, wopt.fallback_mass_kg));
+  // Spread joints welded, at each trial's grasp values (every grasp has the description's finger joints and signs).
+  if (sc.physics.lock_spread_joints && !trials.empty()) wopt.locked_joints = spread_joints(trials.front().grasp, desc.model);
   const auto robot_model = std::make_shared<const RobotModel>(desc.model);
-  // Shared by every trial unless each needs its own (spread joints welded at its grasp, a floating start pose);
-  // built in any case, so that a robot or object Bullet cannot take is reported (status 2) before any trial.
-  const bool own_models = floating || sc.physics.lock_spread_joints;
+  // Built before any trial, so that a robot or object Bullet cannot take is reported (status 2) first.
   const auto shared_model = std::make_shared<const WorldModel>(make_world_model(robot_model, object, wopt));
 
   // Run the trials on `jobs` threads; results land by index, so the order never depends on scheduling.
@@ -280,18 +279,11 @@ int run_validate(const ValidateArgs& a) {
     for (std::size_t i = next++; i < trials.size(); i = next++) {
       const auto t0 = std::chrono::steady_clock::now();
       try {
-        // A world of its own where the trial changes the model: spread joints welded at its grasp, the floating
-        // hand's start pose.
-        std::shared_ptr<const WorldModel> model = shared_model;
-        if (own_models) {
-          WorldModelOptions own = wopt;
-          if (sc.physics.lock_spread_joints) own.locked_joints = spread_joint_values(trials[i].grasp, desc.model);
-          auto m = std::make_shared<WorldModel>(make_world_model(robot_model, object, own));
-          if (floating) m->X_WB0 = trials[i].X_WB0;
-          model = m;
-        }
+        // The trial's start: the floating hand's pose, the grasp's values for welded spread joints.
+        WorldStart start;
+        if (floating) start.X_WB0 = trials[i].X_WB0;
+        start.q = trials[i].grasp.q;
         TrialSettings trial_settings = ts;
-        trial_settings.pregrasp_backoff_m = trials[i].pre_grasp_distance_m;
         // GRASPSIM_TRACE=<trial index>: a line every 100 steps on stderr (diagnostics, never in results).
         if (const char* trace = std::getenv("GRASPSIM_TRACE"); trace && std::to_string(i) == trace) {
           const int palm = trials[i].grasp.palm_link;
@@ -311,7 +303,7 @@ int run_validate(const ValidateArgs& a) {
                          pairs.c_str());
           };
         }
-        results[i] = run_trial(model, trials[i].grasp, trial_settings);
+        results[i] = run_trial(shared_model, start, trials[i].grasp, trial_settings);
       } catch (const std::exception& e) {
         errors[i] = e.what();
       }
@@ -438,7 +430,7 @@ int run_validate(const ValidateArgs& a) {
        {{"wall_s", total_wall}, {"trials_wall_s", sim_wall}, {"trial_wall_sum_s", wall_total}, {"sim_time_s", sim_total},
         {"real_time_factor_per_trial", wall_total > 0 ? json(sim_total / wall_total) : json(nullptr)}, {"jobs", jobs}}},
       {"physics", physics_json(sc.physics)},
-      {"test", trial_settings_json(ts)}};
+      {"test", trial_settings_json(ts, gopt.pre_grasp_distance_m)}};
   write_json(summary, (std::filesystem::path(a.out) / "summary.json").string());
   return 0;
 }
