@@ -1,5 +1,9 @@
 #include "objects/solid_inertia.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <numbers>
+
 namespace graspsim {
 namespace {
 
@@ -14,73 +18,96 @@ SolidInertia scaled(SolidInertia p, double factor) {
 
 }  // namespace
 
-SolidInertia solid_inertia(const Primitive& primitive, double density) {
-  const double m = density * volume(primitive);
-  const double r = primitive.radius, h = primitive.height;
-  Vector3d com_local = Vector3d::Zero();
-  Vector3d diagonal;  // principal moments in the primitive frame, about the COM
-  switch (primitive.kind) {
+PrimitiveInertia primitive_inertia(const Primitive& p) {
+  PrimitiveInertia out;
+  switch (p.kind) {
     case PrimitiveKind::box: {
-      const Vector3d e = primitive.half_extents.cwiseProduct(primitive.half_extents);
-      diagonal = m / 3 * Vector3d(e.y() + e.z(), e.x() + e.z(), e.x() + e.y());
+      const Vector3d e = 2 * p.half_extents;
+      out.volume_m3 = e.prod();
+      out.unit_moments_m2 =
+          Vector3d(e.y() * e.y() + e.z() * e.z(), e.x() * e.x() + e.z() * e.z(), e.x() * e.x() + e.y() * e.y()) / 12.0;
       break;
     }
-    case PrimitiveKind::sphere: diagonal = Vector3d::Constant(0.4 * m * r * r); break;
+    case PrimitiveKind::sphere:
+      out.volume_m3 = 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius, 3);
+      out.unit_moments_m2 = Vector3d::Constant(0.4 * p.radius * p.radius);
+      break;
     case PrimitiveKind::cylinder: {
-      const double lateral = m * (3 * r * r + h * h) / 12;
-      diagonal = Vector3d(lateral, lateral, m * r * r / 2);
+      out.volume_m3 = std::numbers::pi * p.radius * p.radius * p.height;
+      const double side = (3 * p.radius * p.radius + p.height * p.height) / 12.0;
+      out.unit_moments_m2 = Vector3d(side, side, 0.5 * p.radius * p.radius);
       break;
     }
     case PrimitiveKind::cone: {
-      // The COM is a quarter of the height above the base (base at -h/2).
-      com_local.z() = -h / 4;
-      const double lateral = m * (3 * r * r / 20 + 3 * h * h / 80);
-      diagonal = Vector3d(lateral, lateral, 0.3 * m * r * r);
+      out.volume_m3 = std::numbers::pi * p.radius * p.radius * p.height / 3.0;
+      out.com_P = Vector3d(0, 0, -p.height / 4.0);  // a quarter of the height above the base at -h/2
+      const double side = 3.0 / 20.0 * p.radius * p.radius + 3.0 / 80.0 * p.height * p.height;
+      out.unit_moments_m2 = Vector3d(side, side, 0.3 * p.radius * p.radius);
       break;
     }
   }
+  return out;
+}
+
+SolidInertia solid_inertia(const Primitive& primitive, double density) {
+  const PrimitiveInertia local = primitive_inertia(primitive);
   const Matrix3d R = primitive.pose.linear();
   SolidInertia out;
-  out.mass_kg = m;
-  out.com = primitive.pose * com_local;
-  out.inertia = R * diagonal.asDiagonal() * R.transpose();
+  out.volume_m3 = local.volume_m3;
+  out.mass_kg = density * local.volume_m3;
+  out.com = primitive.pose * local.com_P;
+  out.inertia = R * (out.mass_kg * local.unit_moments_m2).asDiagonal() * R.transpose();
   return out;
 }
 
 SolidInertia solid_inertia(const TriangleMesh& mesh, double density) {
-  // Tetrahedra (o, a, b, c) from a reference point o near the mesh, to keep the sums well conditioned.
-  Vector3d o = Vector3d::Zero();
-  for (const Vector3d& v : mesh.vertices) o += v;
-  if (!mesh.vertices.empty()) o /= static_cast<double>(mesh.vertices.size());
-  double volume = 0.0;
-  Vector3d first = Vector3d::Zero();     // integral of x dV, relative to o
-  Matrix3d second = Matrix3d::Zero();    // integral of x x^T dV, relative to o
-  for (const Eigen::Vector3i& t : mesh.triangles) {
-    const Vector3d a = mesh.vertices[t[0]] - o, b = mesh.vertices[t[1]] - o, c = mesh.vertices[t[2]] - o;
-    const double v = a.dot(b.cross(c)) / 6;
-    const Vector3d s = a + b + c;
-    volume += v;
-    first += v / 4 * s;
-    // Integral over a tetrahedron with one corner at the origin: V/20 (sum of v v^T over corners + s s^T).
-    second += v / 20 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
-  }
+  // Signed tetrahedra from a reference point (the first vertex, for conditioning) to each triangle.
   SolidInertia out;
-  if (!(volume > 0)) return out;
-  const Vector3d centroid = first / volume;
-  const Matrix3d covariance = density * (second - volume * centroid * centroid.transpose());
+  if (mesh.vertices.empty() || mesh.triangles.empty()) return out;
+  const Vector3d ref = mesh.vertices.front();
+  double volume = 0.0;
+  Vector3d first = Vector3d::Zero();
+  Matrix3d second = Matrix3d::Zero();  // integral of p p^T dV (relative to ref)
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    const Vector3d a = mesh.vertices[t[0]] - ref, b = mesh.vertices[t[1]] - ref, c = mesh.vertices[t[2]] - ref;
+    const double v = a.dot(b.cross(c)) / 6.0;
+    volume += v;
+    first += v * (a + b + c) / 4.0;
+    // Integral over the tetrahedron (0, a, b, c) of p p^T = v/20 (sum x x^T + (sum x)(sum x)^T).
+    const Vector3d s = a + b + c;
+    second += v / 20.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
+  }
+  out.volume_m3 = volume;
+  if (volume <= 0.0) return out;
+  const Vector3d com_rel = first / volume;
   out.mass_kg = density * volume;
-  out.com = o + centroid;
-  out.inertia = covariance.trace() * Matrix3d::Identity() - covariance;
+  out.com = ref + com_rel;
+  const Matrix3d cov = second - volume * com_rel * com_rel.transpose();  // about the centroid
+  out.inertia = density * (cov.trace() * Matrix3d::Identity() - cov);
   return out;
 }
 
 SolidInertia object_inertia(const ObjectModel& object, double default_density) {
   const double density = object.density_kg_m3.value_or(default_density);
   SolidInertia p = object.primitive ? solid_inertia(*object.primitive, density)
-                     : object.mesh    ? solid_inertia(*object.mesh, density)
-                                      : SolidInertia{};
+                   : object.mesh    ? solid_inertia(*object.mesh, density)
+                                    : SolidInertia{};
   if (object.mass_kg && p.mass_kg > 0) p = scaled(p, *object.mass_kg / p.mass_kg);
   return p;
+}
+
+void principal_axes(const Matrix3d& inertia, Matrix3d& R, Vector3d& diagonal) {
+  const Matrix3d sym = 0.5 * (inertia + inertia.transpose());
+  const double off = std::abs(sym(0, 1)) + std::abs(sym(0, 2)) + std::abs(sym(1, 2));
+  if (off <= 1e-15 * std::max(1e-30, sym.diagonal().cwiseAbs().maxCoeff())) {
+    R.setIdentity();
+    diagonal = sym.diagonal();
+    return;
+  }
+  Eigen::SelfAdjointEigenSolver<Matrix3d> solver(sym);
+  R = solver.eigenvectors();
+  diagonal = solver.eigenvalues();
+  if (R.determinant() < 0.0) R.col(2) = -R.col(2);
 }
 
 }  // namespace graspsim

@@ -10,6 +10,7 @@ add_library(graspsim_sim
   grip.cpp
   scenario.cpp
 )
+add_library(graspsim::sim ALIAS graspsim_sim)
 target_include_directories(graspsim_sim PUBLIC ${GRASPSIM_INCLUDE_ROOT})
 target_link_libraries(graspsim_sim
   PUBLIC graspsim_objects graspsim_robots Eigen3::Eigen

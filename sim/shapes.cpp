@@ -1,6 +1,5 @@
 #include "sim/shapes.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <LinearMath/btConvexHullComputer.h>
 #include <algorithm>
 #include <cmath>
@@ -9,47 +8,6 @@
 #include "HACD/hacdHACD.h"
 
 namespace graspsim {
-
-MassProperties mesh_mass_properties(const std::vector<Eigen::Vector3d>& vertices,
-                                    const std::vector<Eigen::Vector3i>& triangles, double density) {
-  // Signed tetrahedra from a reference point (the first vertex, for conditioning) to each triangle.
-  MassProperties out;
-  if (vertices.empty() || triangles.empty()) return out;
-  const Eigen::Vector3d ref = vertices.front();
-  double volume = 0.0;
-  Eigen::Vector3d first = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();  // integral of p p^T dV (relative to ref)
-  for (const Eigen::Vector3i& t : triangles) {
-    const Eigen::Vector3d a = vertices[t[0]] - ref, b = vertices[t[1]] - ref, c = vertices[t[2]] - ref;
-    const double v = a.dot(b.cross(c)) / 6.0;
-    volume += v;
-    first += v * (a + b + c) / 4.0;
-    // Integral over the tetrahedron (0, a, b, c) of p p^T = v/20 (sum x x^T + (sum x)(sum x)^T).
-    const Eigen::Vector3d s = a + b + c;
-    second += v / 20.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
-  }
-  out.volume = volume;
-  if (volume <= 0.0) return out;
-  const Eigen::Vector3d com_rel = first / volume;
-  out.centroid = ref + com_rel;
-  const Eigen::Matrix3d cov = second - volume * com_rel * com_rel.transpose();  // about the centroid
-  out.inertia = density * (cov.trace() * Eigen::Matrix3d::Identity() - cov);
-  return out;
-}
-
-void principal_axes(const Eigen::Matrix3d& inertia, Eigen::Matrix3d& R, Eigen::Vector3d& diagonal) {
-  const Eigen::Matrix3d sym = 0.5 * (inertia + inertia.transpose());
-  const double off = std::abs(sym(0, 1)) + std::abs(sym(0, 2)) + std::abs(sym(1, 2));
-  if (off <= 1e-15 * std::max(1e-30, sym.diagonal().cwiseAbs().maxCoeff())) {
-    R.setIdentity();  // already diagonal: keep the frame (no axis permutation)
-    diagonal = sym.diagonal();
-    return;
-  }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(sym);
-  R = solver.eigenvectors();
-  diagonal = solver.eigenvalues();
-  if (R.determinant() < 0.0) R.col(2) = -R.col(2);
-}
 
 std::vector<Eigen::Vector3d> convex_hull_vertices(const std::vector<Eigen::Vector3d>& points) {
   std::vector<Eigen::Vector3d> out;

@@ -1,27 +1,15 @@
 #pragma once
-// Geometry helpers of the simulator that need no Bullet types: mesh mass properties, principal axes, support
-// points of prepared shapes. Convex hulls and decompositions (which use Bullet/HACD) are in shapes.cpp too.
+// Geometry helpers of the simulator that need no Bullet types: support points of prepared shapes, shape
+// simplification. (Mass properties are objects/solid_inertia.hpp.) Convex hulls and decompositions (which use Bullet/HACD) are in shapes.cpp too.
 #include <Eigen/Geometry>
 #include <vector>
 
 #include "objects/mesh.hpp"
+#include "objects/solid_inertia.hpp"
 #include "robots/robot_model.hpp"
 #include "sim/world_model.hpp"
 
 namespace graspsim {
-
-// Volume, centroid and inertia about the centroid (mesh frame axes) of a closed, outward-wound mesh of uniform
-// density `density`. volume <= 0 means the mesh is open or inside out.
-struct MassProperties {
-  double volume = 0.0;                                    // [m^3]
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();     // [m]
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();      // [kg m^2] for the given density
-};
-MassProperties mesh_mass_properties(const std::vector<Eigen::Vector3d>& vertices,
-                                    const std::vector<Eigen::Vector3i>& triangles, double density);
-
-// A symmetric inertia tensor I (in frame F) as R diag(d) R^T, R a proper rotation (columns = principal axes in F).
-void principal_axes(const Eigen::Matrix3d& inertia, Eigen::Matrix3d& R, Eigen::Vector3d& diagonal);
 
 // Vertices of the convex hull of a point set (Bullet's btConvexHullComputer). Empty for < 4 points.
 std::vector<Eigen::Vector3d> convex_hull_vertices(const std::vector<Eigen::Vector3d>& points);

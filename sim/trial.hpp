@@ -1,5 +1,5 @@
 #pragma once
-// One grasp trial in physics (issue 4, steps 1-7): approach, close, lift and hold, six gravity directions in the
+// One grasp trial in physics: approach, close, lift and hold, six gravity directions in the
 // palm frame, shake; held or dropped after every phase.
 //
 // The trial knows nothing of the planner: it takes a grasp as a palm pose in the object frame plus finger and

@@ -46,37 +46,6 @@ SimShape shape_from_geometry(const Geometry& g, const std::string& file, const s
   return s;
 }
 
-// Analytic mass properties of a primitive in its own frame (COM offset along z for the cone).
-void primitive_mass(const Primitive& p, double density, double& volume, Eigen::Vector3d& com_P, Eigen::Vector3d& I_unit) {
-  com_P.setZero();
-  switch (p.kind) {
-    case PrimitiveKind::box: {
-      const Eigen::Vector3d e = 2 * p.half_extents;
-      volume = e.prod();
-      I_unit = Eigen::Vector3d(e.y() * e.y() + e.z() * e.z(), e.x() * e.x() + e.z() * e.z(), e.x() * e.x() + e.y() * e.y()) / 12.0;
-      break;
-    }
-    case PrimitiveKind::sphere:
-      volume = 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius, 3);
-      I_unit = Eigen::Vector3d::Constant(0.4 * p.radius * p.radius);
-      break;
-    case PrimitiveKind::cylinder: {
-      volume = std::numbers::pi * p.radius * p.radius * p.height;
-      const double side = (3 * p.radius * p.radius + p.height * p.height) / 12.0;
-      I_unit = Eigen::Vector3d(side, side, 0.5 * p.radius * p.radius);
-      break;
-    }
-    case PrimitiveKind::cone: {
-      volume = std::numbers::pi * p.radius * p.radius * p.height / 3.0;
-      com_P = Eigen::Vector3d(0, 0, -p.height / 4.0);  // a quarter of the height above the base at -h/2
-      const double side = 3.0 / 20.0 * p.radius * p.radius + 3.0 / 80.0 * p.height * p.height;
-      I_unit = Eigen::Vector3d(side, side, 0.3 * p.radius * p.radius);
-      break;
-    }
-  }
-  (void)density;
-}
-
 }  // namespace
 
 ObjectPhysics object_physics(const ObjectModel& object, double default_density_kg_m3, double fallback_mass_kg) {
@@ -84,15 +53,13 @@ ObjectPhysics object_physics(const ObjectModel& object, double default_density_k
   double density = object.density_kg_m3.value_or(default_density_kg_m3);
   if (object.primitive) {
     const Primitive& p = *object.primitive;
-    double volume = 0.0;
-    Eigen::Vector3d com_P = Eigen::Vector3d::Zero(), I_unit = Eigen::Vector3d::Zero();
-    primitive_mass(p, density, volume, com_P, I_unit);
-    out.volume = volume;
-    out.mass = object.mass_kg.value_or(density * volume);
-    out.inertia = out.mass * I_unit;
+    const PrimitiveInertia local = primitive_inertia(p);
+    out.volume = local.volume_m3;
+    out.mass = object.mass_kg.value_or(density * local.volume_m3);
+    out.inertia = out.mass * local.unit_moments_m2;
     out.X_OC = Eigen::Isometry3d::Identity();
     out.X_OC.linear() = p.pose.linear();
-    out.X_OC.translation() = p.pose * com_P;
+    out.X_OC.translation() = p.pose * local.com_P;
     SimShape s;
     s.X_FS = out.X_OC.inverse() * p.pose;
     switch (p.kind) {
@@ -107,26 +74,27 @@ ObjectPhysics object_physics(const ObjectModel& object, double default_density_k
   }
   if (!object.mesh) throw InputError(object.source, "object has neither a primitive nor a mesh");
   const TriangleMesh& mesh = *object.mesh;
-  MassProperties mp = mesh_mass_properties(mesh.vertices, mesh.triangles, 1.0);
+  // Unit density: the mass is decided below and the inertia scaled to it.
+  SolidInertia mp = solid_inertia(mesh, 1.0);
   const TriangleMesh hull = convex_hull_mesh(mesh.vertices);
-  const MassProperties hull_mp = mesh_mass_properties(hull.vertices, hull.triangles, 1.0);
-  if (hull_mp.volume <= 0.0) throw InputError(object.source, "object mesh is flat or empty");
-  const bool closed = mp.volume > 0.0;
+  const SolidInertia hull_mp = solid_inertia(hull, 1.0);
+  if (hull_mp.volume_m3 <= 0.0) throw InputError(object.source, "object mesh is flat or empty");
+  const bool closed = mp.volume_m3 > 0.0;
   if (!closed) mp = hull_mp;  // open mesh: use its hull for mass properties
-  out.volume = mp.volume;
-  out.mass = object.mass_kg.value_or(object.density_kg_m3 || object.mass_kg ? density * mp.volume
-                                                                            : default_density_kg_m3 * mp.volume);
+  out.volume = mp.volume_m3;
+  out.mass = object.mass_kg.value_or(object.density_kg_m3 || object.mass_kg ? density * mp.volume_m3
+                                                                            : default_density_kg_m3 * mp.volume_m3);
   if (!(out.mass > 0.0)) out.mass = fallback_mass_kg;
   Eigen::Matrix3d R;
   Eigen::Vector3d diag;
-  principal_axes(mp.inertia * (out.mass / mp.volume), R, diag);
+  principal_axes(mp.inertia * (out.mass / mp.volume_m3), R, diag);
   out.inertia = diag.cwiseMax(1e-9);
   out.X_OC = Eigen::Isometry3d::Identity();
   out.X_OC.linear() = R;
-  out.X_OC.translation() = mp.centroid;
+  out.X_OC.translation() = mp.com;
   const Eigen::Isometry3d X_CO = out.X_OC.inverse();
   std::vector<std::vector<Eigen::Vector3d>> pieces;
-  const bool convex = !closed || mp.volume >= 0.97 * hull_mp.volume;
+  const bool convex = !closed || mp.volume_m3 >= 0.97 * hull_mp.volume_m3;
   if (convex) {
     pieces.push_back(hull.vertices);
   } else {

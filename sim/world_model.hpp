@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "objects/grasp.hpp"
 #include "objects/object_model.hpp"
 #include "robots/robot_model.hpp"
 #include "sim/physics_settings.hpp"
@@ -81,7 +82,7 @@ struct WorldModelOptions {
   Eigen::Vector2d object_xy_W = Eigen::Vector2d(0.6, 0.0);
   TableModel table;
   PhysicsSettings physics;
-  double object_friction = 0.5;   // the planner's mu
+  double object_friction = kDefaultFriction;  // the planner's mu
   double finger_friction = 1.0;   // Bullet multiplies: finger 1 x object mu = mu
   double spinning_friction = 0.0; // soft-finger model only (torsional friction) [m]
   double rolling_friction = 0.0;  // soft-finger model only
@@ -116,7 +117,7 @@ struct WorldModel {
   Symmetry object_symmetry = Symmetry::none;
   Eigen::Vector3d object_axis_O = Eigen::Vector3d::UnitZ();  // unit, object frame (axial symmetry)
   Eigen::Isometry3d X_WO0 = Eigen::Isometry3d::Identity();  // initial object pose, resting on the table
-  double object_friction = 0.5, finger_friction = 1.0, spinning_friction = 0.0, rolling_friction = 0.0;
+  double object_friction = kDefaultFriction, finger_friction = 1.0, spinning_friction = 0.0, rolling_friction = 0.0;
   TableModel table;
   PhysicsSettings physics;
 };

@@ -64,5 +64,24 @@ TEST(SolidInertia, ObjectMassComesFromFileThenDensityThenDefault) {
   EXPECT_NEAR(p.inertia(0, 0), 0.3 / 3 * (0.05 * 0.05 * 2), 1e-15);
 }
 
+TEST(SolidInertia, UnitCubeMeshMatchesTheAnalyticValues) {
+  const TriangleMesh cube = primitive_mesh(Primitive::box(Vector3d::Constant(0.5), Eigen::Isometry3d(Eigen::Translation3d(0.5, 0.5, 0.5))), 8);
+  const SolidInertia mp = solid_inertia(cube, 6.0);
+  EXPECT_NEAR(mp.volume_m3, 1.0, 1e-12);
+  EXPECT_NEAR((mp.com - Eigen::Vector3d::Constant(0.5)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(mp.inertia(0, 0), 6.0 * 2.0 / 12.0, 1e-12);  // m (a^2 + b^2) / 12
+  EXPECT_NEAR(mp.inertia(0, 1), 0.0, 1e-12);
+}
+
+TEST(SolidInertia, PrincipalAxesRecoverTheTensor) {
+  Eigen::Matrix3d I;
+  I << 0.3, 0.05, -0.02, 0.05, 0.2, 0.01, -0.02, 0.01, 0.1;
+  Eigen::Matrix3d R;
+  Eigen::Vector3d d;
+  principal_axes(I, R, d);
+  EXPECT_NEAR(R.determinant(), 1.0, 1e-12);
+  EXPECT_LT((R * d.asDiagonal() * R.transpose() - I).norm(), 1e-14);
+}
+
 }  // namespace
 }  // namespace graspsim

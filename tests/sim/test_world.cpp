@@ -29,25 +29,6 @@ WorldModelOptions floating_options() {
   return opt;
 }
 
-TEST(MeshMassProperties, UnitCubeMatchesTheAnalyticValues) {
-  const TriangleMesh cube = convex_hull_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}});
-  const MassProperties mp = mesh_mass_properties(cube.vertices, cube.triangles, 6.0);
-  EXPECT_NEAR(mp.volume, 1.0, 1e-12);
-  EXPECT_NEAR((mp.centroid - Eigen::Vector3d::Constant(0.5)).norm(), 0.0, 1e-12);
-  EXPECT_NEAR(mp.inertia(0, 0), 6.0 * 2.0 / 12.0, 1e-12);  // m (a^2 + b^2) / 12
-  EXPECT_NEAR(mp.inertia(0, 1), 0.0, 1e-12);
-}
-
-TEST(PrincipalAxes, RecoverTheTensor) {
-  Eigen::Matrix3d I;
-  I << 0.3, 0.05, -0.02, 0.05, 0.2, 0.01, -0.02, 0.01, 0.1;
-  Eigen::Matrix3d R;
-  Eigen::Vector3d d;
-  principal_axes(I, R, d);
-  EXPECT_NEAR(R.determinant(), 1.0, 1e-12);
-  EXPECT_LT((R * d.asDiagonal() * R.transpose() - I).norm(), 1e-14);
-}
-
 TEST(ObjectPhysics, ConeComIsAQuarterUpFromTheBase) {
   ObjectModel o;
   o.primitive = Primitive::cone(0.04, 0.12);
@@ -78,10 +59,10 @@ TEST(ObjectPhysics, ConcaveMeshIsDecomposedIntoSeveralConvexPieces) {
     u.triangles.emplace_back(n + q[0], n + q[1], n + q[2]);
     u.triangles.emplace_back(n + q[0], n + q[2], n + q[3]);
   }
-  const MassProperties mp = mesh_mass_properties(u.vertices, u.triangles, 1.0);
-  ASSERT_GT(mp.volume, 0.0);
+  const SolidInertia mp = solid_inertia(u, 1.0);
+  ASSERT_GT(mp.volume_m3, 0.0);
   const double expected = h * (4 * a * a - (2 * a - 2 * b) * (2 * a - b));
-  EXPECT_NEAR(mp.volume, expected, 1e-9);
+  EXPECT_NEAR(mp.volume_m3, expected, 1e-9);
   ObjectModel o;
   o.mesh = std::make_shared<TriangleMesh>(u);
   o.mass_kg = 0.2;

@@ -1,4 +1,4 @@
-// Speed of whole grasp trials (issue 4): real-time factor (simulated s / wall s) of one trial on one core, with
+// Speed of whole grasp trials: real-time factor (simulated s / wall s) of one trial on one core, with
 // the arm and hand-only, and the speed-up of running trials on 2 threads over 1. Counters:
 //   rtf      simulated seconds per wall second;  rtf_cpu  per CPU second of this process (load-independent)
 //   speedup  wall time of 4 trials on 1 thread / on 2 threads (BM_TrialsOnTwoThreads)
