@@ -5,7 +5,6 @@ add_library(graspsim_sim
   world.cpp
   trial.cpp
   grip.cpp
-  scenario.cpp
 )
 target_include_directories(graspsim_sim PUBLIC ${GRASPSIM_INCLUDE_ROOT})
 target_link_libraries(graspsim_sim

@@ -6,7 +6,3 @@ graspsim_add_test(test_robot_kinematics
     ${CMAKE_CURRENT_LIST_DIR}/test_kinematics.cpp
     ${CMAKE_CURRENT_LIST_DIR}/test_ik.cpp
   LIBS graspsim_robots)
-graspsim_add_test(test_cmd_robot
-  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_cmd_robot.cpp
-  LIBS nlohmann_json::nlohmann_json)
-add_dependencies(test_cmd_robot graspsim)

@@ -1,9 +1,10 @@
 #pragma once
-// Shared pieces of the graspsim command line: sub-command registration, input reading, JSON output.
+// Shared pieces of the graspsim command line: sub-command registration. Each command parses its flags, calls the
+// pipeline (tools/pipeline/) and prints; file input and output are the pipeline's (pipeline/json_io.hpp).
 #include <CLI/CLI.hpp>
 #include <functional>
-#include <nlohmann/json.hpp>
-#include <string>
+
+#include "pipeline/json_io.hpp"
 
 namespace graspsim::cli {
 
@@ -16,17 +17,7 @@ void add_plan_command(CLI::App& app, CommandRunner& runner);
 void add_robot_command(CLI::App& app, CommandRunner& runner);
 void add_validate_command(CLI::App& app, CommandRunner& runner);
 
-// Whole contents of a file; "-" reads standard input. Throws InputError(path, ...) if it cannot be read.
-std::string read_text(const std::string& path);
-
-// Parses JSON text; a syntax error becomes InputError(path, "...", line).
-nlohmann::json parse_json(const std::string& text, const std::string& path);
-
-// Writes JSON (pretty, newline-terminated) to standard output when out_path is empty, else to out_path through
-// a temporary file renamed into place, so a failed run never leaves a half-written or truncated file.
-void write_json(const nlohmann::json& value, const std::string& out_path);
-
-// Writes text atomically (temporary file + rename). Throws InputError(path, ...) on failure.
-void write_text_atomically(const std::string& path, const std::string& text);
+using pipeline::read_text;
+using pipeline::write_json;
 
 }  // namespace graspsim::cli

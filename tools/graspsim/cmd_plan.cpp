@@ -1,20 +1,15 @@
 // graspsim plan OBJECT [--types a,b] [--seed N] [--trials N] [--grasps K] [--friction MU] [--cone-edges M]
 //                      [--taxonomy FILE] [--rays origin|axis] [--min-j J] [--rejected R] [--out FILE]
 //                      [--robot ROBOT.yaml [--package-path P]... [--floating-hand]]
-// Plans grasps for an object file (YAML) or a mesh file and prints them as JSON (keys below are a contract).
+// Plans grasps for an object file (YAML) or a mesh file (pipeline/plan.hpp) and prints them as JSON (keys below
+// are a contract).
 // Exit status: 0 at least one force-closure grasp found, 1 none found, 2 bad input.
-#include <algorithm>
-#include <cstdint>
 #include <memory>
-#include <random>
+#include <optional>
+#include <string>
 
 #include "cli_common.hpp"
-#include "grasp_feasibility.hpp"
-#include "objects/error.hpp"
-#include "objects/object_model.hpp"
-#include "planner/planning.hpp"
-#include "planner/taxonomy.hpp"
-#include "robots/hand_description.hpp"
+#include "pipeline/plan.hpp"
 
 namespace graspsim::cli {
 namespace {
@@ -76,77 +71,44 @@ json candidate_json(const GraspCandidate& c) {
           {"trials", c.trials}};
 }
 
+// Summary of a solved grasp pose (feasibility, reason, residuals, margins, palm pose, joints).
+json grasp_pose_json(const RobotDescription& robot, const GraspPose& pose) {
+  auto residuals = json::array();
+  for (const ContactResidual& r : pose.residuals)
+    residuals.push_back({{"part", r.part}, {"distance_m", r.distance_m}, {"normal_error_rad", r.normal_error_rad}});
+  json joints = json::object();
+  if (pose.q.size() == robot.model.nq)
+    for (const Joint& j : robot.model.joints)
+      if (j.q_index >= 0) joints[j.name] = pose.q[j.q_index];
+  const Eigen::Quaterniond rotation(pose.X_WP.linear());
+  return {{"feasible", pose.feasible},
+          {"reason", pose.reason.empty() ? json(nullptr) : json(pose.reason)},
+          {"max_residual_m", pose.max_residual_m},
+          {"min_joint_margin", pose.min_margin},
+          {"penetration_m", pose.penetration_m},
+          {"arm_solved", pose.arm_solved},
+          {"palm_pose", {{"xyz", vec(pose.X_WP.translation())},
+                         {"quaternion_wxyz", json::array({rotation.w(), rotation.x(), rotation.y(), rotation.z()})}}},
+          {"approach", vec(pose.approach_W)},
+          {"residuals", residuals},
+          {"joints", joints}};
+}
+
 struct PlanArgs {
-  std::string object;
-  std::string types;
-  std::uint64_t seed = 1;
-  int trials = 50;
-  int grasps = 5;
-  std::optional<double> friction;
-  int cone_edges = 8;
-  std::string taxonomy;
-  std::string rays = "origin";
-  double min_J = 0.1;
-  int rejected = 0;
+  pipeline::PlanRequest request;
   std::string out;
-  std::string robot;                       // filter the grasps by this robot's grasp pose solver
-  std::vector<std::string> package_paths;
-  bool floating_hand = false;              // with --robot: the hand alone (no arm IK)
 };
 
-int run_plan(const PlanArgs& a) {
-  PlanOptions options;
-  options.trials = a.trials;
-  options.grasps = a.grasps;
-  options.friction = a.friction;
-  options.cone_edges = a.cone_edges;
-  options.min_J = a.min_J;
-  if (a.rejected < 0) throw InputError("", "--rejected must be >= 0, got " + std::to_string(a.rejected));
-  options.rejected_wanted = a.rejected;
-  options.max_rejected = std::max(options.max_rejected, a.rejected);
-  const auto rays = ray_target_from_string(a.rays);
-  if (!rays) throw InputError("", "--rays must be 'origin' or 'axis', got '" + a.rays + "'");
-  options.rays = *rays;
-  if (!a.types.empty()) options.types = parse_grasp_types(a.types, "");
-  validate(options);  // flags first: bad flags are reported before any file is read
-
-  const Taxonomy taxonomy = a.taxonomy.empty() ? default_taxonomy() : load_taxonomy(a.taxonomy);
-  const ObjectModel object = load_object(a.object);
-
-  std::optional<RobotDescription> robot;
-  if (!a.robot.empty()) {
-    robot = load_robot_description(a.robot, a.package_paths);
-    options.grasps = 3 * a.grasps;  // spares: some planned grasps are out of the robot's reach
-    options.hand = hand_geometry(*robot);
-  }
-
-  std::mt19937_64 rng(a.seed);
-  PlanResult result = plan_grasps(object, taxonomy, options, rng);
-
-  // With a robot: keep the first K grasps its grasp pose solver finds feasible, list the others with the reason.
+int run_plan(const PlanArgs& args) {
+  const pipeline::PlanRequest& a = args.request;
+  const pipeline::PlanRun run = pipeline::run_plan(a);
+  const PlanOptions& options = run.options;
+  const ObjectModel& object = run.object;
+  const PlanResult& result = run.result;
+  const std::optional<RobotDescription>& robot = run.robot;
   json infeasible = json::array();
-  std::vector<json> robot_poses;
-  if (robot) {
-    TablePlacement placement;
-    const Eigen::Isometry3d X_WO = place_object_on_table(object, placement);
-    GraspPoseOptions pose_options;
-    pose_options.floor_z_W = placement.table_top_z;
-    pose_options.solve_arm = !a.floating_hand;
-    pose_options.seed = a.seed;
-    std::vector<PlannedGrasp> feasible;
-    for (const PlannedGrasp& g : result.grasps) {
-      if (static_cast<int>(feasible.size()) >= a.grasps) break;
-      const GraspPose pose = solve_planned_grasp(*robot, g.candidate, object, X_WO, pose_options);
-      if (pose.feasible) {
-        feasible.push_back(g);
-        robot_poses.push_back(grasp_pose_json(*robot, pose));
-      } else {
-        infeasible.push_back({{"type", std::string(to_string(g.candidate.type))}, {"reason", pose.reason},
-                              {"J", optional_number(g.quality.J)}});
-      }
-    }
-    result.grasps = std::move(feasible);
-  }
+  for (const pipeline::RobotInfeasibleGrasp& g : run.infeasible)
+    infeasible.push_back({{"type", std::string(to_string(g.type))}, {"reason", g.reason}, {"J", optional_number(g.J)}});
 
   json grasps = json::array();
   // "rank" stays the wrench-matrix rank, as in `graspsim quality`; "place" is the position, best first (1-based).
@@ -154,7 +116,7 @@ int run_plan(const PlanArgs& a) {
   for (const PlannedGrasp& g : result.grasps) {
     json entry = candidate_json(g.candidate);
     entry.update(quality_json(g.quality));
-    if (robot) entry["robot"] = robot_poses[static_cast<std::size_t>(place - 1)];
+    if (robot) entry["robot"] = grasp_pose_json(*robot, run.robot_poses[static_cast<std::size_t>(place - 1)]);
     entry["place"] = place++;
     grasps.push_back(entry);
   }
@@ -215,7 +177,7 @@ int run_plan(const PlanArgs& a) {
       {"timing",
        {{"total_ms", 1e3 * result.timing.total_s},
         {"first_grasp_ms", result.timing.first_grasp_s ? json(1e3 * *result.timing.first_grasp_s) : json(nullptr)}}}};
-  write_json(output, a.out);
+  write_json(output, args.out);
   return result.found() ? 0 : 1;
 }
 
@@ -223,26 +185,27 @@ int run_plan(const PlanArgs& a) {
 
 void add_plan_command(CLI::App& app, CommandRunner& runner) {
   auto args = std::make_shared<PlanArgs>();
+  pipeline::PlanRequest& r = args->request;
   CLI::App* cmd = app.add_subcommand("plan", "Plan grasps for an object file or mesh with the grasp taxonomy");
-  cmd->add_option("OBJECT", args->object, "object file (YAML) or mesh file (OBJ, STL, PLY, DAE, ...)")->required();
-  cmd->add_option("--types", args->types,
+  cmd->add_option("OBJECT", r.object, "object file (YAML) or mesh file (OBJ, STL, PLY, DAE, ...)")->required();
+  cmd->add_option("--types", r.types,
                   "comma-separated grasp types to try, in order (default: the taxonomy's list for the primitive): "
                   "pinch, spherical, thumb_supported_pinch, palm_supported_pinch");
-  cmd->add_option("--seed", args->seed, "random seed (default 1)");
-  cmd->add_option("--trials", args->trials, "samples per grasp type, N (default 50)");
-  cmd->add_option("--grasps", args->grasps, "force-closure grasps to collect, K (default 5)");
-  cmd->add_option("--friction", args->friction, "friction coefficient mu (default: the object's, else 0.5)");
-  cmd->add_option("--cone-edges", args->cone_edges, "edges of each friction cone (default 8)");
-  cmd->add_option("--taxonomy", args->taxonomy, "taxonomy YAML file (default: paper Table 2)");
-  cmd->add_option("--rays", args->rays, "ray target: origin (default) or axis");
-  cmd->add_option("--min-j", args->min_J, "J threshold below which a grasp is re-sampled (default 0.1)");
-  cmd->add_option("--rejected", args->rejected,
+  cmd->add_option("--seed", r.seed, "random seed (default 1)");
+  cmd->add_option("--trials", r.trials, "samples per grasp type, N (default 50)");
+  cmd->add_option("--grasps", r.grasps, "force-closure grasps to collect, K (default 5)");
+  cmd->add_option("--friction", r.friction, "friction coefficient mu (default: the object's, else 0.5)");
+  cmd->add_option("--cone-edges", r.cone_edges, "edges of each friction cone (default 8)");
+  cmd->add_option("--taxonomy", r.taxonomy, "taxonomy YAML file (default: paper Table 2)");
+  cmd->add_option("--rays", r.rays, "ray target: origin (default) or axis");
+  cmd->add_option("--min-j", r.min_J, "J threshold below which a grasp is re-sampled (default 0.1)");
+  cmd->add_option("--rejected", r.rejected,
                   "also collect and print this many samples that are not force closure (default 0)");
   cmd->add_option("--out", args->out, "write the JSON here instead of standard output");
-  cmd->add_option("--robot", args->robot,
+  cmd->add_option("--robot", r.robot,
                   "robot description (YAML): keep only grasps its grasp pose solver finds feasible, with the pose");
-  cmd->add_option("--package-path", args->package_paths, "extra package:// roots for the robot's URDF meshes");
-  cmd->add_flag("--floating-hand", args->floating_hand, "with --robot: solve the hand alone, without the arm IK");
+  cmd->add_option("--package-path", r.package_paths, "extra package:// roots for the robot's URDF meshes");
+  cmd->add_flag("--floating-hand", r.floating_hand, "with --robot: solve the hand alone, without the arm IK");
   cmd->callback([&runner, args] { runner = [args] { return run_plan(*args); }; });
 }
 

@@ -6,228 +6,19 @@
 //   result = {"force_closure", "rank", "wrench_count", "PO", "PQ" (when the hull exists), "J" and "epsilon"
 //             (force closure only; "J": null with "J_unbounded": true when P == O)}
 // FILE ("-" = stdin) holds one case (one result is printed) or an array of cases (an array, same order).
-// Unknown keys are ignored. Cases are evaluated in parallel; the output does not depend on --jobs.
-#include <algorithm>
-#include <atomic>
-#include <cmath>
+// Unknown keys are ignored. Cases are read and evaluated in pipeline/quality_cases.hpp, in parallel; the output
+// does not depend on --jobs.
+#include <memory>
 #include <string>
-#include <initializer_list>
-#include <thread>
-#include <variant>
 #include <vector>
 
 #include "cli_common.hpp"
-#include "objects/error.hpp"
-#include "planner/contact.hpp"
-#include "planner/quality.hpp"
+#include "pipeline/quality_cases.hpp"
 
 namespace graspsim::cli {
 namespace {
 
 using nlohmann::json;
-
-// One step of a path into the document: an object key or an array index.
-using PathStep = std::variant<std::string, std::size_t>;
-
-// Finds the 1-based line of the value at `path` in JSON text that already parsed, by scanning the text's
-// structure (strings, nesting). Returns 0 if not found.
-class LineLocator {
- public:
-  explicit LineLocator(const std::string& text) : text_(text) {}
-
-  int line_of(const std::vector<PathStep>& path) const {
-    std::size_t pos = skip_space(0);
-    for (const PathStep& step : path) {
-      if (pos >= text_.size()) return 0;
-      const char open = text_[pos];
-      if (const auto* index = std::get_if<std::size_t>(&step)) {
-        if (open != '[') return 0;
-        pos = skip_space(pos + 1);
-        for (std::size_t i = 0; i < *index; ++i) {
-          pos = skip_space(skip_value(pos));
-          if (pos >= text_.size() || text_[pos] != ',') return 0;
-          pos = skip_space(pos + 1);
-        }
-      } else {
-        if (open != '{') return 0;
-        const std::string& key = std::get<std::string>(step);
-        pos = skip_space(pos + 1);
-        bool found = false;
-        while (pos < text_.size() && text_[pos] == '"') {
-          const std::size_t key_end = skip_value(pos);
-          const json name = json::parse(text_.substr(pos, key_end - pos), nullptr, false);
-          pos = skip_space(key_end);
-          if (pos >= text_.size() || text_[pos] != ':') return 0;
-          pos = skip_space(pos + 1);
-          if (name.is_string() && name.get<std::string>() == key) {
-            found = true;
-            break;
-          }
-          pos = skip_space(skip_value(pos));
-          if (pos < text_.size() && text_[pos] == ',') pos = skip_space(pos + 1);
-        }
-        if (!found) return 0;
-      }
-    }
-    return 1 + static_cast<int>(std::count(text_.begin(), text_.begin() + static_cast<long>(pos), '\n'));
-  }
-
- private:
-  std::size_t skip_space(std::size_t pos) const {
-    while (pos < text_.size() && (text_[pos] == ' ' || text_[pos] == '\n' || text_[pos] == '\r' || text_[pos] == '\t'))
-      ++pos;
-    return pos;
-  }
-  // Position just past the value starting at pos (the text is valid JSON).
-  std::size_t skip_value(std::size_t pos) const {
-    if (pos >= text_.size()) return pos;
-    if (text_[pos] == '"') {
-      for (++pos; pos < text_.size(); ++pos) {
-        if (text_[pos] == '\\') ++pos;
-        else if (text_[pos] == '"') return pos + 1;
-      }
-      return pos;
-    }
-    if (text_[pos] == '[' || text_[pos] == '{') {
-      int depth = 0;
-      for (; pos < text_.size(); ++pos) {
-        const char c = text_[pos];
-        if (c == '"') {
-          pos = skip_value(pos) - 1;
-        } else if (c == '[' || c == '{') {
-          ++depth;
-        } else if (c == ']' || c == '}') {
-          if (--depth == 0) return pos + 1;
-        }
-      }
-      return pos;
-    }
-    while (pos < text_.size() && std::string_view(",]} \n\r\t").find(text_[pos]) == std::string_view::npos) ++pos;
-    return pos;
-  }
-  const std::string& text_;
-};
-
-// Reads and checks one case; every error names the case, the key and what is wrong.
-class CaseReader {
- public:
-  CaseReader(const std::string& path, const LineLocator& locator, std::optional<std::size_t> case_index)
-      : path_(path), locator_(locator) {
-    if (case_index) base_.push_back(*case_index);
-  }
-
-  // Where a value sits in the case: keys and indices, turned into a PathStep list only when an error is reported
-  // (reading 10,000 cases must not allocate a path per number).
-  using Step = std::variant<const char*, std::size_t>;
-  using Where = std::initializer_list<Step>;
-
-  [[noreturn]] void fail(Where where, const std::string& what, std::optional<std::size_t> element = {}) const {
-    std::vector<PathStep> steps;
-    for (const Step& step : where) {
-      if (const auto* key = std::get_if<const char*>(&step)) steps.emplace_back(std::string(*key));
-      else steps.emplace_back(std::get<std::size_t>(step));
-    }
-    if (element) steps.emplace_back(*element);
-    std::vector<PathStep> full = base_;
-    full.insert(full.end(), steps.begin(), steps.end());
-    std::string name;
-    for (const PathStep& step : steps) {
-      if (const auto* key = std::get_if<std::string>(&step)) name += (name.empty() ? "" : ".") + *key;
-      else name += "[" + std::to_string(std::get<std::size_t>(step)) + "]";
-    }
-    std::string prefix = base_.empty() ? "" : "case " + std::to_string(std::get<std::size_t>(base_[0])) + ": ";
-    if (!name.empty()) prefix += name + ": ";
-    throw InputError(path_, prefix + what, locator_.line_of(full));
-  }
-
-  double number(const json& value, Where where, std::optional<std::size_t> element = {}) const {
-    if (!value.is_number()) fail(where, "expected a number, got " + value.dump(), element);
-    const double x = value.get<double>();
-    if (!std::isfinite(x)) fail(where, "not a finite number", element);
-    return x;
-  }
-
-  Eigen::VectorXd vector(const json& value, std::size_t size, Where where) const {
-    if (!value.is_array()) fail(where, "expected an array of " + std::to_string(size) + " numbers");
-    if (value.size() != size)
-      fail(where, "expected " + std::to_string(size) + " numbers, got " + std::to_string(value.size()));
-    Eigen::VectorXd v(static_cast<Eigen::Index>(size));
-    for (std::size_t i = 0; i < size; ++i) v[static_cast<Eigen::Index>(i)] = number(value[i], where, i);
-    return v;
-  }
-
-  // Returns the primitive wrenches of the case.
-  Eigen::Matrix<double, 6, Eigen::Dynamic> wrenches(const json& c) const {
-    if (!c.is_object()) fail({}, "a case must be an object with \"contacts\" or \"wrenches\"");
-    const bool has_contacts = c.contains("contacts"), has_wrenches = c.contains("wrenches");
-    if (has_contacts == has_wrenches) fail({}, "a case needs exactly one of \"contacts\" and \"wrenches\"");
-    if (has_wrenches) {
-      const json& list = c["wrenches"];
-      if (!list.is_array()) fail({"wrenches"}, "expected an array of wrenches [fx,fy,fz,tx,ty,tz]");
-      if (list.empty()) fail({"wrenches"}, "needs at least 1 wrench");
-      Eigen::Matrix<double, 6, Eigen::Dynamic> W(6, static_cast<Eigen::Index>(list.size()));
-      for (std::size_t j = 0; j < list.size(); ++j)
-        W.col(static_cast<Eigen::Index>(j)) = vector(list[j], 6, {"wrenches", j});
-      return W;
-    }
-
-    WrenchSettings settings;
-    if (c.contains("cone_edges")) {
-      const double m = number(c["cone_edges"], {"cone_edges"});
-      if (m != std::floor(m)) fail({"cone_edges"}, "must be an integer");
-      if (m < 3) fail({"cone_edges"}, "must be at least 3, got " + c["cone_edges"].dump());
-      if (m > 1000) fail({"cone_edges"}, "must be at most 1000, got " + c["cone_edges"].dump());
-      settings.cone_edges = static_cast<int>(m);
-    }
-    if (c.contains("center")) settings.center = vector(c["center"], 3, {"center"});
-    if (c.contains("torque_scale")) {
-      settings.torque_scale = number(c["torque_scale"], {"torque_scale"});
-      if (!(settings.torque_scale > 0.0)) fail({"torque_scale"}, "must be positive");
-    }
-    const json& list = c["contacts"];
-    if (!list.is_array()) fail({"contacts"}, "expected an array of contacts");
-    if (list.empty()) fail({"contacts"}, "needs at least 1 contact");
-    std::vector<Contact> contacts(list.size());
-    for (std::size_t k = 0; k < list.size(); ++k) {
-      const json& item = list[k];
-      Contact& contact = contacts[k];
-      if (!item.is_object()) fail({"contacts", k}, "a contact must be an object");
-      for (const char* key : {"position", "normal"})
-        if (!item.contains(key)) fail({"contacts", k}, std::string("missing \"") + key + "\"");
-      contact.position = vector(item["position"], 3, {"contacts", k, "position"});
-      const Eigen::Vector3d normal = vector(item["normal"], 3, {"contacts", k, "normal"});
-      if (!(normal.norm() > 1e-12)) fail({"contacts", k, "normal"}, "zero vector (a normal must be nonzero)");
-      contact.normal = normal.normalized();
-      if (item.contains("friction")) {
-        contact.friction = number(item["friction"], {"contacts", k, "friction"});
-        if (contact.friction < 0.0) fail({"contacts", k, "friction"}, "must be >= 0, got " + item["friction"].dump());
-      }
-      if (item.contains("model")) {
-        const json& model = item["model"];
-        const std::optional<ContactModel> parsed =
-            model.is_string() ? contact_model_from_string(model.get<std::string>()) : std::nullopt;
-        if (!parsed)
-          fail({"contacts", k, "model"},
-               "unknown contact model " + model.dump() + " (expected \"frictionless\", \"point\" or \"soft\")");
-        contact.model = *parsed;
-      }
-      // Soft fingers without an explicit value: torsional friction 0.1 mu torque_scale (a tenth of the friction
-      // torque at the torque scale), which keeps J invariant when the object and torque_scale scale together.
-      contact.torsional_friction = 0.1 * contact.friction * settings.torque_scale;
-      if (item.contains("torsional_friction")) {
-        contact.torsional_friction = number(item["torsional_friction"], {"contacts", k, "torsional_friction"});
-        if (contact.torsional_friction < 0.0)
-          fail({"contacts", k, "torsional_friction"}, "must be >= 0, got " + item["torsional_friction"].dump());
-      }
-    }
-    return primitive_wrenches(contacts, settings);
-  }
-
- private:
-  const std::string& path_;
-  const LineLocator& locator_;
-  std::vector<PathStep> base_;
-};
 
 json result_json(const Quality& q) {
   json r = {{"force_closure", q.force_closure}, {"rank", q.rank}, {"wrench_count", q.wrench_count}, {"PO", q.PO}};
@@ -245,35 +36,9 @@ json result_json(const Quality& q) {
 }
 
 int run_quality(const std::string& path, const std::string& out_path, int jobs) {
-  const std::string text = read_text(path);
-  const json document = parse_json(text, path);
-  const LineLocator locator(text);
-  const bool batch = document.is_array();
-
-  // Read and check every case first (sequentially: the first bad case is the one reported).
-  std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>> cases;
-  if (batch) {
-    cases.reserve(document.size());
-    for (std::size_t i = 0; i < document.size(); ++i)
-      cases.push_back(CaseReader(path, locator, i).wrenches(document[i]));
-  } else {
-    cases.push_back(CaseReader(path, locator, std::nullopt).wrenches(document));
-  }
-
-  std::vector<Quality> results(cases.size());
-  const std::size_t workers = std::clamp<std::size_t>(
-      jobs > 0 ? static_cast<std::size_t>(jobs) : std::max(1u, std::thread::hardware_concurrency()), 1,
-      std::max<std::size_t>(1, cases.size() / 8));
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < cases.size();) results[i] = evaluate_wrenches(cases[i]);
-  };
-  std::vector<std::thread> threads;
-  for (std::size_t t = 1; t < workers; ++t) threads.emplace_back(work);
-  work();
-  for (std::thread& t : threads) t.join();
-
-  if (!batch) {
+  const pipeline::QualityCases cases = pipeline::read_quality_cases(read_text(path), path);
+  const std::vector<Quality> results = pipeline::evaluate_quality_cases(cases.cases, jobs);
+  if (!cases.batch) {
     write_json(result_json(results[0]), out_path);
     return 0;
   }

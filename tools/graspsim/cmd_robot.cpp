@@ -1,16 +1,18 @@
 // graspsim robot ROBOT.yaml [--ik-trials N] [--seed S] [--package-path P]... [--out FILE]
-// Loads a robot description and its URDF, prints its structure and an arm IK self-test as JSON.
-#include <algorithm>
-#include <chrono>
+// Loads a robot description and its URDF, prints its structure, the planner hand measured on it and an arm IK
+// self-test (pipeline/ik_self_test.hpp) as JSON.
 #include <cmath>
-#include <random>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "cli_common.hpp"
-#include "grasp_feasibility.hpp"
 #include "objects/error.hpp"
+#include "pipeline/ik_self_test.hpp"
+#include "pipeline/robot_grasp.hpp"
 #include "robots/hand_description.hpp"
 #include "robots/ik.hpp"
-#include "robots/kinematics.hpp"
 
 namespace graspsim::cli {
 namespace {
@@ -31,15 +33,6 @@ nlohmann::json vec(const Eigen::VectorXd& v) {
   nlohmann::json out = nlohmann::json::array();
   for (int i = 0; i < v.size(); ++i) out.push_back(v[i]);
   return out;
-}
-
-double quantile(std::vector<double> values, double q) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const double pos = q * static_cast<double>(values.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const auto hi = std::min(values.size() - 1, lo + 1);
-  return values[lo] + (pos - static_cast<double>(lo)) * (values[hi] - values[lo]);
 }
 
 struct RobotArgs {
@@ -106,7 +99,7 @@ int run_robot(const RobotArgs& args) {
                  {"approach_offset", d.palm.approach_offset},
                  {"patch", {{"center", vec(d.palm.patch_center)}, {"half_size", vec(d.palm.patch_half_size)}}}};
 
-  const HandGeometry hand = hand_geometry(d);
+  const HandGeometry hand = pipeline::hand_geometry(d);
   out["planner_hand"] = {{"finger_length_m", hand.finger_length}, {"max_aperture_m", hand.max_aperture},
                          {"finger_spacing_m", hand.finger_spacing}, {"palm_width_m", hand.palm_width},
                          {"fingertip_width_m", hand.fingertip_width}};
@@ -148,52 +141,24 @@ int run_robot(const RobotArgs& args) {
   }
   out["preshapes"] = preshapes;
 
-  // IK self-test: targets are FK of random arm configurations within limits (the hand at zero), each solved from
-  // another random configuration. Trial t uses a generator seeded from (seed, t), so results do not depend on
-  // the trial count.
-  // A hand without an arm (arm base link = tool link) has nothing to test: 0 trials, marked as skipped.
-  std::vector<double> position_errors, orientation_errors, times_us;
-  int converged = 0;
-  long restarts = 0;
-  const std::vector<int> arm = d.arm_q_indices();
-  const int trials = arm.empty() ? 0 : args.ik_trials;
-  for (int t = 0; t < trials; ++t) {
-    std::seed_seq seq{args.seed, static_cast<std::uint64_t>(t)};
-    std::mt19937_64 rng(seq);
-    const Eigen::VectorXd q_goal = random_configuration(m, rng, arm);
-    const Eigen::Isometry3d X_target = forward_kinematics(m, q_goal)[d.arm_tool_link];
-    const Eigen::VectorXd q_seed = random_configuration(m, rng, arm);
-    const auto start = std::chrono::steady_clock::now();
-    const IkResult r = solve_arm_ik(d, X_target, q_seed, ArmIkOptions{}, rng);
-    times_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
-    converged += r.converged;
-    restarts += r.restarts;
-    position_errors.push_back(r.position_error_m);
-    orientation_errors.push_back(r.orientation_error_rad);
-  }
-  const double n = std::max(1, trials);
-  const double success = trials > 0 ? converged / n : 0.0;
+  // IK self-test (pipeline/ik_self_test.hpp).
+  const pipeline::IkSelfTest ik = pipeline::run_ik_self_test(d, args.ik_trials, args.seed);
   const ArmIkOptions defaults;
   out["ik_self_test"] = {
-      {"trials", trials},
-      {"skipped", arm.empty() ? nlohmann::json("the description has no arm") : nlohmann::json(nullptr)},
-      {"seed", args.seed},
-      {"converged", converged},
-      {"success_rate", success},
-      {"required_success_rate", 0.995},
+      {"trials", ik.trials},
+      {"skipped", ik.skipped ? nlohmann::json("the description has no arm") : nlohmann::json(nullptr)},
+      {"seed", ik.seed},
+      {"converged", ik.converged},
+      {"success_rate", ik.success_rate},
+      {"required_success_rate", pipeline::kIkRequiredSuccessRate},
       {"tolerance", {{"position_m", defaults.position_tolerance_m}, {"orientation_rad", defaults.orientation_tolerance_rad}}},
-      {"position_error_m",
-       {{"median", quantile(position_errors, 0.5)},
-        {"max", position_errors.empty() ? 0.0 : *std::max_element(position_errors.begin(), position_errors.end())}}},
-      {"orientation_error_rad",
-       {{"median", quantile(orientation_errors, 0.5)},
-        {"max", orientation_errors.empty() ? 0.0
-                                           : *std::max_element(orientation_errors.begin(), orientation_errors.end())}}},
-      {"solve_time_us", {{"median", quantile(times_us, 0.5)}, {"p99", quantile(times_us, 0.99)}}},
-      {"mean_restarts", restarts / n}};
+      {"position_error_m", {{"median", ik.position_error_m.median}, {"max", ik.position_error_m.max}}},
+      {"orientation_error_rad", {{"median", ik.orientation_error_rad.median}, {"max", ik.orientation_error_rad.max}}},
+      {"solve_time_us", {{"median", ik.solve_time_median_us}, {"p99", ik.solve_time_p99_us}}},
+      {"mean_restarts", ik.mean_restarts}};
   write_json(out, args.out);
   // A self-test below the required success rate is a run whose checks fail.
-  return trials > 0 && success < 0.995 ? 1 : 0;
+  return ik.passed() ? 0 : 1;
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-#include "cli_common.hpp"
+#include "pipeline/json_io.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -10,7 +11,7 @@
 
 #include "objects/error.hpp"
 
-namespace graspsim::cli {
+namespace graspsim::pipeline {
 
 std::string read_text(const std::string& path) {
   if (path == "-") {
@@ -75,4 +76,4 @@ void write_json(const nlohmann::json& value, const std::string& out_path) {
   write_text_atomically(out_path, text);
 }
 
-}  // namespace graspsim::cli
+}  // namespace graspsim::pipeline

@@ -1,5 +1,8 @@
 #pragma once
-// Scenario files (YAML): what `graspsim validate` runs. Paths are relative to the scenario file.
+// Scenario files (YAML): what `graspsim validate` runs, and so the first value of the pipeline. It names planner
+// concepts (grasp types, how many grasps of each) next to the robot and the physics, which is why it lives here
+// and not in sim/. Paths are relative to the scenario file. Units: m, s, rad unless a key says deg or hz.
+// Loading is deterministic and reads nothing but the file.
 //
 //   name: box_pinch               # optional, default: the file stem
 //   object: ../../objects/examples/box.yaml   # object file or mesh file (required)
@@ -9,7 +12,7 @@
 //   seed: 1
 //   rejected_fraction: 0.33       # share of the K trials taken from the planner's rejected (non-FC) samples
 //   friction: 0.5                 # the planner's mu, also the object's friction in physics (default: object's)
-//   types: [pinch, spherical]     # optional grasp types (default: the taxonomy's)
+//   types: [pinch, spherical]     # optional grasp types (default: the taxonomy's); names as in objects/grasp.hpp
 //   grasps_per_type: false        # true: K trials for each of those types (the paper compares types)
 //   placement: {object_xy: [0.45, 0.0], table_top_z: 0.70}
 //   physics: {time_step: 0.002, solver_iterations: 20, gravity: 9.81, friction_anchors: true,
@@ -28,10 +31,11 @@
 #include <string>
 #include <vector>
 
+#include "objects/grasp.hpp"
 #include "sim/physics_settings.hpp"
 #include "sim/trial.hpp"
 
-namespace graspsim {
+namespace graspsim::pipeline {
 
 struct Scenario {
   std::string name;
@@ -43,7 +47,7 @@ struct Scenario {
   unsigned long long seed = 1;
   double rejected_fraction = 1.0 / 3.0;
   std::optional<double> friction;
-  std::vector<std::string> types;
+  std::vector<GraspType> types;  // in the file's order; empty: the taxonomy's for the object's primitive
   bool grasps_per_type = false;  // K trials for each type (planned one type at a time) instead of K in all
   Eigen::Vector2d object_xy_W = Eigen::Vector2d(0.50, 0.0);  // = TablePlacement{} (robots/grasp_pose.hpp)
   std::optional<double> table_top_z;  // default: the grasp pose solver's placement
@@ -54,7 +58,8 @@ struct Scenario {
 // Whether a YAML file is a scenario (a top-level map with an `object` key) rather than an object file.
 bool is_scenario_file(const std::string& path);
 
-// Loads a scenario. Throws InputError(file, what, line) on a bad key or value.
+// Loads a scenario. Throws InputError(file, what, line) on a bad key or value; an unknown, empty or repeated
+// grasp type in `types` is reported as by parse_grasp_types (the file, no line).
 Scenario load_scenario(const std::string& path);
 
-}  // namespace graspsim
+}  // namespace graspsim::pipeline

@@ -1,4 +1,4 @@
-#include "sim/scenario.hpp"
+#include "pipeline/scenario.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -6,8 +6,9 @@
 #include <set>
 
 #include "objects/error.hpp"
+#include "planner/taxonomy.hpp"
 
-namespace graspsim {
+namespace graspsim::pipeline {
 namespace {
 
 int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
@@ -94,7 +95,13 @@ Scenario load_scenario(const std::string& path) {
   if (root["grasps_per_type"]) s.grasps_per_type = get<bool>(root["grasps_per_type"], "grasps_per_type", path);
   if (root["types"]) {
     if (!root["types"].IsSequence()) throw InputError(path, "'types' must be a list", line_of(root["types"]));
-    for (const auto& t : root["types"]) s.types.push_back(get<std::string>(t, "types", path));
+    // Parsed as the comma-separated list of `plan --types`, so that both report a bad name the same way.
+    std::string joined;
+    for (const auto& t : root["types"]) {
+      if (!joined.empty()) joined += ",";  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on a + chain
+      joined += get<std::string>(t, "types", path);
+    }
+    if (!joined.empty()) s.types = parse_grasp_types(joined, path);
   }
   if (const YAML::Node p = root["placement"]) {
     check_keys(p, {"object_xy", "table_top_z"}, "placement", path);
@@ -165,4 +172,4 @@ Scenario load_scenario(const std::string& path) {
   return s;
 }
 
-}  // namespace graspsim
+}  // namespace graspsim::pipeline

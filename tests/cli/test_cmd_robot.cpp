@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "robot_test_util.hpp"
+#include "robots/robot_test_util.hpp"
 #include "support/command.hpp"
 
 namespace graspsim {

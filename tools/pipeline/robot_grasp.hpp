@@ -1,16 +1,14 @@
 #pragma once
-// Joins the planner and the robot for the command line: is a planned grasp feasible for a robot, and how.
-// (Neither library knows the other; only tools/ sees both.)
-#include <nlohmann/json.hpp>
-#include <string>
-
+// Planning for a robot: the two places where the planner's world meets a robot description.
+//  - hand_geometry: the planner's HandGeometry measured on the robot, so preforms ask for what the fingers reach;
+//  - solve_planned_grasp: a planned grasp (contacts in the object frame O) through the robot's grasp pose solver,
+//    for the object at X_WO. This is the one call into robots/grasp_pose.hpp from the pipeline.
+// Frames: W world (the robot's root link frame), O object, P palm link. Units: m, rad.
+// Deterministic: hand_geometry sweeps a fixed grid; the solver's arm IK restarts come from options.seed.
 #include "planner/planning.hpp"
 #include "robots/grasp_pose.hpp"
 
-namespace graspsim::cli {
-
-// graspsim's own arm + hand description: $GRASPSIM_ROBOT if set, else the one in this source tree.
-std::string default_robot_path();
+namespace graspsim::pipeline {
 
 // Solves the grasp pose of a planned candidate for the object at X_WO. Infeasibility (including an arm IK that
 // did not converge when the arm is solved, or a contact naming a part the robot lacks) is a value with a reason.
@@ -29,7 +27,4 @@ GraspPose solve_planned_grasp(const RobotDescription& robot, const GraspCandidat
 // Deterministic.
 HandGeometry hand_geometry(const RobotDescription& robot);
 
-// Summary of a solved grasp pose for JSON output (feasibility, reason, residuals, margins, palm pose, joints).
-nlohmann::json grasp_pose_json(const RobotDescription& robot, const GraspPose& pose);
-
-}  // namespace graspsim::cli
+}  // namespace graspsim::pipeline

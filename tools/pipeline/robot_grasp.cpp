@@ -1,20 +1,16 @@
-#include "grasp_feasibility.hpp"
+#include "pipeline/robot_grasp.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
-#include <filesystem>
 #include <numbers>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "robots/kinematics.hpp"
 
-namespace graspsim::cli {
-
-std::string default_robot_path() {
-  if (const char* env = std::getenv("GRASPSIM_ROBOT")) return env;
-  return (std::filesystem::path(GRASPSIM_ROBOTS_DIR) / "graspsim_arm_hand" / "graspsim_arm_hand.yaml").string();
-}
+namespace graspsim::pipeline {
 
 GraspPose solve_planned_grasp(const RobotDescription& robot, const GraspCandidate& candidate, const ObjectModel& object,
                               const Eigen::Isometry3d& X_WO, const GraspPoseOptions& options) {
@@ -134,28 +130,4 @@ HandGeometry hand_geometry(const RobotDescription& robot) {
   return hand;
 }
 
-nlohmann::json grasp_pose_json(const RobotDescription& robot, const GraspPose& pose) {
-  using nlohmann::json;
-  auto vec = [](const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); };
-  json residuals = json::array();
-  for (const ContactResidual& r : pose.residuals)
-    residuals.push_back({{"part", r.part}, {"distance_m", r.distance_m}, {"normal_error_rad", r.normal_error_rad}});
-  json joints = json::object();
-  if (pose.q.size() == robot.model.nq)
-    for (const Joint& j : robot.model.joints)
-      if (j.q_index >= 0) joints[j.name] = pose.q[j.q_index];
-  const Eigen::Quaterniond rotation(pose.X_WP.linear());
-  return {{"feasible", pose.feasible},
-          {"reason", pose.reason.empty() ? json(nullptr) : json(pose.reason)},
-          {"max_residual_m", pose.max_residual_m},
-          {"min_joint_margin", pose.min_margin},
-          {"penetration_m", pose.penetration_m},
-          {"arm_solved", pose.arm_solved},
-          {"palm_pose", {{"xyz", vec(pose.X_WP.translation())},
-                         {"quaternion_wxyz", json::array({rotation.w(), rotation.x(), rotation.y(), rotation.z()})}}},
-          {"approach", vec(pose.approach_W)},
-          {"residuals", residuals},
-          {"joints", joints}};
-}
-
-}  // namespace graspsim::cli
+}  // namespace graspsim::pipeline

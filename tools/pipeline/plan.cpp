@@ -1,0 +1,74 @@
+#include "pipeline/plan.hpp"
+
+#include <algorithm>
+#include <random>
+
+#include "objects/error.hpp"
+#include "pipeline/robot_grasp.hpp"
+#include "planner/taxonomy.hpp"
+
+namespace graspsim::pipeline {
+
+RobotFilter filter_for_robot(const RobotDescription& robot, const ObjectModel& object,
+                             std::span<const PlannedGrasp> grasps, int wanted, const Eigen::Isometry3d& X_WO,
+                             const GraspPoseOptions& options) {
+  RobotFilter out;
+  for (const PlannedGrasp& g : grasps) {
+    if (static_cast<int>(out.feasible.size()) >= wanted) break;
+    GraspPose pose = solve_planned_grasp(robot, g.candidate, object, X_WO, options);
+    if (pose.feasible) {
+      out.feasible.push_back(g);
+      out.poses.push_back(std::move(pose));
+    } else {
+      out.infeasible.push_back({g.candidate.type, pose.reason, g.quality.J});
+    }
+  }
+  return out;
+}
+
+PlanRun run_plan(const PlanRequest& a) {
+  PlanRun run;
+  PlanOptions& options = run.options;
+  options.trials = a.trials;
+  options.grasps = a.grasps;
+  options.friction = a.friction;
+  options.cone_edges = a.cone_edges;
+  options.min_J = a.min_J;
+  if (a.rejected < 0) throw InputError("", "--rejected must be >= 0, got " + std::to_string(a.rejected));
+  options.rejected_wanted = a.rejected;
+  options.max_rejected = std::max(options.max_rejected, a.rejected);
+  const auto rays = ray_target_from_string(a.rays);
+  if (!rays) throw InputError("", "--rays must be 'origin' or 'axis', got '" + a.rays + "'");
+  options.rays = *rays;
+  if (!a.types.empty()) options.types = parse_grasp_types(a.types, "");
+  validate(options);  // flags first: bad flags are reported before any file is read
+
+  const Taxonomy taxonomy = a.taxonomy.empty() ? default_taxonomy() : load_taxonomy(a.taxonomy);
+  run.object = load_object(a.object);
+
+  if (!a.robot.empty()) {
+    run.robot = load_robot_description(a.robot, a.package_paths);
+    options.grasps = 3 * a.grasps;  // spares: some planned grasps are out of the robot's reach
+    options.hand = hand_geometry(*run.robot);
+  }
+
+  std::mt19937_64 rng(a.seed);
+  run.result = plan_grasps(run.object, taxonomy, options, rng);
+
+  // With a robot: keep the first K grasps its grasp pose solver finds feasible, list the others with the reason.
+  if (run.robot) {
+    TablePlacement placement;
+    const Eigen::Isometry3d X_WO = place_object_on_table(run.object, placement);
+    GraspPoseOptions pose_options;
+    pose_options.floor_z_W = placement.table_top_z;
+    pose_options.solve_arm = !a.floating_hand;
+    pose_options.seed = a.seed;
+    RobotFilter filter = filter_for_robot(*run.robot, run.object, run.result.grasps, a.grasps, X_WO, pose_options);
+    run.result.grasps = std::move(filter.feasible);
+    run.robot_poses = std::move(filter.poses);
+    run.infeasible = std::move(filter.infeasible);
+  }
+  return run;
+}
+
+}  // namespace graspsim::pipeline

@@ -1,0 +1,44 @@
+#include "pipeline/statistics.hpp"
+
+namespace graspsim::pipeline {
+
+std::vector<SuccessBin> j_bins() {
+  const double inf = std::numeric_limits<double>::infinity();
+  return {{0.0, 0.5}, {0.5, 1.0}, {1.0, 2.0}, {2.0, inf}};
+}
+
+std::vector<SuccessBin> epsilon_bins() {
+  const double inf = std::numeric_limits<double>::infinity();
+  return {{0.0, 0.01}, {0.01, 0.03}, {0.03, 0.1}, {0.1, inf}};
+}
+
+void count(Confusion& c, bool fc, bool held) { (fc ? (held ? c.fc_held : c.fc_dropped) : (held ? c.nfc_held : c.nfc_dropped))++; }
+
+namespace {
+
+void add_to_bins(std::vector<SuccessBin>& bins, double value, bool held) {
+  for (SuccessBin& b : bins)
+    if (value >= b.min && value < b.max) ++b.trials, b.held += held;
+}
+
+}  // namespace
+
+ValidateStatistics validate_statistics(std::span<const TrialRecord> records) {
+  ValidateStatistics s;
+  s.trials = static_cast<int>(records.size());
+  for (const TrialRecord& r : records) {
+    count(s.confusion, r.force_closure, r.held);
+    count(s.by_type[r.type], r.force_closure, r.held);
+    if (!r.force_closure) continue;
+    if (r.J_unbounded) {
+      ++s.J_unbounded.trials;
+      s.J_unbounded.held += r.held;
+    } else if (r.J) {
+      add_to_bins(s.by_J, *r.J, r.held);
+    }
+    if (r.epsilon) add_to_bins(s.by_epsilon, *r.epsilon, r.held);
+  }
+  return s;
+}
+
+}  // namespace graspsim::pipeline

@@ -1,0 +1,62 @@
+#pragma once
+// Prediction against physics, counted: the confusion matrix (predicted force closure x held after the shake)
+// overall and per grasp type, success per J and epsilon bin, and the agreement rate. Pure functions over typed
+// trial records; the same records in the same order give the same values.
+#include <limits>
+#include <map>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "objects/grasp.hpp"
+
+namespace graspsim::pipeline {
+
+// What statistics need of one trial.
+struct TrialRecord {
+  GraspType type = GraspType::pinch;
+  bool force_closure = false;      // predicted
+  std::optional<double> J;         // force closure only; nullopt when unbounded
+  bool J_unbounded = false;
+  std::optional<double> epsilon;   // force closure only
+  bool held = false;               // observed: held after the shake
+};
+
+struct Confusion {
+  int fc_held = 0, fc_dropped = 0, nfc_held = 0, nfc_dropped = 0;
+  int trials() const { return fc_held + fc_dropped + nfc_held + nfc_dropped; }
+};
+
+// Trials whose value lies in [min, max) (max = +inf for the last bin).
+struct SuccessBin {
+  double min = 0.0, max = std::numeric_limits<double>::infinity();
+  int trials = 0, held = 0;
+  std::optional<double> success_rate() const {  // held / trials; nullopt for an empty bin
+    return trials ? std::optional<double>(double(held) / trials) : std::nullopt;
+  }
+};
+
+// The bin edges: J [0, 0.5, 1, 2, inf), epsilon [0, 0.01, 0.03, 0.1, inf).
+std::vector<SuccessBin> j_bins();
+std::vector<SuccessBin> epsilon_bins();
+
+struct ValidateStatistics {
+  int trials = 0;
+  Confusion confusion;
+  std::map<GraspType, Confusion> by_type;  // only the types that ran
+  // Force-closure trials only: by J (bounded J), those with J unbounded, and by epsilon.
+  std::vector<SuccessBin> by_J = j_bins();
+  SuccessBin J_unbounded;
+  std::vector<SuccessBin> by_epsilon = epsilon_bins();
+  // (fc held + non-fc dropped) / trials; nullopt without trials.
+  std::optional<double> agreement_rate() const {
+    return trials ? std::optional<double>(double(confusion.fc_held + confusion.nfc_dropped) / trials) : std::nullopt;
+  }
+};
+
+// Adds one trial to a confusion matrix.
+void count(Confusion& confusion, bool force_closure, bool held);
+
+ValidateStatistics validate_statistics(std::span<const TrialRecord> records);
+
+}  // namespace graspsim::pipeline

@@ -1,0 +1,104 @@
+#include "pipeline/trial_runner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "sim/shapes.hpp"
+
+namespace graspsim::pipeline {
+
+TrialWorld make_trial_world(const RobotDescription& desc, const ObjectModel& object, const Eigen::Isometry3d& X_WO,
+                            const TablePlacement& placement, const PhysicsSettings& physics, double mu, bool floating) {
+  TrialWorld world;
+  world.floating_hand = floating;
+  world.lock_spread_joints = physics.lock_spread_joints;
+  WorldModelOptions& wopt = world.options;
+  wopt.base_mode = floating ? BaseMode::floating : BaseMode::fixed;
+  wopt.floating_root_link = floating ? hand_root_link(desc) : -1;
+  wopt.hand_links = subtree_links(desc.model, hand_root_link(desc));
+  wopt.R_WO = X_WO.linear();
+  wopt.object_xy_W = X_WO.translation().head<2>();
+  wopt.table.top_center_W = Eigen::Vector3d(placement.table_center_xy_W.x(), placement.table_center_xy_W.y(), placement.table_top_z);
+  wopt.table.half_extents = placement.table_half_extents;
+  wopt.physics = physics;
+  wopt.object_friction = mu;
+  // One decomposition of the object for every trial's world.
+  wopt.object_physics = std::make_shared<const ObjectPhysics>(
+      object_physics(object, wopt.default_density_kg_m3, wopt.fallback_mass_kg));
+  world.robot = std::make_shared<const RobotModel>(desc.model);
+  world.shared = std::make_shared<const WorldModel>(make_world_model(world.robot, object, wopt));
+  return world;
+}
+
+namespace {
+
+// GRASPSIM_TRACE=<trial index>: a line every 100 steps on stderr (diagnostics, never in results).
+void trace_if_asked(std::size_t i, const TrialGrasp& grasp, TrialSettings& trial_settings) {
+  const char* trace = std::getenv("GRASPSIM_TRACE");
+  if (!trace || std::to_string(i) != trace) return;
+  const int palm = grasp.palm_link;
+  const TrialGrasp* tg = &grasp;
+  trial_settings.on_step = [palm, tg](const World& w, const std::string& phase, const Eigen::Isometry3d& X_cmd) {
+    if (w.steps() % 100 != 0) return;
+    std::string qs;
+    for (std::size_t k = 0; k < tg->arm_joints.size(); ++k)
+      qs += std::to_string(w.joint_position(tg->arm_joints[k]) - tg->q_arm_pregrasp[k]).substr(0, 6) + " ";
+    std::fprintf(stderr, "  dq_pre %s\n", qs.c_str());
+    const Eigen::Isometry3d X = w.link_pose(palm);
+    std::string pairs;
+    for (const World::ContactPair& p : w.contact_pairs())
+      pairs += " [" + p.a + "|" + p.b + " " + std::to_string(p.points) + " " + std::to_string(p.penetration_m * 1000) + "mm]";
+    std::fprintf(stderr, "t=%.2f %s palm err %.1f mm obj z %.3f%s\n", w.time(), phase.c_str(),
+                 (X.translation() - X_cmd.translation()).norm() * 1000, w.object_pose().translation().z(),
+                 pairs.c_str());
+  };
+}
+
+}  // namespace
+
+std::vector<TrialRun> run_trials(const TrialWorld& world, const RobotDescription& desc, const ObjectModel& object,
+                                 std::span<const TrialJob> trials, const TrialSettings& ts, int jobs) {
+  std::vector<TrialRun> runs(trials.size());
+  std::vector<std::string> errors(trials.size());
+  const bool own_models = world.floating_hand || world.lock_spread_joints;
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < trials.size(); i = next++) {
+      const auto t0 = std::chrono::steady_clock::now();
+      try {
+        // A world of its own where the trial changes the model: spread joints welded at its grasp, the floating
+        // hand's start pose.
+        std::shared_ptr<const WorldModel> model = world.shared;
+        if (own_models) {
+          WorldModelOptions own = world.options;
+          if (world.lock_spread_joints) own.locked_joints = spread_joint_values(trials[i].start.grasp, desc.model);
+          auto m = std::make_shared<WorldModel>(make_world_model(world.robot, object, own));
+          if (world.floating_hand) m->X_WB0 = trials[i].start.X_WB0;
+          model = m;
+        }
+        TrialSettings trial_settings = ts;
+        trial_settings.pregrasp_backoff_m = trials[i].start.pre_grasp_distance_m;
+        trace_if_asked(i, trials[i].start.grasp, trial_settings);
+        runs[i].result = run_trial(model, trials[i].start.grasp, trial_settings);
+      } catch (const std::exception& e) {
+        errors[i] = e.what();
+      }
+      runs[i].wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::min<int>(jobs, static_cast<int>(trials.size())); ++t) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  for (std::size_t i = 0; i < trials.size(); ++i)
+    if (!errors[i].empty()) throw std::runtime_error("trial " + std::to_string(i) + ": " + errors[i]);
+  return runs;
+}
+
+}  // namespace graspsim::pipeline

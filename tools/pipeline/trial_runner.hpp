@@ -1,0 +1,52 @@
+#pragma once
+// Running physics trials in parallel. The world description (robot, object, table, physics) is built once and
+// shared read-only; a trial that changes it (spread joints welded at its grasp, a floating hand's start pose)
+// gets its own copy. Each trial runs in its own World on one of `jobs` threads; results land by index, so the
+// number of threads never changes a result. Wall-clock times are measured and reported, never used to decide.
+// This file is where the pipeline calls into sim/world.hpp and sim/trial.hpp.
+//
+// Frames: W world (the robot's root link frame, z up), O object. Units: m, s.
+#include <Eigen/Geometry>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "objects/object_model.hpp"
+#include "pipeline/validate_plan.hpp"
+#include "robots/grasp_pose.hpp"
+#include "robots/hand_description.hpp"
+#include "sim/physics_settings.hpp"
+#include "sim/trial.hpp"
+#include "sim/world.hpp"
+
+namespace graspsim::pipeline {
+
+// The world every trial of a run starts from.
+struct TrialWorld {
+  std::shared_ptr<const RobotModel> robot;
+  WorldModelOptions options;
+  std::shared_ptr<const WorldModel> shared;  // used by trials that need no model of their own
+  bool floating_hand = false;
+  bool lock_spread_joints = false;
+};
+
+// Builds the shared world for the object at X_WO standing on the placement's table. Built in any case (even
+// when every trial needs its own), so that a robot or object Bullet cannot take is reported (InputError, status
+// 2) before any trial runs.
+TrialWorld make_trial_world(const RobotDescription& robot, const ObjectModel& object, const Eigen::Isometry3d& X_WO,
+                            const TablePlacement& placement, const PhysicsSettings& physics, double friction,
+                            bool floating_hand);
+
+struct TrialRun {
+  TrialResult result;
+  double wall_s = 0.0;  // wall-clock time of this trial [s]
+};
+
+// Runs every trial (settings per trial: `settings` with the trial's own pre-grasp back-off) on `jobs` threads
+// (>= 1). Returns one TrialRun per trial, in trial order. A trial that throws makes the whole call throw
+// std::runtime_error("trial I: what") after every thread has finished.
+// GRASPSIM_TRACE=<trial index> prints a line every 100 steps of that trial on stderr (diagnostics only).
+std::vector<TrialRun> run_trials(const TrialWorld& world, const RobotDescription& robot, const ObjectModel& object,
+                                 std::span<const TrialJob> trials, const TrialSettings& settings, int jobs);
+
+}  // namespace graspsim::pipeline

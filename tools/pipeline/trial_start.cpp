@@ -1,0 +1,48 @@
+#include "pipeline/trial_start.hpp"
+
+#include <vector>
+
+#include "robots/kinematics.hpp"
+
+namespace graspsim::pipeline {
+
+int hand_root_link(const RobotDescription& d) {
+  if (d.arm_joints.empty()) return d.model.root_link;
+  return d.model.joints[d.arm_joints.back()].child_link;
+}
+
+TrialStart make_trial_start(const RobotDescription& desc, const GraspPose& pose, const Eigen::Isometry3d& X_WO,
+                            bool floating, const Eigen::VectorXd& q_home) {
+  TrialStart start;
+  start.pre_grasp_distance_m = pose.pre_grasp_distance_m;
+  TrialGrasp& g = start.grasp;
+  g.palm_link = desc.palm.link;
+  g.X_OP = X_WO.inverse() * pose.X_WP;
+  g.approach_P = pose.X_WP.linear().transpose() * pose.approach_W;
+  for (const FingerDescription& f : desc.fingers) {
+    g.fingers.push_back(f.joints);
+    for (std::size_t k = 0; k < f.joints.size(); ++k) {
+      const int j = f.joints[k];
+      g.finger_q[j] = pose.q[desc.model.joints[j].q_index];
+      if (f.closing_sign[k] != 0) g.closing_sign[j] = f.closing_sign[k];
+    }
+  }
+  if (!floating) {
+    g.arm_joints = desc.arm_joints;
+    g.q_arm_home.resize(desc.arm_joints.size());
+    g.q_arm_pregrasp.resize(desc.arm_joints.size());
+    for (std::size_t i = 0; i < desc.arm_joints.size(); ++i) {
+      const int qi = desc.model.joints[desc.arm_joints[i]].q_index;
+      g.q_arm_home[i] = q_home.size() == desc.model.nq ? q_home[qi] : 0.0;
+      g.q_arm_pregrasp[i] = pose.q_pre_grasp[qi];
+    }
+  } else {
+    // The hand root starts at the pre-grasp: palm pose times the fixed palm-to-root transform.
+    const std::vector<Eigen::Isometry3d> X = forward_kinematics(desc.model, pose.q);
+    const int root = hand_root_link(desc);
+    start.X_WB0 = pose.pre_grasp_X_WP * X[desc.palm.link].inverse() * X[root];
+  }
+  return start;
+}
+
+}  // namespace graspsim::pipeline

@@ -1,0 +1,88 @@
+#include "pipeline/validate.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <thread>
+
+#include "objects/error.hpp"
+#include "objects/object_model.hpp"
+#include "pipeline/default_robot.hpp"
+#include "pipeline/json_io.hpp"
+#include "pipeline/validate_json.hpp"
+#include "robots/grasp_pose.hpp"
+#include "robots/hand_description.hpp"
+
+namespace graspsim::pipeline {
+
+ValidateRun run_validate(const ValidateRequest& a) {
+  ValidateRun run;
+  run.started = std::chrono::steady_clock::now();
+  Scenario& sc = run.scenario;
+  if (is_scenario_file(a.input)) {
+    sc = load_scenario(a.input);
+  } else {
+    if (!std::filesystem::exists(a.input)) throw InputError(a.input, "no such file");
+    sc.object_path = a.input;
+    sc.name = std::filesystem::path(a.input).stem().string();
+  }
+  if (!a.robot.empty()) sc.robot_path = a.robot;
+  if (sc.robot_path.empty()) sc.robot_path = default_robot_path();
+  if (a.grasps) sc.grasps = *a.grasps;
+  if (a.seed) sc.seed = *a.seed;
+  if (a.floating_hand) sc.floating_hand = true;
+  if (a.rejected_fraction) sc.rejected_fraction = *a.rejected_fraction;
+  if (sc.grasps < 1) throw InputError("", "--grasps must be at least 1");
+  if (!(sc.rejected_fraction >= 0.0 && sc.rejected_fraction <= 1.0))
+    throw InputError("", "--rejected-fraction must be in [0, 1]");
+  run.jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+
+  const ObjectModel object = load_object(sc.object_path);
+  const RobotDescription desc = load_robot_description(sc.robot_path);
+  run.object_name = object.name;
+  run.robot_name = desc.name;
+  run.floating_hand = sc.floating_hand || desc.arm_joints.empty();
+  run.friction = sc.friction.value_or(object.friction.value_or(0.5));
+
+  // Where the object stands.
+  TablePlacement placement;
+  placement.object_xy_W = sc.object_xy_W;
+  placement.table_center_xy_W = sc.object_xy_W;
+  if (sc.table_top_z) placement.table_top_z = *sc.table_top_z;
+  const Eigen::Isometry3d X_WO = place_object_on_table(object, placement);
+
+  const GraspPoseOptions gopt = validate_grasp_pose_options(placement.table_top_z, run.floating_hand, sc.seed);
+  run.test = sc.trial;
+  run.test.pregrasp_backoff_m = gopt.pre_grasp_distance_m;
+  run.test.finger_open_rad = gopt.pre_grasp_opening_rad;
+  const ValidatePolicy policy{sc.grasps, sc.rejected_fraction, sc.types, sc.grasps_per_type, sc.seed, run.friction};
+  run.plan = plan_validate_trials(object, desc, policy, X_WO, gopt, run.floating_hand);
+
+  const TrialWorld world =
+      make_trial_world(desc, object, X_WO, placement, sc.physics, run.friction, run.floating_hand);
+  const auto sim_start = std::chrono::steady_clock::now();
+  run.runs = run_trials(world, desc, object, run.plan.trials, run.test, run.jobs);
+  run.trials_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sim_start).count();
+  const std::vector<TrialRecord> records = trial_records(run.plan, run.runs);
+  run.statistics = validate_statistics(records);
+  return run;
+}
+
+std::vector<TrialRecord> trial_records(const ValidatePlan& plan, const std::vector<TrialRun>& runs) {
+  std::vector<TrialRecord> records;
+  records.reserve(plan.trials.size());
+  for (std::size_t i = 0; i < plan.trials.size(); ++i) {
+    const TrialJob& t = plan.trials[i];
+    records.push_back({t.candidate.type, t.quality.force_closure, t.quality.J, t.quality.J_unbounded,
+                       t.quality.epsilon, runs[i].result.held_after_shake});
+  }
+  return records;
+}
+
+void write_validate_outputs(const ValidateRun& run, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  write_text_atomically((std::filesystem::path(dir) / "results.jsonl").string(), results_jsonl(run));
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - run.started).count();
+  write_json(summary_json(run, wall_s), (std::filesystem::path(dir) / "summary.json").string());
+}
+
+}  // namespace graspsim::pipeline

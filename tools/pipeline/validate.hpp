@@ -1,0 +1,55 @@
+#pragma once
+// `graspsim validate` as a function: a scenario (or an object file) in, planned grasps executed in physics and
+// compared with the prediction out, as typed values; write_validate_outputs turns them into DIR/results.jsonl and
+// DIR/summary.json (validate_json.hpp). The path, file by file, is in tools/pipeline/README.md.
+//
+// Order of work (and so of the errors reported, all InputError, status 2): the scenario and the overrides, the
+// object, the robot, the plan and grasp poses, the shared world model; only then the trials.
+// Deterministic: everything but wall-clock times depends only on the scenario, the overrides and the files it
+// names; `jobs` changes nothing but the times.
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pipeline/scenario.hpp"
+#include "pipeline/statistics.hpp"
+#include "pipeline/trial_runner.hpp"
+#include "pipeline/validate_plan.hpp"
+
+namespace graspsim::pipeline {
+
+struct ValidateRequest {
+  std::string input;  // a scenario file (YAML with an `object` key) or an object / mesh file
+  std::string robot;  // overrides the scenario's robot; neither: default_robot_path()
+  std::optional<int> grasps;
+  std::optional<unsigned long long> seed;
+  int jobs = 0;       // parallel worlds; <= 0: every core
+  bool floating_hand = false;
+  std::optional<double> rejected_fraction;
+};
+
+struct ValidateRun {
+  Scenario scenario;  // as run: the overrides applied, the robot path resolved
+  std::string object_name, robot_name;
+  bool floating_hand = false;  // asked for, or the robot has no arm
+  double friction = 0.5;       // the planner's mu and the object's in physics
+  int jobs = 1;
+  TrialSettings test;          // the scenario's, with the grasp pose solver's pre-grasp back-off and opening
+  ValidatePlan plan;
+  std::vector<TrialRun> runs;  // one per plan.trials entry, same order
+  ValidateStatistics statistics;
+  double trials_wall_s = 0.0;  // wall-clock time of running the trials
+  std::chrono::steady_clock::time_point started;  // when the run began (summary's timing.wall_s)
+};
+
+// Loads, plans, solves and runs. Throws InputError on bad input (before any trial runs).
+ValidateRun run_validate(const ValidateRequest& request);
+
+// The statistics' input: one record per trial of the run.
+std::vector<TrialRecord> trial_records(const ValidatePlan& plan, const std::vector<TrialRun>& runs);
+
+// Writes DIR/results.jsonl and DIR/summary.json (creating DIR), each atomically.
+void write_validate_outputs(const ValidateRun& run, const std::string& dir);
+
+}  // namespace graspsim::pipeline

@@ -1,0 +1,109 @@
+#include "pipeline/validate_plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "pipeline/robot_grasp.hpp"
+#include "planner/taxonomy.hpp"
+
+namespace graspsim::pipeline {
+
+std::string_view to_string(CandidateSource source) {
+  return source == CandidateSource::accepted ? "accepted" : "rejected";
+}
+
+GraspPoseOptions validate_grasp_pose_options(double table_top_z, bool floating_hand, unsigned long long seed) {
+  GraspPoseOptions options;
+  options.floor_z_W = table_top_z;
+  options.solve_arm = !floating_hand;
+  options.seed = seed;
+  return options;
+}
+
+ValidatePlan plan_validate_trials(const ObjectModel& object, const RobotDescription& desc, const ValidatePolicy& policy,
+                                  const Eigen::Isometry3d& X_WO, const GraspPoseOptions& gopt, bool floating) {
+  ValidatePlan out;
+  // The best force-closure grasps and the rejected samples, both in planner order.
+  const int n_rejected_wanted = static_cast<int>(std::lround(policy.grasps * policy.rejected_fraction));
+  const int n_accepted_wanted = policy.grasps - n_rejected_wanted;
+  out.accepted_wanted = n_accepted_wanted;
+  out.rejected_wanted = n_rejected_wanted;
+  PlanOptions popt;
+  popt.friction = policy.friction;
+  popt.grasps = std::max(3 * n_accepted_wanted, 6);  // spares replace infeasible grasps
+  popt.trials = 60;
+  popt.rejected_wanted = std::min(popt.max_rejected, 3 * n_rejected_wanted);  // spares for infeasible ones
+  popt.hand = hand_geometry(desc);
+  std::vector<std::vector<GraspType>> groups;
+  if (policy.grasps_per_type) {
+    for (GraspType t : policy.types.empty() ? default_taxonomy().grasp_types(object.virtual_primitive.primitive.kind)
+                                            : policy.types)
+      groups.push_back({t});
+  } else {
+    groups.push_back(policy.types);
+  }
+  out.groups = static_cast<int>(groups.size());
+
+  // Solve grasp poses, in order, until enough feasible ones of each kind.
+  const Eigen::VectorXd q_home = default_arm_posture(desc);
+  auto try_candidate = [&](const GraspCandidate& cand, const Quality& q, CandidateSource source) -> bool {
+    const GraspPose pose = solve_planned_grasp(desc, cand, object, X_WO, gopt);
+    if (!pose.feasible) {
+      out.infeasible.push_back({source, cand, q, pose.reason});
+      return false;
+    }
+    TrialJob job;
+    job.source = source;
+    job.candidate = cand;
+    job.quality = q;
+    job.start = make_trial_start(desc, pose, X_WO, floating, q_home);
+    out.trials.push_back(std::move(job));
+    return true;
+  };
+  for (std::size_t group = 0; group < groups.size(); ++group) {
+    PlanOptions group_options = popt;
+    group_options.types = groups[group];
+    // The first group plans from the scenario's seed (as without grasps_per_type), the others from their own.
+    std::mt19937_64 plan_rng(policy.seed + 0x9e3779b97f4a7c15ULL * group);
+    const PlanResult plan = plan_grasps(object, default_taxonomy(), group_options, plan_rng);
+    out.planner_accepted += static_cast<int>(plan.grasps.size());
+    out.planner_rejected += plan.rejected_total;
+    out.planner_probes += plan.probes;
+    out.planner_samples += plan.samples;
+    int accepted_here = 0, rejected_here = 0;
+    for (const PlannedGrasp& pg : plan.grasps) {
+      if (accepted_here >= n_accepted_wanted) break;
+      if (try_candidate(pg.candidate, pg.quality, CandidateSource::accepted)) ++accepted_here;
+    }
+    for (const RejectedSample& rs : plan.rejected) {
+      if (rejected_here >= n_rejected_wanted) break;
+      if (rs.quality.force_closure) continue;  // below-threshold FC samples are not the other side of the prediction
+      if (try_candidate(rs.candidate, rs.quality, CandidateSource::rejected)) ++rejected_here;
+    }
+    // Too few non-force-closure samples: draw more from the same sampler with a threshold nothing passes, so every
+    // sample is kept as rejected (probes included where every preform closes).
+    if (rejected_here < n_rejected_wanted) {
+      PlanOptions more = group_options;
+      more.min_J = std::numeric_limits<double>::max();
+      more.grasps = 1;
+      more.trials = 200;
+      more.compute_epsilon = false;
+      std::mt19937_64 more_rng((policy.seed + 0x9e3779b97f4a7c15ULL * group) ^ 0x9e3779b97f4a7c15ULL);
+      const PlanResult extra = plan_grasps(object, default_taxonomy(), more, more_rng);
+      out.extra_samples += extra.samples;
+      for (const RejectedSample& rs : extra.rejected) {
+        if (rejected_here >= n_rejected_wanted) break;
+        if (rs.quality.force_closure) continue;
+        if (try_candidate(rs.candidate, rs.quality, CandidateSource::rejected)) ++rejected_here;
+      }
+    }
+    out.accepted_used += accepted_here;
+    out.rejected_used += rejected_here;
+  }
+  for (std::size_t i = 0; i < out.trials.size(); ++i) out.trials[i].seed = policy.seed * 1000003ULL + i;
+  return out;
+}
+
+}  // namespace graspsim::pipeline
