@@ -1,0 +1,202 @@
+// Scenario files: defaults, every key, and errors that name the file, the line and the key.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "objects/error.hpp"
+#include "pipeline/scenario.hpp"
+
+namespace graspsim::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::temp_directory_path() /
+                       ("graspsim_pipeline_scenario_" + std::to_string(::getpid()) + "_" + info->name());
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string write(const std::string& text, const std::string& name = "scenario.yaml") {
+  const fs::path path = scratch() / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+// The message of the InputError that loading `text` throws ("" if none).
+std::string error_of(const std::string& text) {
+  try {
+    load_scenario(write(text));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, OnlyAnObjectGivesTheDefaults) {
+  const std::string path = write("object: box.yaml\n");
+  const Scenario s = load_scenario(path);
+  const Scenario d;
+  EXPECT_EQ(s.file, path);
+  EXPECT_EQ(s.name, "scenario");  // the file stem
+  EXPECT_EQ(s.object_path, (fs::path(path).parent_path() / "box.yaml").string());
+  EXPECT_EQ(s.robot_path, "");
+  EXPECT_EQ(s.floating_hand, d.floating_hand);
+  EXPECT_EQ(s.grasps, 6);
+  EXPECT_EQ(s.seed, 1u);
+  EXPECT_DOUBLE_EQ(s.rejected_fraction, 1.0 / 3.0);
+  EXPECT_FALSE(s.friction);
+  EXPECT_TRUE(s.types.empty());
+  EXPECT_FALSE(s.grasps_per_type);
+  EXPECT_EQ(s.object_xy_W, Eigen::Vector2d(0.50, 0.0));
+  EXPECT_FALSE(s.table_top_z);
+  EXPECT_EQ(s.physics.time_step_s, d.physics.time_step_s);
+  EXPECT_EQ(s.physics.solver_iterations, d.physics.solver_iterations);
+  EXPECT_EQ(s.trial.lift_m, d.trial.lift_m);
+  EXPECT_EQ(s.trial.shake_cycles, d.trial.shake_cycles);
+}
+
+TEST(Scenario, EveryKeyIsRead) {
+  const std::string path = write(
+      "name: every_key\n"
+      "description: not read\n"
+      "object: ../objects/ball.yaml\n"
+      "robot: robots/hand.yaml\n"
+      "mode: floating-hand\n"
+      "grasps: 4\n"
+      "seed: 7\n"
+      "rejected_fraction: 0.25\n"
+      "friction: 0.8\n"
+      "types: [spherical, thumb-supported-pinch]\n"
+      "grasps_per_type: true\n"
+      "placement: {object_xy: [0.4, -0.1], table_top_z: 0.6}\n"
+      "physics: {time_step: 0.001, solver_iterations: 30, gravity: 9.8, friction_anchors: false,\n"
+      "          self_collision: true, lock_spread_joints: false, base_tracking_gain: 0.25}\n"
+      "test:\n"
+      "  grip_effort_fraction: 0.4\n"
+      "  touch_effort_fraction: 0.3\n"
+      "  balanced_grip: false\n"
+      "  squeeze: 0.2\n"
+      "  lift: 0.1\n"
+      "  hold: 1.5\n"
+      "  gravity_test: false\n"
+      "  gravity_phase: 0.5\n"
+      "  shake_test: false\n"
+      "  approach: 0.7\n"
+      "  home_to_pregrasp: 0.8\n"
+      "  close_speed: 2.0\n"
+      "  settle: 0.1\n"
+      "  shake: {translation: 0.02, translation_hz: 3.0, rotation_deg: 10, rotation_hz: 0.5, cycles: 2}\n"
+      "  drop: {distance: 0.03, rotation_deg: 20, min_hand_links: 3}\n");
+  const Scenario s = load_scenario(path);
+  const fs::path dir = fs::path(path).parent_path();
+  EXPECT_EQ(s.name, "every_key");
+  EXPECT_EQ(s.object_path, (dir / "../objects/ball.yaml").lexically_normal().string());
+  EXPECT_EQ(s.robot_path, (dir / "robots/hand.yaml").string());
+  EXPECT_TRUE(s.floating_hand);
+  EXPECT_EQ(s.grasps, 4);
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.rejected_fraction, 0.25);
+  EXPECT_EQ(s.friction, 0.8);
+  EXPECT_EQ(s.types, (std::vector<GraspType>{GraspType::spherical, GraspType::thumb_supported_pinch}));
+  EXPECT_TRUE(s.grasps_per_type);
+  EXPECT_EQ(s.object_xy_W, Eigen::Vector2d(0.4, -0.1));
+  EXPECT_EQ(s.table_top_z, 0.6);
+  EXPECT_EQ(s.physics.time_step_s, 0.001);
+  EXPECT_EQ(s.physics.solver_iterations, 30);
+  EXPECT_EQ(s.physics.gravity_mps2, 9.8);
+  EXPECT_FALSE(s.physics.friction_anchors);
+  EXPECT_TRUE(s.physics.self_collision);
+  EXPECT_FALSE(s.physics.lock_spread_joints);
+  EXPECT_EQ(s.physics.base_tracking_gain, 0.25);
+  const TrialSettings& t = s.trial;
+  EXPECT_EQ(t.grip_effort_fraction, 0.4);
+  EXPECT_EQ(t.touch_effort_fraction, 0.3);
+  EXPECT_FALSE(t.balanced_grip);
+  EXPECT_EQ(t.squeeze_rad, 0.2);
+  EXPECT_EQ(t.lift_m, 0.1);
+  EXPECT_EQ(t.hold_s, 1.5);
+  EXPECT_FALSE(t.gravity_test);
+  EXPECT_EQ(t.gravity_phase_s, 0.5);
+  EXPECT_FALSE(t.shake_test);
+  EXPECT_EQ(t.approach_s, 0.7);
+  EXPECT_EQ(t.home_to_pregrasp_s, 0.8);
+  EXPECT_EQ(t.close_speed_rad_s, 2.0);
+  EXPECT_EQ(t.settle_s, 0.1);
+  EXPECT_EQ(t.shake_translation_m, 0.02);
+  EXPECT_EQ(t.shake_translation_hz, 3.0);
+  EXPECT_EQ(t.shake_rotation_deg, 10.0);
+  EXPECT_EQ(t.shake_rotation_hz, 0.5);
+  EXPECT_EQ(t.shake_cycles, 2);
+  EXPECT_EQ(t.drop_distance_m, 0.03);
+  EXPECT_EQ(t.drop_rotation_deg, 20.0);
+  EXPECT_EQ(t.min_hand_links, 3);
+}
+
+TEST(Scenario, ModeArm) {
+  EXPECT_FALSE(load_scenario(write("object: box.yaml\nmode: arm\n")).floating_hand);
+  EXPECT_TRUE(load_scenario(write("object: box.yaml\nmode: floating_hand\n")).floating_hand);
+}
+
+TEST(Scenario, UnknownKeysNameFileLineAndKey) {
+  const std::string file = (scratch() / "scenario.yaml").string();
+  EXPECT_EQ(error_of("object: box.yaml\nshake_amplitude: 3\n"),
+            file + ":2: unknown key 'shake_amplitude' in the scenario");
+  EXPECT_EQ(error_of("object: box.yaml\nphysics:\n  time_step: 0.001\n  substeps: 4\n"),
+            file + ":4: unknown key 'substeps' in physics");
+  EXPECT_EQ(error_of("object: box.yaml\nplacement: {table_height: 1}\n"),
+            file + ":2: unknown key 'table_height' in placement");
+  EXPECT_EQ(error_of("object: box.yaml\ntest:\n  shake: {amplitude: 1}\n"),
+            file + ":3: unknown key 'amplitude' in test.shake");
+  EXPECT_EQ(error_of("object: box.yaml\ntest:\n  drop: {height: 1}\n"),
+            file + ":3: unknown key 'height' in test.drop");
+}
+
+TEST(Scenario, BadValuesNameFileLineAndKey) {
+  const std::string file = (scratch() / "scenario.yaml").string();
+  const std::pair<const char*, const char*> cases[] = {
+      {"object: box.yaml\ngrasps: 0\n", ":2: 'grasps' must be at least 1"},
+      {"object: box.yaml\ngrasps: many\n", ":2: 'grasps' has a bad value"},
+      {"object: box.yaml\nmode: flying\n", ":2: 'mode' must be arm or floating_hand, not 'flying'"},
+      {"object: box.yaml\nrejected_fraction: 1.5\n", ":2: 'rejected_fraction' must be in [0, 1]"},
+      {"object: box.yaml\nfriction: -1\n", ":2: 'friction' must be non-negative"},
+      {"object: box.yaml\ntypes: pinch\n", ":2: 'types' must be a list"},
+      {"object: box.yaml\nplacement: {object_xy: [1, 2, 3]}\n", ":2: 'object_xy' needs 2 numbers"},
+      {"object: box.yaml\nphysics: {base_tracking_gain: 2.0}\n", ":2: 'base_tracking_gain' must be in (0, 1]"},
+      {"object: box.yaml\nphysics:\n  solver_iterations: 0\n", ":3: 'solver_iterations' must be at least 1"},
+      {"object: box.yaml\nphysics: {lock_spread_joints: maybe}\n", ":2: 'lock_spread_joints' has a bad value"},
+      {"object: box.yaml\ntest: {squeeze: 0}\n", ":2: 'squeeze' must be positive"},
+      {"object: box.yaml\ntest:\n  shake: {cycles: 0}\n", ":3: 'cycles' must be at least 1"},
+  };
+  for (const auto& [text, message] : cases) EXPECT_EQ(error_of(text), file + message) << text;
+}
+
+TEST(Scenario, BadGraspTypesAreReportedAsByPlan) {
+  const std::string file = (scratch() / "scenario.yaml").string();
+  EXPECT_EQ(error_of("object: box.yaml\ntypes: [pinch, grip]\n"),
+            file + ": unknown grasp type 'grip' (expected " + known_grasp_types() + ")");
+  EXPECT_EQ(error_of("object: box.yaml\ntypes: [pinch, pinch]\n"), file + ": grasp type 'pinch' listed twice");
+}
+
+TEST(Scenario, NoObjectAndBrokenYaml) {
+  const std::string file = (scratch() / "scenario.yaml").string();
+  EXPECT_EQ(error_of("name: x\n"), file + ": the scenario names no 'object'");
+  EXPECT_NE(error_of("object: [box.yaml\n").find(file + ":"), std::string::npos);
+  EXPECT_NE(error_of("object: [box.yaml\n").find("YAML syntax error"), std::string::npos);
+}
+
+TEST(Scenario, IsScenarioFile) {
+  EXPECT_TRUE(is_scenario_file(write("object: box.yaml\n")));
+  EXPECT_FALSE(is_scenario_file(write("primitive: {type: sphere, radius: 0.03}\n", "ball.yaml")));
+  EXPECT_FALSE(is_scenario_file(write("object: box.yaml\n", "not_yaml.obj")));
+  EXPECT_FALSE(is_scenario_file("/nonexistent/scenario.yaml"));
+}
+
+}  // namespace
+}  // namespace graspsim::pipeline
