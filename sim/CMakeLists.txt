@@ -8,7 +8,6 @@ add_library(graspsim_sim
   joint_motor.cpp
   trial.cpp
   grip.cpp
-  scenario.cpp
 )
 add_library(graspsim::sim ALIAS graspsim_sim)
 target_include_directories(graspsim_sim PUBLIC ${GRASPSIM_INCLUDE_ROOT})
