@@ -6,6 +6,8 @@ add_library(graspsim_objects
   fit.cpp
   object_model.cpp
   solid_inertia.cpp
+  signed_distance.cpp
+  scene.cpp
 )
 target_include_directories(graspsim_objects PUBLIC ${GRASPSIM_INCLUDE_ROOT})
 target_link_libraries(graspsim_objects

@@ -1,5 +1,5 @@
 #pragma once
-// Grasp pose solver: turns a planned grasp (contacts with hand-part names, on an object at a known pose) into a
+// Grasp pose solver: turns a planned grasp (contacts naming hand parts, on an object at a known pose) into a
 // palm pose and every finger joint such that the finger pads reach their contacts, then the arm joints for that
 // palm pose, plus a pre-grasp pose backed off along the approach direction.
 //
@@ -31,6 +31,8 @@
 //     contact LINK is D inside the object ...". The
 //     first seed passing every check wins; otherwise the first one refined is reported, infeasible.
 // Deterministic (the arm IK's restarts come from a generator seeded with options.seed).
+// Stages live in files of their own: grasp_seeds (1), pose_least_squares (2, 3), grasp_checks (4), link_samples
+// (surface samples for penetration and self-collision); this file runs them and solves the arm.
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <limits>
@@ -38,32 +40,14 @@
 #include <string>
 #include <vector>
 
+#include "objects/grasp.hpp"
 #include "objects/object_model.hpp"
+#include "objects/scene.hpp"  // TablePlacement, place_object_on_table: the scene callers place objects in
 #include "robots/hand_description.hpp"
 #include "robots/ik.hpp"
+#include "robots/link_samples.hpp"  // robot_penetration, hand_self_collision
 
 namespace graspsim {
-
-// One contact of the planned grasp, in the world frame.
-struct GraspPoseContact {
-  std::string part;                               // finger name ("thumb", "F1", "F2") or "palm"
-  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // contact point on the object surface [m]
-  Eigen::Vector3d n_W = Eigen::Vector3d::UnitZ(); // unit inward normal (into the object)
-};
-
-// Where the object stands: on a table in front of the robot. Our arm's shoulder is 1.00 m above the floor; a table
-// top at 0.70 m with the object 0.50 m ahead of the base lets the arm reach it from above and from its own side
-// with the elbow comfortably bent (as a person standing at a table).
-struct TablePlacement {
-  Eigen::Vector2d object_xy_W = Eigen::Vector2d(0.50, 0.0);  // object origin, horizontal position [m]
-  double table_top_z = 0.70;                                 // height of the table's top face [m]
-  Eigen::Vector3d table_half_extents = Eigen::Vector3d(0.30, 0.40, 0.35);  // table as a box under the top [m]
-  Eigen::Vector2d table_center_xy_W = Eigen::Vector2d(0.50, 0.0);
-};
-
-// The object's pose X_WO with orientation R_WO and its lowest point resting on the table top.
-Eigen::Isometry3d place_object_on_table(const ObjectModel& object, const TablePlacement& placement = {},
-                                        const Eigen::Matrix3d& R_WO = Eigen::Matrix3d::Identity());
 
 // Arm posture used to seed the arm IK and as its null-space posture: the hand held above the table, palm down
 // (our robot: {0, 0.6, 0, 1.6, 0, 0.9, 0}). Size nq; hand entries zero. Empty when the description has no arm.
@@ -92,7 +76,8 @@ struct GraspPoseOptions {
 };
 
 struct ContactResidual {
-  std::string part;
+  HandPart part = HandPart::none; // the part that reaches the contact: a finger (F1 and F2 exchanged when the
+                                  // contacts lie mirrored to the hand) or palm; its robot name: desc.part_name(part)
   double distance_m = 0.0;        // finger: pad point to contact [m]; palm: signed height of the contact above
                                   // the patch plane (0 touching, > 0 a gap; the nearest palm contact must touch)
   double normal_error_rad = 0.0;  // angle between the pad outward normal (palm normal) and n_W
@@ -108,7 +93,7 @@ struct JointMargin {
 struct GraspPose {
   bool feasible = false;
   std::string reason;                 // empty when feasible; otherwise why not (the first failed check)
-  std::string grasp_type;
+  GraspType grasp_type = GraspType::pinch;
   Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();   // palm link pose at the grasp
   Eigen::VectorXd q;                  // full configuration (nq): arm joints (if solved) and hand joints
   Eigen::Vector3d approach_W = Eigen::Vector3d::UnitZ();    // unit direction the palm moves in along the approach
@@ -130,27 +115,13 @@ struct GraspPose {
   int seeds_tried = 0;
 };
 
-// Solves the grasp. grasp_type names a preshape of desc ("pinch", ...); contacts name fingers of desc (finger
-// names, or "thumb" for the role-thumb finger) or "palm". Never throws on an infeasible grasp: the result says
-// why. Throws std::invalid_argument for an unknown grasp type, an unknown part name or no finger contact.
-GraspPose solve_grasp_pose(const RobotDescription& desc, const std::string& grasp_type,
-                           std::span<const GraspPoseContact> contacts, const ObjectModel& object,
-                           const Eigen::Isometry3d& X_WO, const GraspPoseOptions& options = {});
-
-// Deepest surface sample of the hand's links (the palm and every link below it, hand joints from q, the palm at
-// X_WP) inside the object [m]; 0 when nothing penetrates. link_out gets the link's name. Samples are spaced about
-// sample_spacing_m on each collision shape. Meshes use ray casting (the first hit's facing tells inside).
-double robot_penetration(const RobotDescription& desc, const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WP,
-                         const ObjectModel& object, const Eigen::Isometry3d& X_WO, double sample_spacing_m,
-                         std::string* link_out = nullptr);
-
-// Deepest surface sample of one hand link inside another hand link's box/sphere/cylinder colliders (pairs other
-// than parent and child), at hand joints q [m]; 0 when the hand is clear of itself. links_out: "A inside B".
-double hand_self_collision(const RobotDescription& desc, const Eigen::VectorXd& q, double sample_spacing_m = 0.002,
-                           std::string* links_out = nullptr);
-
-// Signed distance of a world point to the object's surface (negative inside) for primitive objects; for meshes
-// the depth estimate of ray casts (exact sign, distance an upper bound inside, +inf for outside points).
-double object_signed_distance(const ObjectModel& object, const Eigen::Isometry3d& X_WO, const Eigen::Vector3d& p_W);
+// Solves the grasp: the planner's contacts (object frame O, normals into the object, each naming its hand part)
+// on the object at X_WO. Contacts go to W as p_W = X_WO * position, n_W = X_WO.linear() * normal. Hand parts map
+// to fingers by RobotDescription::finger_of. Never throws on an infeasible grasp: the result says why. Throws
+// std::invalid_argument for a grasp_type value that is no GraspType, a part that is neither a finger nor the palm
+// (HandPart::none), two contacts for one finger or no finger contact.
+GraspPose solve_grasp_pose(const RobotDescription& desc, GraspType grasp_type, std::span<const Contact> contacts,
+                           const ObjectModel& object, const Eigen::Isometry3d& X_WO,
+                           const GraspPoseOptions& options = {});
 
 }  // namespace graspsim

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -12,11 +14,6 @@
 #include "robots/kinematics.hpp"
 
 namespace graspsim {
-
-const std::vector<std::string>& grasp_type_names() {
-  static const std::vector<std::string> names{"pinch", "spherical", "thumb_supported_pinch", "palm_supported_pinch"};
-  return names;
-}
 
 int RobotDescription::thumb() const {
   for (int i = 0; i < static_cast<int>(fingers.size()); ++i)
@@ -28,6 +25,27 @@ int RobotDescription::finger_index(const std::string& finger_name) const {
   for (int i = 0; i < static_cast<int>(fingers.size()); ++i)
     if (fingers[i].name == finger_name) return i;
   return -1;
+}
+
+int RobotDescription::finger_of(HandPart part) const {
+  if (part == HandPart::thumb) return thumb();
+  if (part != HandPart::finger1 && part != HandPart::finger2) return -1;
+  int seen = 0;
+  for (int i = 0; i < static_cast<int>(fingers.size()); ++i)
+    if (fingers[i].role != FingerRole::thumb && seen++ == (part == HandPart::finger1 ? 0 : 1)) return i;
+  return -1;
+}
+
+HandPart RobotDescription::part_of_finger(int finger) const {
+  for (HandPart part : kHandFingers)
+    if (finger_of(part) == finger && finger >= 0) return part;
+  return HandPart::none;
+}
+
+std::string RobotDescription::part_name(HandPart part) const {
+  if (part == HandPart::palm) return "palm";
+  const int f = finger_of(part);
+  return f >= 0 ? fingers[f].name : "";
 }
 
 std::vector<int> RobotDescription::arm_q_indices() const {
@@ -46,13 +64,11 @@ std::vector<int> RobotDescription::hand_q_indices() const {
   return out;
 }
 
-Eigen::VectorXd RobotDescription::apply_preshape(const std::string& grasp_type, const Eigen::VectorXd& q) const {
-  const auto it = preshapes.find(grasp_type);
-  if (it == preshapes.end() &&
-      std::find(grasp_type_names().begin(), grasp_type_names().end(), grasp_type) == grasp_type_names().end())
-    throw std::invalid_argument("unknown grasp type '" + grasp_type + "'");
+Eigen::VectorXd RobotDescription::apply_preshape(GraspType grasp_type, const Eigen::VectorXd& q) const {
+  if (std::find(std::begin(kAllGraspTypes), std::end(kAllGraspTypes), grasp_type) == std::end(kAllGraspTypes))
+    throw std::invalid_argument("unknown grasp type " + std::to_string(static_cast<int>(grasp_type)));
   Eigen::VectorXd out = q;
-  if (it != preshapes.end())
+  if (const auto it = preshapes.find(grasp_type); it != preshapes.end())
     for (const auto& [joint, angle] : it->second) out[model.joints[joint].q_index] = angle;
   return expand_mimic(model, out);
 }
@@ -308,10 +324,10 @@ RobotDescription load_description(const std::string& path, const YAML::Node& roo
     if (!preshapes.IsMap()) r.fail(preshapes, "'preshapes' must map grasp types to {joint: angle}");
     for (const auto& entry : preshapes) {
       const std::string type = entry.first.as<std::string>();
-      if (std::find(grasp_type_names().begin(), grasp_type_names().end(), type) == grasp_type_names().end())
-        r.fail(entry.first, "unknown grasp type '" + type +
-                                "' in 'preshapes' (known: pinch, spherical, thumb_supported_pinch, palm_supported_pinch)");
-      auto& angles = desc.preshapes[type];
+      const std::optional<GraspType> grasp_type = grasp_type_from_string(type);
+      if (!grasp_type)
+        r.fail(entry.first, "unknown grasp type '" + type + "' in 'preshapes' (known: " + known_grasp_types() + ")");
+      auto& angles = desc.preshapes[*grasp_type];
       if (entry.second.IsNull()) continue;
       if (!entry.second.IsMap()) r.fail(entry.second, "'preshapes." + type + "' must map joint names to angles");
       for (const auto& a : entry.second) {

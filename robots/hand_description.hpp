@@ -21,7 +21,8 @@
 //   effort_overrides: {/j01: 1.5}   # optional: N m limits replacing the URDF's (e.g. URDFs declaring 0)
 //   package_paths: [..]              # optional extra package:// roots
 //
-// Grasp type names (preshape keys): pinch, spherical, thumb_supported_pinch, palm_supported_pinch.
+// Grasp type names (preshape keys): pinch, spherical, thumb_supported_pinch, palm_supported_pinch (as parsed by
+// grasp_type_from_string in objects/grasp.hpp, so hyphens may stand for underscores).
 // A finger's joints may include mimic joints (the BarrettHand distal joints and its second spread joint).
 // A finger's DOF is the number of its joints that are not mimic followers.
 #include <Eigen/Geometry>
@@ -29,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "objects/grasp.hpp"
 #include "robots/robot_model.hpp"
 #include "robots/urdf_loader.hpp"
 
@@ -66,19 +68,24 @@ struct RobotDescription {
   std::vector<int> arm_joints;  // moving joints from base to tool, in order
   PalmDescription palm;
   std::vector<FingerDescription> fingers;  // three, exactly one with role thumb
-  std::map<std::string, std::map<int, double>> preshapes;  // grasp type -> joint index -> angle
+  std::map<GraspType, std::map<int, double>> preshapes;  // grasp type -> joint index -> angle
 
   int thumb() const;                                  // index into fingers of the role-thumb finger
   int finger_index(const std::string& finger_name) const;  // -1 if absent
+  // The finger a planner's hand part is: thumb = the role-thumb finger; finger1 / finger2 = the first / second
+  // of the other two in description order. -1 for palm and none.
+  int finger_of(HandPart part) const;
+  // The inverse of finger_of: the hand part finger index `finger` plays (none for an index out of range).
+  HandPart part_of_finger(int finger) const;
+  // The robot's own name of a hand part: its finger's name (e.g. "T" for the WAM's thumb), "palm", or "".
+  std::string part_name(HandPart part) const;
   std::vector<int> arm_q_indices() const;             // q entries of arm_joints, in order
   std::vector<int> hand_q_indices() const;            // q entries of all finger joints (mimic ones included)
-  // q (size nq) with the preshape of grasp_type applied on top of `q` (unnamed joints keep their value),
-  // mimic followers derived. std::invalid_argument for an unknown grasp type.
-  Eigen::VectorXd apply_preshape(const std::string& grasp_type, const Eigen::VectorXd& q) const;
+  // q (size nq) with the preshape of grasp_type applied on top of `q` (unnamed joints keep their value; a type
+  // without a preshape changes nothing), mimic followers derived. std::invalid_argument for a value that is no
+  // GraspType.
+  Eigen::VectorXd apply_preshape(GraspType grasp_type, const Eigen::VectorXd& q) const;
 };
-
-// The grasp type names a description may give preshapes for.
-const std::vector<std::string>& grasp_type_names();
 
 // Loads a robot description YAML and its URDF (urdf: relative to the YAML file). package_paths (e.g. the
 // --package-path flags) are searched before the description's own package_paths and GRASPSIM_PACKAGE_PATH.

@@ -4,3 +4,5 @@ graspsim_add_test(test_ray_caster SOURCES test_ray_caster.cpp LIBS graspsim_obje
 graspsim_add_test(test_fit SOURCES test_fit.cpp LIBS graspsim_objects)
 graspsim_add_test(test_object_model SOURCES test_object_model.cpp LIBS graspsim_objects)
 graspsim_add_test(test_solid_inertia SOURCES test_solid_inertia.cpp LIBS graspsim_objects)
+graspsim_add_test(test_signed_distance SOURCES test_signed_distance.cpp LIBS graspsim_objects)
+graspsim_add_test(test_scene SOURCES test_scene.cpp LIBS graspsim_objects)

@@ -23,40 +23,43 @@ const RobotDescription& robot() {
   return desc;
 }
 
-// Contact given in the object frame (inward normal), moved to W.
-GraspPoseContact contact(const std::string& part, const Eigen::Isometry3d& X_WO, const Eigen::Vector3d& p_O,
-                         const Eigen::Vector3d& n_O) {
-  return {part, X_WO * p_O, X_WO.linear() * n_O.normalized()};
+// Contact in the object frame (inward normal), as the planner gives it.
+Contact contact(HandPart part, const Eigen::Vector3d& p_O, const Eigen::Vector3d& n_O) {
+  Contact c;
+  c.part = part;
+  c.position = p_O;
+  c.normal = n_O.normalized();
+  return c;
 }
 
 // Pinch as the planner lays it on a box: the thumb on one face, F1 and F2 side by side on the opposite face, all at
 // one depth (here the box's mid height).
-std::vector<GraspPoseContact> box_pinch(const Eigen::Isometry3d& X_WO, double half, double spacing, double depth) {
-  return {contact("thumb", X_WO, {0, half, depth}, {0, -1, 0}),
-          contact("F1", X_WO, {-0.5 * spacing, -half, depth}, {0, 1, 0}),
-          contact("F2", X_WO, {0.5 * spacing, -half, depth}, {0, 1, 0})};
+std::vector<Contact> box_pinch(double half, double spacing, double depth) {
+  return {contact(HandPart::thumb, {0, half, depth}, {0, -1, 0}),
+          contact(HandPart::finger1, {-0.5 * spacing, -half, depth}, {0, 1, 0}),
+          contact(HandPart::finger2, {0.5 * spacing, -half, depth}, {0, 1, 0})};
 }
 
 // Spherical as the planner lays it on a cylinder: three fingertips 120 degrees apart around the axis at one depth.
-std::vector<GraspPoseContact> cylinder_spherical(const Eigen::Isometry3d& X_WO, double radius, double depth,
+std::vector<Contact> cylinder_spherical(double radius, double depth,
                                                  double phase = 0.0) {
-  std::vector<GraspPoseContact> out;
-  const char* parts[] = {"thumb", "F1", "F2"};
+  std::vector<Contact> out;
+  const HandPart parts[] = {HandPart::thumb, HandPart::finger1, HandPart::finger2};
   for (int k = 0; k < 3; ++k) {
     const double t = phase + M_PI / 2 + 2 * M_PI * k / 3;
     const Eigen::Vector3d r(std::cos(t), std::sin(t), 0);
-    out.push_back(contact(parts[k], X_WO, radius * r + Eigen::Vector3d(0, 0, depth), -r));
+    out.push_back(contact(parts[k], radius * r + Eigen::Vector3d(0, 0, depth), -r));
   }
   return out;
 }
 
-void expect_good_grasp(const GraspPose& g, const RobotDescription& d, std::span<const GraspPoseContact> contacts,
+void expect_good_grasp(const GraspPose& g, const RobotDescription& d, std::span<const Contact> contacts,
                        bool with_arm) {
   EXPECT_TRUE(g.feasible) << g.reason;
   ASSERT_EQ(g.residuals.size(), contacts.size());
   for (const ContactResidual& r : g.residuals) {
-    EXPECT_LE(r.distance_m, 0.002) << r.part;
-    EXPECT_LT(r.normal_error_rad, 0.6) << r.part;  // the pads face their contacts (within ~35 degrees)
+    EXPECT_LE(r.distance_m, 0.002) << to_string(r.part);
+    EXPECT_LT(r.normal_error_rad, 0.6) << to_string(r.part);  // the pads face their contacts (within ~35 degrees)
   }
   EXPECT_TRUE(within_limits(d.model, g.q, 1e-9));
   EXPECT_TRUE(within_limits(d.model, g.q_pre_grasp, 1e-9));
@@ -84,10 +87,10 @@ TEST(GraspPose, PinchOnASixCentimetreBoxReachesEveryContact) {
   const TablePlacement table;
   const Eigen::Isometry3d X_WO = place_object_on_table(box, table);
   EXPECT_NEAR(X_WO.translation().z(), table.table_top_z + 0.03, 1e-9);
-  const auto contacts = box_pinch(X_WO, 0.03, 0.03, 0.0);
+  const auto contacts = box_pinch(0.03, 0.03, 0.0);
   GraspPoseOptions options;
   options.floor_z_W = table.table_top_z;
-  const GraspPose g = solve_grasp_pose(d, "pinch", contacts, box, X_WO, options);
+  const GraspPose g = solve_grasp_pose(d, GraspType::pinch, contacts, box, X_WO, options);
   expect_good_grasp(g, d, contacts, true);
   // Approached from above or the side, never from under the table.
   EXPECT_LT(g.approach_W.z(), 0.3);
@@ -98,10 +101,10 @@ TEST(GraspPose, SphericalOnACylinderReachesEveryContact) {
   const ObjectModel can = make_primitive_object(Primitive::cylinder(0.035, 0.10), "can");
   const TablePlacement table;
   const Eigen::Isometry3d X_WO = place_object_on_table(can, table);
-  const auto contacts = cylinder_spherical(X_WO, 0.035, 0.02);
+  const auto contacts = cylinder_spherical(0.035, 0.02);
   GraspPoseOptions options;
   options.floor_z_W = table.table_top_z;
-  const GraspPose g = solve_grasp_pose(d, "spherical", contacts, can, X_WO, options);
+  const GraspPose g = solve_grasp_pose(d, GraspType::spherical, contacts, can, X_WO, options);
   expect_good_grasp(g, d, contacts, true);
   // The palm normal runs along the cylinder's axis, down onto its top.
   EXPECT_LT(g.approach_W.z(), -0.95);
@@ -114,12 +117,12 @@ TEST(GraspPose, PinchOnACylinderSideways) {
   const Eigen::Isometry3d X_WO = place_object_on_table(can, table);
   // thumb at +y, F1/F2 at -y one above the other (the planner's pinch on a cylinder's side)
   const double r = 0.035;
-  const std::vector<GraspPoseContact> contacts = {contact("thumb", X_WO, {0, r, 0.0}, {0, -1, 0}),
-                                                  contact("F1", X_WO, {0, -r, 0.015}, {0, 1, 0}),
-                                                  contact("F2", X_WO, {0, -r, -0.015}, {0, 1, 0})};
+  const std::vector<Contact> contacts = {contact(HandPart::thumb, {0, r, 0.0}, {0, -1, 0}),
+                                                  contact(HandPart::finger1, {0, -r, 0.015}, {0, 1, 0}),
+                                                  contact(HandPart::finger2, {0, -r, -0.015}, {0, 1, 0})};
   GraspPoseOptions options;
   options.floor_z_W = table.table_top_z;
-  const GraspPose g = solve_grasp_pose(d, "pinch", contacts, can, X_WO, options);
+  const GraspPose g = solve_grasp_pose(d, GraspType::pinch, contacts, can, X_WO, options);
   expect_good_grasp(g, d, contacts, true);
 }
 
@@ -130,34 +133,34 @@ TEST(GraspPose, ThumbSupportedPinchOnABox) {
   const ObjectModel box = make_primitive_object(Primitive::box(Eigen::Vector3d(0.03, 0.03, 0.03)), "box");
   const TablePlacement table;
   const Eigen::Isometry3d X_WO = place_object_on_table(box, table);
-  const std::vector<GraspPoseContact> contacts = {contact("thumb", X_WO, {-0.03, 0, 0.005}, {1, 0, 0}),
-                                                  contact("F1", X_WO, {0, 0.03, 0.005}, {0, -1, 0}),
-                                                  contact("F2", X_WO, {0, -0.03, 0.005}, {0, 1, 0})};
+  const std::vector<Contact> contacts = {contact(HandPart::thumb, {-0.03, 0, 0.005}, {1, 0, 0}),
+                                                  contact(HandPart::finger1, {0, 0.03, 0.005}, {0, -1, 0}),
+                                                  contact(HandPart::finger2, {0, -0.03, 0.005}, {0, 1, 0})};
   GraspPoseOptions options;
   options.floor_z_W = table.table_top_z;
-  const GraspPose g = solve_grasp_pose(d, "thumb_supported_pinch", contacts, box, X_WO, options);
+  const GraspPose g = solve_grasp_pose(d, GraspType::thumb_supported_pinch, contacts, box, X_WO, options);
   expect_good_grasp(g, d, contacts, true);
 }
 
 // Palm-supported pinch as the planner lays it on a cylinder: the palm against the side in u (two palm contacts,
 // above and below the depth), the thumb at angle(u) + 180 deg - wrap, F1 and F2 at angle(u) + 180 deg + wrap one
 // above the other.
-std::vector<GraspPoseContact> cylinder_palm_pinch(const Eigen::Isometry3d& X_WO, double radius, double depth,
+std::vector<Contact> cylinder_palm_pinch(double radius, double depth,
                                                   double u_angle, double wrap, double spacing) {
   auto side = [&](double angle, double z) {
     const Eigen::Vector3d r(std::cos(angle), std::sin(angle), 0);
     return std::pair<Eigen::Vector3d, Eigen::Vector3d>(radius * r + Eigen::Vector3d(0, 0, z), -r);
   };
-  std::vector<GraspPoseContact> out;
+  std::vector<Contact> out;
   const auto [pt, nt] = side(u_angle + M_PI - wrap, depth);
-  out.push_back(contact("thumb", X_WO, pt, nt));
+  out.push_back(contact(HandPart::thumb, pt, nt));
   const auto [p1, n1] = side(u_angle + M_PI + wrap, depth + 0.5 * spacing);
-  out.push_back(contact("F1", X_WO, p1, n1));
+  out.push_back(contact(HandPart::finger1, p1, n1));
   const auto [p2, n2] = side(u_angle + M_PI + wrap, depth - 0.5 * spacing);
-  out.push_back(contact("F2", X_WO, p2, n2));
+  out.push_back(contact(HandPart::finger2, p2, n2));
   for (double dz : {-0.01, 0.01}) {
     const auto [pp, np] = side(u_angle, depth + dz);
-    out.push_back(contact("palm", X_WO, pp, np));
+    out.push_back(contact(HandPart::palm, pp, np));
   }
   return out;
 }
@@ -169,13 +172,13 @@ TEST(GraspPose, PalmSupportedPinchOnACylinderTouchesThePalm) {
   const Eigen::Isometry3d X_WO = place_object_on_table(can, table);
   // The palm on the side facing the robot (u = -x), the fingertips wrapping round to 145 degrees from it (wrap
   // 35 degrees; on this 3.4 cm can the thumb's tip cannot curl back to the deepest wraps, 50-80 degrees).
-  const auto contacts = cylinder_palm_pinch(X_WO, 0.034, 0.0, M_PI, 35 * M_PI / 180, 0.03);
+  const auto contacts = cylinder_palm_pinch(0.034, 0.0, M_PI, 35 * M_PI / 180, 0.03);
   GraspPoseOptions options;
   options.floor_z_W = table.table_top_z;
-  const GraspPose g = solve_grasp_pose(d, "palm_supported_pinch", contacts, can, X_WO, options);
+  const GraspPose g = solve_grasp_pose(d, GraspType::palm_supported_pinch, contacts, can, X_WO, options);
   expect_good_grasp(g, d, contacts, true);
   ASSERT_EQ(g.residuals.size(), 5u);
-  EXPECT_EQ(g.residuals[3].part, "palm");
+  EXPECT_EQ(g.residuals[3].part, HandPart::palm);
   EXPECT_LE(std::min(std::abs(g.residuals[3].distance_m), std::abs(g.residuals[4].distance_m)), 0.003);
   EXPECT_GT(g.approach_W.x(), 0.9);  // the palm comes from the robot's side, along +x
 }
@@ -195,10 +198,10 @@ TEST(GraspPose, MostPlannerLikePinchesOfASmallBoxAreFeasible) {
   for (int i = 0; i < n; ++i) {
     Eigen::Isometry3d X_WO = X_WO0;
     X_WO.linear() = Eigen::AngleAxisd(yaw(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    const auto contacts = box_pinch(X_WO, half, spacing(rng), half - depth(rng));
+    const auto contacts = box_pinch(half, spacing(rng), half - depth(rng));
     GraspPoseOptions options;
     options.floor_z_W = table.table_top_z;
-    const GraspPose g = solve_grasp_pose(d, "pinch", contacts, box, X_WO, options);
+    const GraspPose g = solve_grasp_pose(d, GraspType::pinch, contacts, box, X_WO, options);
     feasible += g.feasible;
     if (g.feasible) {
       EXPECT_LE(g.max_residual_m, 0.002);
@@ -214,10 +217,10 @@ TEST(GraspPose, HandOnlyModeNeedsOnlyThePalmPose) {
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
   X_WO.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   X_WO.translation() << 2.0, -1.0, 0.5;  // far out of the arm's reach: the hand floats
-  const auto contacts = box_pinch(X_WO, 0.03, 0.03, 0.0);
+  const auto contacts = box_pinch(0.03, 0.03, 0.0);
   GraspPoseOptions options;
   options.solve_arm = false;
-  const GraspPose g = solve_grasp_pose(d, "pinch", contacts, box, X_WO, options);
+  const GraspPose g = solve_grasp_pose(d, GraspType::pinch, contacts, box, X_WO, options);
   expect_good_grasp(g, d, contacts, false);
 }
 
@@ -227,16 +230,16 @@ TEST(GraspPose, HandOnlyDescriptionFloatsThePalm) {
   ASSERT_TRUE(hand.arm_joints.empty());
   const ObjectModel can = make_primitive_object(Primitive::cylinder(0.035, 0.10), "can");
   const Eigen::Isometry3d X_WO = place_object_on_table(can);
-  const auto contacts = cylinder_spherical(X_WO, 0.035, 0.02, 0.7);
-  const GraspPose g = solve_grasp_pose(hand, "spherical", contacts, can, X_WO);
+  const auto contacts = cylinder_spherical(0.035, 0.02, 0.7);
+  const GraspPose g = solve_grasp_pose(hand, GraspType::spherical, contacts, can, X_WO);
   expect_good_grasp(g, hand, contacts, false);
   ASSERT_EQ(g.q.size(), 8);
   // The root is the palm: FK from the palm pose puts every pad on its contact.
   const auto X = forward_kinematics(hand.model, g.q, g.X_WP);
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     Eigen::Vector3d p, n;
-    finger_pad_in_world(hand, hand.finger_index(g.residuals[i].part), X, p, n);
-    EXPECT_LE((p - contacts[i].p_W).norm(), 0.002) << g.residuals[i].part;
+    finger_pad_in_world(hand, hand.finger_of(g.residuals[i].part), X, p, n);
+    EXPECT_LE((p - X_WO * contacts[i].position).norm(), 0.002) << to_string(g.residuals[i].part);
   }
 }
 
@@ -245,10 +248,10 @@ TEST(GraspPose, ContactsThirtyCentimetresApartAreRejectedAsUnreachable) {
   const ObjectModel big = make_primitive_object(Primitive::box(Eigen::Vector3d(0.15, 0.15, 0.05)), "big");
   const TablePlacement table;
   const Eigen::Isometry3d X_WO = place_object_on_table(big, table);
-  const auto contacts = box_pinch(X_WO, 0.15, 0.03, 0.0);
+  const auto contacts = box_pinch(0.15, 0.03, 0.0);
   GraspPoseOptions options;
   options.floor_z_W = table.table_top_z;
-  const GraspPose g = solve_grasp_pose(d, "pinch", contacts, big, X_WO, options);
+  const GraspPose g = solve_grasp_pose(d, GraspType::pinch, contacts, big, X_WO, options);
   EXPECT_FALSE(g.feasible);
   EXPECT_NE(g.reason.find("contact"), std::string::npos) << g.reason;
   EXPECT_TRUE(g.reason.rfind("unreachable contact", 0) == 0 || g.reason.rfind("joint limit", 0) == 0) << g.reason;
@@ -261,11 +264,11 @@ TEST(GraspPose, ArmOutOfReachIsRejectedByTheArmIk) {
   TablePlacement far;
   far.object_xy_W = Eigen::Vector2d(1.5, 0.0);  // 1.5 m ahead: the arm reaches about 0.75 m
   const Eigen::Isometry3d X_WO = place_object_on_table(box, far);
-  const auto contacts = box_pinch(X_WO, 0.03, 0.03, 0.0);
+  const auto contacts = box_pinch(0.03, 0.03, 0.0);
   GraspPoseOptions options;
   options.floor_z_W = far.table_top_z;
   options.arm_ik.max_restarts = 5;
-  const GraspPose g = solve_grasp_pose(d, "pinch", contacts, box, X_WO, options);
+  const GraspPose g = solve_grasp_pose(d, GraspType::pinch, contacts, box, X_WO, options);
   EXPECT_FALSE(g.feasible);
   EXPECT_EQ(g.reason.rfind("arm IK failed", 0), 0u) << g.reason;
   EXPECT_LE(g.max_residual_m, 0.002);  // the hand itself was fine
@@ -276,10 +279,10 @@ TEST(GraspPose, PenetratingGraspIsRejected) {
   const RobotDescription& d = robot();
   const ObjectModel box = make_primitive_object(Primitive::box(Eigen::Vector3d(0.03, 0.03, 0.03)), "box");
   const Eigen::Isometry3d X_WO = place_object_on_table(box);
-  const auto contacts = box_pinch(X_WO, 0.015, 0.03, 0.0);
+  const auto contacts = box_pinch(0.015, 0.03, 0.0);
   GraspPoseOptions options;
   options.solve_arm = false;
-  const GraspPose g = solve_grasp_pose(d, "pinch", contacts, box, X_WO, options);
+  const GraspPose g = solve_grasp_pose(d, GraspType::pinch, contacts, box, X_WO, options);
   EXPECT_FALSE(g.feasible);
   EXPECT_TRUE(g.reason.rfind("penetration", 0) == 0 || g.reason.rfind("unreachable", 0) == 0) << g.reason;
 }
@@ -288,9 +291,9 @@ TEST(GraspPose, IsDeterministic) {
   const RobotDescription& d = robot();
   const ObjectModel can = make_primitive_object(Primitive::cylinder(0.035, 0.10), "can");
   const Eigen::Isometry3d X_WO = place_object_on_table(can);
-  const auto contacts = cylinder_spherical(X_WO, 0.035, 0.02, 0.3);
-  const GraspPose a = solve_grasp_pose(d, "spherical", contacts, can, X_WO);
-  const GraspPose b = solve_grasp_pose(d, "spherical", contacts, can, X_WO);
+  const auto contacts = cylinder_spherical(0.035, 0.02, 0.3);
+  const GraspPose a = solve_grasp_pose(d, GraspType::spherical, contacts, can, X_WO);
+  const GraspPose b = solve_grasp_pose(d, GraspType::spherical, contacts, can, X_WO);
   EXPECT_EQ(a.q, b.q);
   EXPECT_EQ(a.X_WP.matrix(), b.X_WP.matrix());
   EXPECT_EQ(a.reason, b.reason);
@@ -300,71 +303,26 @@ TEST(GraspPose, UnknownPartsAndTypesAreErrors) {
   const RobotDescription& d = robot();
   const ObjectModel box = make_primitive_object(Primitive::box(Eigen::Vector3d(0.03, 0.03, 0.03)), "box");
   const Eigen::Isometry3d X_WO = place_object_on_table(box);
-  auto contacts = box_pinch(X_WO, 0.03, 0.03, 0.0);
-  EXPECT_THROW(solve_grasp_pose(d, "power", contacts, box, X_WO), std::invalid_argument);
-  contacts[1].part = "F7";
+  auto contacts = box_pinch(0.03, 0.03, 0.0);
+  EXPECT_THROW(solve_grasp_pose(d, static_cast<GraspType>(99), contacts, box, X_WO), std::invalid_argument);
+  contacts[1].part = HandPart::none;  // a part no finger is: the error names the contact and its (empty) part
   try {
-    solve_grasp_pose(d, "pinch", contacts, box, X_WO);
+    solve_grasp_pose(d, GraspType::pinch, contacts, box, X_WO);
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("'F7'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("contact 1 names part ''"), std::string::npos) << e.what();
   }
-}
-
-TEST(GraspPose, FingersClosingIntoEachOtherCollide) {
-  const RobotDescription& d = robot();
-  const RobotModel& m = d.model;
-  auto q_of = [&](double spread, double flexion) {
-    Eigen::VectorXd q = Eigen::VectorXd::Zero(m.nq);
-    for (const char* j : {"f1_spread", "f2_spread"}) q[m.joints[m.joint_index(j)].q_index] = spread;
-    for (const char* j : {"f1_proximal", "f2_proximal"}) q[m.joints[m.joint_index(j)].q_index] = flexion;
-    return q;
-  };
-  // Preshapes with straight fingers are clear of themselves.
-  for (const char* type : {"pinch", "spherical", "thumb_supported_pinch"})
-    EXPECT_EQ(hand_self_collision(d, d.apply_preshape(type, Eigen::VectorXd::Zero(m.nq))), 0.0) << type;
-  // F1 and F2 facing each other (spread pi/2), 5 cm apart, flexed 1 rad: their tips cross.
-  std::string links;
-  EXPECT_GT(hand_self_collision(d, q_of(M_PI / 2, 1.0), 0.002, &links), 0.005);
-  EXPECT_TRUE(links.find("f1_") != std::string::npos && links.find("f2_") != std::string::npos) << links;
-}
-
-TEST(GraspPose, SignedDistanceOfPrimitives) {
-  const Eigen::Isometry3d X_WO(Eigen::Translation3d(1, 2, 3));
-  const ObjectModel box = make_primitive_object(Primitive::box(Eigen::Vector3d(0.1, 0.2, 0.3)));
-  EXPECT_NEAR(object_signed_distance(box, X_WO, {1.15, 2, 3}), 0.05, 1e-12);
-  EXPECT_NEAR(object_signed_distance(box, X_WO, {1.05, 2, 3}), -0.05, 1e-12);
-  const ObjectModel cyl = make_primitive_object(Primitive::cylinder(0.1, 0.4));
-  EXPECT_NEAR(object_signed_distance(cyl, X_WO, {1.0, 2.0, 3.25}), 0.05, 1e-12);
-  EXPECT_NEAR(object_signed_distance(cyl, X_WO, {1.08, 2.0, 3.0}), -0.02, 1e-12);
-  const ObjectModel cone = make_primitive_object(Primitive::cone(0.1, 0.2));
-  EXPECT_NEAR(object_signed_distance(cone, X_WO, {1.0, 2.0, 3.0 - 0.12}), 0.02, 1e-12);  // below the base
-  EXPECT_LT(object_signed_distance(cone, X_WO, {1.0, 2.0, 3.0}), 0.0);                    // on the axis
-  EXPECT_GT(object_signed_distance(cone, X_WO, {1.09, 2.0, 3.05}), 0.0);                  // beside the slant
-  // a mesh of the same box agrees in sign
-  const ObjectModel mesh = make_mesh_object(std::make_shared<TriangleMesh>(primitive_mesh(*box.primitive)));
-  EXPECT_GT(object_signed_distance(mesh, X_WO, {1.15, 2, 3}), 0.0);
-  EXPECT_NEAR(object_signed_distance(mesh, X_WO, {1.05, 2, 3}), -0.05, 1e-9);
-}
-
-TEST(GraspPose, PlacementRestsTheObjectOnTheTable) {
-  const ObjectModel cone = make_primitive_object(Primitive::cone(0.05, 0.14));
-  const Eigen::Isometry3d X_WO = place_object_on_table(cone);
-  EXPECT_NEAR(X_WO.translation().z(), 0.70 + 0.07, 1e-9);
-  const Eigen::Matrix3d lying = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  const ObjectModel can = make_primitive_object(Primitive::cylinder(0.035, 0.10));
-  EXPECT_NEAR(place_object_on_table(can, {}, lying).translation().z(), 0.70 + 0.035, 1e-6);
 }
 
 // The BarrettHand (WAM testdata): each finger one flexion DOF, F1 and F2 parallel 5 cm apart at spread 0 and only
 // farther apart with spread. Pinching a soup can (6.8 cm) the pads reach their contacts only tilted about 58
 // degrees, so the 2 cm of distal link beyond each pad sinks 15 mm into the can; fingertips closer than 5 cm are
 // beyond the spread's lower limit. The reasons say so (not "unreachable contact: the T pad 16 mm ...").
-std::vector<GraspPoseContact> can_pinch(const Eigen::Isometry3d& X_WO, double radius, double spacing, double z) {
+std::vector<Contact> can_pinch(double radius, double spacing, double z) {
   const double b = std::sqrt(radius * radius - 0.25 * spacing * spacing);
-  return {contact("thumb", X_WO, {radius, 0, z}, {-1, 0, 0}),
-          contact("F1", X_WO, {-b, 0.5 * spacing, z}, {b, -0.5 * spacing, 0}),
-          contact("F2", X_WO, {-b, -0.5 * spacing, z}, {b, 0.5 * spacing, 0})};
+  return {contact(HandPart::thumb, {radius, 0, z}, {-1, 0, 0}),
+          contact(HandPart::finger1, {-b, 0.5 * spacing, z}, {b, -0.5 * spacing, 0}),
+          contact(HandPart::finger2, {-b, -0.5 * spacing, z}, {b, 0.5 * spacing, 0})};
 }
 
 TEST(GraspPose, BarrettHandPinchOfACanNamesThePenetrationAndTheSpreadLimit) {
@@ -376,11 +334,11 @@ TEST(GraspPose, BarrettHandPinchOfACanNamesThePenetrationAndTheSpreadLimit) {
   GraspPoseOptions options;
   options.floor_z_W = table.table_top_z;
   options.solve_arm = false;
-  const GraspPose wide = solve_grasp_pose(d, "pinch", can_pinch(X_WO, 0.034, 0.05, 0.01), can, X_WO, options);
+  const GraspPose wide = solve_grasp_pose(d, GraspType::pinch, can_pinch(0.034, 0.05, 0.01), can, X_WO, options);
   EXPECT_FALSE(wide.feasible);
   EXPECT_EQ(wide.reason.rfind("penetration: with every pad on its contact /finger", 0), 0u) << wide.reason;
   EXPECT_GT(wide.max_residual_m, 0.01);  // kept out of the can, a pad is far from its contact
-  const GraspPose narrow = solve_grasp_pose(d, "pinch", can_pinch(X_WO, 0.034, 0.03, 0.01), can, X_WO, options);
+  const GraspPose narrow = solve_grasp_pose(d, GraspType::pinch, can_pinch(0.034, 0.03, 0.01), can, X_WO, options);
   EXPECT_FALSE(narrow.feasible);
   EXPECT_EQ(narrow.reason.rfind("joint limit: /j00 at its lower limit", 0), 0u) << narrow.reason;
 }

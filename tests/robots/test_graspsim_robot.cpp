@@ -185,7 +185,7 @@ TEST(GraspsimRobot, PreshapesLayTheFingersOut) {
   const RobotDescription& d = arm_hand();
   const RobotModel& m = d.model;
   auto closing_direction = [&](const std::string& type, const std::string& finger) {
-    const Eigen::VectorXd q = d.apply_preshape(type, Eigen::VectorXd::Zero(m.nq));
+    const Eigen::VectorXd q = d.apply_preshape(*grasp_type_from_string(type), Eigen::VectorXd::Zero(m.nq));
     const auto X = forward_kinematics(m, q);
     Eigen::Vector3d p, n;
     finger_pad_in_world(d, d.finger_index(finger), X, p, n);

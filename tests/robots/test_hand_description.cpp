@@ -35,12 +35,13 @@ TEST(HandDescription, TestRobotLoads) {
   EXPECT_TRUE(d.fingers[2].pad_normal.isApprox(Eigen::Vector3d(0, -1, 0)));
   EXPECT_TRUE(d.palm.patch_center.isApprox(Eigen::Vector3d(0, 0, 0.01)));
   EXPECT_EQ(d.preshapes.size(), 4u);
-  EXPECT_NEAR(d.preshapes.at("spherical").at(d.model.joint_index("f1_spread")), M_PI / 3, 1e-12);
+  EXPECT_NEAR(d.preshapes.at(GraspType::spherical).at(d.model.joint_index("f1_spread")), M_PI / 3, 1e-12);
   EXPECT_EQ(d.arm_q_indices().size(), 7u);
   EXPECT_EQ(d.hand_q_indices().size(), 8u);
-  const Eigen::VectorXd q = d.apply_preshape("thumb_supported_pinch", Eigen::VectorXd::Zero(d.model.nq));
+  const Eigen::VectorXd q = d.apply_preshape(GraspType::thumb_supported_pinch, Eigen::VectorXd::Zero(d.model.nq));
   EXPECT_NEAR(q[d.model.joints[d.model.joint_index("f2_spread")].q_index], M_PI / 2, 1e-12);
-  EXPECT_THROW(d.apply_preshape("power", q), std::invalid_argument);
+  // No GraspType value names "power": the nearest is a value outside the enumeration.
+  EXPECT_THROW(d.apply_preshape(static_cast<GraspType>(99), q), std::invalid_argument);
   // The visual mesh came through package:// and the description's own package_paths.
   EXPECT_TRUE(d.model.links[d.arm_tool_link].visuals.at(0).mesh);
 }
@@ -56,7 +57,7 @@ TEST(HandDescription, WamLoadsWithEffortOverrides) {
     EXPECT_DOUBLE_EQ(d.model.joints[d.model.joint_index("/j1")].effort, 1.8);  // not overridden
     EXPECT_EQ(d.fingers[d.thumb()].joints.size(), 2u);
     // The spread preshape drives the follower /j10 through /j00.
-    const Eigen::VectorXd q = d.apply_preshape("spherical", Eigen::VectorXd::Zero(d.model.nq));
+    const Eigen::VectorXd q = d.apply_preshape(GraspType::spherical, Eigen::VectorXd::Zero(d.model.nq));
     EXPECT_NEAR(q[d.model.joints[d.model.joint_index("/j10")].q_index], M_PI / 3, 1e-12);
   }
 }

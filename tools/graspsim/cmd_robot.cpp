@@ -144,7 +144,7 @@ int run_robot(const RobotArgs& args) {
   for (const auto& [type, angles] : d.preshapes) {
     nlohmann::json a = nlohmann::json::object();
     for (const auto& [joint, angle] : angles) a[m.joints[joint].name] = angle;
-    preshapes[type] = a;
+    preshapes[std::string(to_string(type))] = a;
   }
   out["preshapes"] = preshapes;
 

@@ -18,11 +18,9 @@ std::string default_robot_path() {
 
 GraspPose solve_planned_grasp(const RobotDescription& robot, const GraspCandidate& candidate, const ObjectModel& object,
                               const Eigen::Isometry3d& X_WO, const GraspPoseOptions& options) {
-  std::vector<GraspPoseContact> contacts;
-  for (const Contact& c : candidate.contacts) contacts.push_back({std::string(to_string(c.part)), X_WO * c.position, X_WO.linear() * c.normal});
   GraspPose pose;
   try {
-    pose = solve_grasp_pose(robot, std::string(to_string(candidate.type)), contacts, object, X_WO, options);
+    pose = solve_grasp_pose(robot, candidate.type, candidate.contacts, object, X_WO, options);
   } catch (const std::invalid_argument& e) {  // the robot has no preshape or part for this grasp
     pose.feasible = false;
     pose.reason = e.what();
@@ -39,7 +37,7 @@ GraspPose solve_planned_grasp(const RobotDescription& robot, const GraspCandidat
 HandGeometry hand_geometry(const RobotDescription& robot) {
   constexpr int kSteps = 21;  // grid values per closing joint
   const RobotModel& model = robot.model;
-  const Eigen::VectorXd q0 = robot.apply_preshape("pinch", Eigen::VectorXd::Zero(model.nq));
+  const Eigen::VectorXd q0 = robot.apply_preshape(GraspType::pinch, Eigen::VectorXd::Zero(model.nq));
   const std::vector<Eigen::Isometry3d> X0 = forward_kinematics(model, q0);
   const Eigen::Isometry3d X_PW = X0[robot.palm.link].inverse();
   const Eigen::Vector3d up = robot.palm.normal.normalized();
@@ -139,7 +137,7 @@ nlohmann::json grasp_pose_json(const RobotDescription& robot, const GraspPose& p
   auto vec = [](const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); };
   json residuals = json::array();
   for (const ContactResidual& r : pose.residuals)
-    residuals.push_back({{"part", r.part}, {"distance_m", r.distance_m}, {"normal_error_rad", r.normal_error_rad}});
+    residuals.push_back({{"part", robot.part_name(r.part)}, {"distance_m", r.distance_m}, {"normal_error_rad", r.normal_error_rad}});
   json joints = json::object();
   if (pose.q.size() == robot.model.nq)
     for (const Joint& j : robot.model.joints)

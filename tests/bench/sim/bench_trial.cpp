@@ -42,13 +42,15 @@ Setup make_setup(bool floating) {
   TablePlacement placement;
   const Eigen::Isometry3d X_WO = place_object_on_table(s.object, placement);
   const double r = 0.034;
-  std::vector<GraspPoseContact> contacts = {{"thumb", X_WO * Eigen::Vector3d(-r, 0, -0.02), Eigen::Vector3d::UnitX()},
-                                            {"F1", X_WO * Eigen::Vector3d(r * 0.94, 0.012, -0.02), -Eigen::Vector3d::UnitX()},
-                                            {"F2", X_WO * Eigen::Vector3d(r * 0.94, -0.012, -0.02), -Eigen::Vector3d::UnitX()}};
+  // Object frame; the can stands upright (X_WO has no rotation), so these normals are the world ones too.
+  std::vector<Contact> contacts(3);
+  contacts[0].part = HandPart::thumb, contacts[0].position = Eigen::Vector3d(-r, 0, -0.02), contacts[0].normal = Eigen::Vector3d::UnitX();
+  contacts[1].part = HandPart::finger1, contacts[1].position = Eigen::Vector3d(r * 0.94, 0.012, -0.02), contacts[1].normal = -Eigen::Vector3d::UnitX();
+  contacts[2].part = HandPart::finger2, contacts[2].position = Eigen::Vector3d(r * 0.94, -0.012, -0.02), contacts[2].normal = -Eigen::Vector3d::UnitX();
   GraspPoseOptions gopt;
   gopt.floor_z_W = placement.table_top_z;
   gopt.solve_arm = !floating;
-  const GraspPose pose = solve_grasp_pose(s.desc, "pinch", contacts, s.object, X_WO, gopt);
+  const GraspPose pose = solve_grasp_pose(s.desc, GraspType::pinch, contacts, s.object, X_WO, gopt);
   if (!pose.feasible) throw std::runtime_error("benchmark grasp infeasible: " + pose.reason);
   TrialGrasp& g = s.grasp;
   g.palm_link = s.desc.palm.link;
