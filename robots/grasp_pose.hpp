@@ -5,9 +5,10 @@
 //
 // Frames (monograms): W world (= the robot's root link frame; for a hand-only description, the frame the free palm
 // moves in), P the palm link frame (RobotDescription::palm.link), O the object frame. Units: m, rad.
-// Contact convention (as the planner's): n_W is the unit INWARD normal, pointing into the object (the direction
-// the finger pushes). A finger pad faces its contact when its outward pad normal equals n_W; the palm patch faces
-// a palm contact when the palm normal equals n_W.
+// Contacts come in O (objects/grasp.hpp) and are moved to W inside. Contact convention (as the planner's): n_W is
+// the unit INWARD normal, pointing into the object (the direction the finger pushes). A finger pad faces its
+// contact when its outward pad normal equals n_W; the palm patch faces a palm contact when the palm normal equals
+// n_W.
 //
 // Method:
 //  1. Seeds: palm orientations from the contacts (the palm normal along the palm contacts' mean normal; for
@@ -31,8 +32,8 @@
 //     contact LINK is D inside the object ...". The
 //     first seed passing every check wins; otherwise the first one refined is reported, infeasible.
 // Deterministic (the arm IK's restarts come from a generator seeded with options.seed).
-// Stages live in files of their own: grasp_seeds (1), pose_least_squares (2, 3), grasp_checks (4), link_samples
-// (surface samples for penetration and self-collision); this file runs them and solves the arm.
+// Each stage is a file of its own: grasp_seeds (1), pose_least_squares (2, 3), grasp_checks (4 up to the arm),
+// link_samples (the surface samples of 3 and 4); grasp_pose.cpp runs them, the pre-grasp and the arm IK.
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <limits>
