@@ -95,7 +95,7 @@ TEST_F(CliQuality, BatchKeepsOrderAndMatchesTheLibrary) {
     std::vector<Contact> contacts(3);
     const Eigen::Vector3d positions[3] = {{x, -0.02, 0}, {-0.015, 0.02, 0}, {0.015, 0.02, 0}};
     const Eigen::Vector3d normals[3] = {{0, 1, 0}, {0, -1, 0}, {0, -1, 0}};
-    for (int k = 0; k < 3; ++k) contacts[k] = Contact{positions[k], normals[k], friction, ContactModel::point, 0.0, ""};
+    for (int k = 0; k < 3; ++k) contacts[k] = Contact{positions[k], normals[k], friction, ContactModel::point, 0.0, HandPart::none};
     contacts_of.push_back(contacts);
     settings_of.push_back({4 + i % 6, Eigen::Vector3d(0.001, 0.0, -0.002), 0.02});
   }
@@ -139,9 +139,9 @@ TEST_F(CliQuality, UnboundedFlatAndWrenchCases) {
   json soft = antipodal;
   for (json& k : soft["contacts"]) k["model"] = "soft";
   // The same pinch given as its primitive wrenches must give the same result.
-  std::vector<Contact> contacts = {Contact{{0.004, -0.02, 0}, {0, 1, 0}, 0.5, ContactModel::point, 0, ""},
-                                   Contact{{-0.015, 0.02, 0}, {0, -1, 0}, 0.5, ContactModel::point, 0, ""},
-                                   Contact{{0.015, 0.02, 0}, {0, -1, 0}, 0.5, ContactModel::point, 0, ""}};
+  std::vector<Contact> contacts = {Contact{{0.004, -0.02, 0}, {0, 1, 0}, 0.5, ContactModel::point, 0, HandPart::none},
+                                   Contact{{-0.015, 0.02, 0}, {0, -1, 0}, 0.5, ContactModel::point, 0, HandPart::none},
+                                   Contact{{0.015, 0.02, 0}, {0, -1, 0}, 0.5, ContactModel::point, 0, HandPart::none}};
   const auto W = primitive_wrenches(contacts, {8, Eigen::Vector3d::Zero(), 0.02});
   json wrenches = {{"wrenches", json::array()}};
   for (Eigen::Index j = 0; j < W.cols(); ++j) {

@@ -67,10 +67,10 @@ TEST(Hull, FastHullAgreesWithQhull) {
         if (kind == 2) c.model = ContactModel::soft, c.torsional_friction = 0.004;
       }
       if (kind == 3) {  // the paper's pinch, thumb shifted, plus a repeated contact
-        contacts = {Contact{{0.01 * unit(rng), -0.02, 0}, {0, 1, 0}, 0.5, ContactModel::point, 0, ""},
-                    Contact{{-0.015, 0.02, 0}, {0, -1, 0}, 0.5, ContactModel::point, 0, ""},
-                    Contact{{0.015, 0.02, 0}, {0, -1, 0}, 0.5, ContactModel::point, 0, ""},
-                    Contact{{0.015, 0.02, 0}, {0, -1, 0}, 0.5, ContactModel::point, 0, ""}};
+        contacts = {Contact{{0.01 * unit(rng), -0.02, 0}, {0, 1, 0}, 0.5, ContactModel::point, 0, HandPart::none},
+                    Contact{{-0.015, 0.02, 0}, {0, -1, 0}, 0.5, ContactModel::point, 0, HandPart::none},
+                    Contact{{0.015, 0.02, 0}, {0, -1, 0}, 0.5, ContactModel::point, 0, HandPart::none},
+                    Contact{{0.015, 0.02, 0}, {0, -1, 0}, 0.5, ContactModel::point, 0, HandPart::none}};
       }
       W = primitive_wrenches(contacts, {4 + trial % 5, Eigen::Vector3d::Zero(), 0.04});
       if (W.cols() > 64) continue;
