@@ -7,6 +7,8 @@ add_library(graspsim_objects
   object_model.cpp
   solid_inertia.cpp
   yaml_reader.cpp
+  signed_distance.cpp
+  scene.cpp
 )
 add_library(graspsim::objects ALIAS graspsim_objects)
 target_include_directories(graspsim_objects PUBLIC ${GRASPSIM_INCLUDE_ROOT})

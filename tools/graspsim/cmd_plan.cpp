@@ -75,7 +75,7 @@ json candidate_json(const GraspCandidate& c) {
 json grasp_pose_json(const RobotDescription& robot, const GraspPose& pose) {
   auto residuals = json::array();
   for (const ContactResidual& r : pose.residuals)
-    residuals.push_back({{"part", r.part}, {"distance_m", r.distance_m}, {"normal_error_rad", r.normal_error_rad}});
+    residuals.push_back({{"part", robot.part_name(r.part)}, {"distance_m", r.distance_m}, {"normal_error_rad", r.normal_error_rad}});
   json joints = json::object();
   if (pose.q.size() == robot.model.nq)
     for (const Joint& j : robot.model.joints)
