@@ -1,7 +1,5 @@
 #include "robots/hand_description.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -11,6 +9,7 @@
 #include <stdexcept>
 
 #include "objects/error.hpp"
+#include "objects/yaml_reader.hpp"
 #include "robots/kinematics.hpp"
 
 namespace graspsim {
@@ -77,13 +76,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class Reader {
+// The shared YAML reader plus what a robot description names: links and joints of its URDF. Messages quote the
+// key ("'palm.normal' must be a non-zero vector") as users write it.
+class Reader : public YamlReader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& what) const {
-    throw InputError(file_, what, node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0);
-  }
+  using YamlReader::YamlReader;
 
   YAML::Node require(const YAML::Node& parent, const std::string& key, const std::string& path) const {
     if (!parent.IsMap()) fail(parent, "'" + path + "' must be a mapping");
@@ -92,36 +89,13 @@ class Reader {
     return node;
   }
 
-  std::string string(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) fail(node, "'" + key + "' must be a string");
-    return node.as<std::string>();
-  }
-
-  double number(const YAML::Node& node, const std::string& key) const {
-    try {
-      if (!node.IsScalar()) fail(node, "'" + key + "' must be a number");
-      const double value = node.as<double>();
-      if (!std::isfinite(value)) fail(node, "'" + key + "' must be finite");
-      return value;
-    } catch (const YAML::Exception&) {
-      fail(node, "'" + key + "' must be a number, got '" + node.Scalar() + "'");
-    }
-  }
-
+  std::string string(const YAML::Node& node, const std::string& key) const { return text(node, quoted(key)); }
+  double number(const YAML::Node& node, const std::string& key) const { return YamlReader::number(node, quoted(key)); }
   template <int N>
   Eigen::Matrix<double, N, 1> vector(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsSequence() || static_cast<int>(node.size()) != N)
-      fail(node, "'" + key + "' must be a list of " + std::to_string(N) + " numbers");
-    Eigen::Matrix<double, N, 1> v;
-    for (int i = 0; i < N; ++i) v[i] = number(node[i], key);
-    return v;
+    return YamlReader::vector<N>(node, quoted(key));
   }
-
-  Eigen::Vector3d unit(const YAML::Node& node, const std::string& key) const {
-    const Eigen::Vector3d v = vector<3>(node, key);
-    if (!(v.norm() > 1e-9)) fail(node, "'" + key + "' must be a non-zero vector");
-    return v.normalized();
-  }
+  Eigen::Vector3d unit(const YAML::Node& node, const std::string& key) const { return YamlReader::unit(node, quoted(key)); }
 
   int link(const RobotModel& model, const YAML::Node& node, const std::string& key) const {
     const std::string name = string(node, key);
@@ -138,10 +112,8 @@ class Reader {
     return index;
   }
 
-  const std::string& file() const { return file_; }
-
  private:
-  std::string file_;
+  static std::string quoted(const std::string& key) { return "'" + key + "'"; }
 };
 
 bool is_ancestor(const RobotModel& model, int ancestor, int link) {
@@ -353,17 +325,10 @@ RobotDescription load_description(const std::string& path, const YAML::Node& roo
 
 RobotDescription load_robot_description(const std::string& path, const std::vector<std::string>& package_paths,
                                         const UrdfLoadOptions& urdf_options) {
-  YAML::Node root;
+  // Const: looking a key up never inserts it.
+  const YAML::Node root = YamlReader(path).load("cannot open robot description");
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path, "cannot open robot description");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(path, "malformed YAML: " + e.msg, e.mark.line >= 0 ? e.mark.line + 1 : 0);
-  }
-  try {
-    const YAML::Node& const_root = root;  // const access: looking a key up never inserts it
-    return load_description(path, const_root, package_paths, urdf_options);
+    return load_description(path, root, package_paths, urdf_options);
   } catch (const YAML::Exception& e) {  // e.g. a list where a name was expected
     throw InputError(path, "unexpected YAML content: " + e.msg, e.mark.line >= 0 ? e.mark.line + 1 : 0);
   }

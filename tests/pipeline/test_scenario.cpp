@@ -146,32 +146,34 @@ TEST(Scenario, ModeArm) {
 
 TEST(Scenario, UnknownKeysNameFileLineAndKey) {
   const std::string file = (scratch() / "scenario.yaml").string();
-  EXPECT_EQ(error_of("object: box.yaml\nshake_amplitude: 3\n"),
-            file + ":2: unknown key 'shake_amplitude' in the scenario");
-  EXPECT_EQ(error_of("object: box.yaml\nphysics:\n  time_step: 0.001\n  substeps: 4\n"),
-            file + ":4: unknown key 'substeps' in physics");
-  EXPECT_EQ(error_of("object: box.yaml\nplacement: {table_height: 1}\n"),
-            file + ":2: unknown key 'table_height' in placement");
-  EXPECT_EQ(error_of("object: box.yaml\ntest:\n  shake: {amplitude: 1}\n"),
-            file + ":3: unknown key 'amplitude' in test.shake");
-  EXPECT_EQ(error_of("object: box.yaml\ntest:\n  drop: {height: 1}\n"),
-            file + ":3: unknown key 'height' in test.drop");
+  // The message goes on with the keys allowed there.
+  auto starts_with = [](const std::string& text, const std::string& start) { return text.rfind(start, 0) == 0; };
+  EXPECT_PRED2(starts_with, error_of("object: box.yaml\nshake_amplitude: 3\n"),
+               file + ":2: unknown key 'shake_amplitude' in the scenario (allowed: name object robot");
+  EXPECT_PRED2(starts_with, error_of("object: box.yaml\nphysics:\n  time_step: 0.001\n  substeps: 4\n"),
+               file + ":4: unknown key 'substeps' in physics (allowed: time_step");
+  EXPECT_PRED2(starts_with, error_of("object: box.yaml\nplacement: {table_height: 1}\n"),
+               file + ":2: unknown key 'table_height' in placement (allowed: object_xy table_top_z)");
+  EXPECT_PRED2(starts_with, error_of("object: box.yaml\ntest:\n  shake: {amplitude: 1}\n"),
+               file + ":3: unknown key 'amplitude' in test.shake (allowed: translation");
+  EXPECT_PRED2(starts_with, error_of("object: box.yaml\ntest:\n  drop: {height: 1}\n"),
+               file + ":3: unknown key 'height' in test.drop (allowed: distance rotation_deg min_hand_links)");
 }
 
 TEST(Scenario, BadValuesNameFileLineAndKey) {
   const std::string file = (scratch() / "scenario.yaml").string();
   const std::pair<const char*, const char*> cases[] = {
       {"object: box.yaml\ngrasps: 0\n", ":2: 'grasps' must be at least 1"},
-      {"object: box.yaml\ngrasps: many\n", ":2: 'grasps' has a bad value"},
+      {"object: box.yaml\ngrasps: many\n", ":2: 'grasps' must be a whole number, got 'many'"},
       {"object: box.yaml\nmode: flying\n", ":2: 'mode' must be arm or floating_hand, not 'flying'"},
       {"object: box.yaml\nrejected_fraction: 1.5\n", ":2: 'rejected_fraction' must be in [0, 1]"},
-      {"object: box.yaml\nfriction: -1\n", ":2: 'friction' must be non-negative"},
+      {"object: box.yaml\nfriction: -1\n", ":2: 'friction' must not be negative, got -1"},
       {"object: box.yaml\ntypes: pinch\n", ":2: 'types' must be a list"},
-      {"object: box.yaml\nplacement: {object_xy: [1, 2, 3]}\n", ":2: 'object_xy' needs 2 numbers"},
+      {"object: box.yaml\nplacement: {object_xy: [1, 2, 3]}\n", ":2: 'object_xy' must be a list of 2 numbers"},
       {"object: box.yaml\nphysics: {base_tracking_gain: 2.0}\n", ":2: 'base_tracking_gain' must be in (0, 1]"},
       {"object: box.yaml\nphysics:\n  solver_iterations: 0\n", ":3: 'solver_iterations' must be at least 1"},
-      {"object: box.yaml\nphysics: {lock_spread_joints: maybe}\n", ":2: 'lock_spread_joints' has a bad value"},
-      {"object: box.yaml\ntest: {squeeze: 0}\n", ":2: 'squeeze' must be positive"},
+      {"object: box.yaml\nphysics: {lock_spread_joints: maybe}\n", ":2: 'lock_spread_joints' must be true or false, got 'maybe'"},
+      {"object: box.yaml\ntest: {squeeze: 0}\n", ":2: 'squeeze' must be positive, got 0"},
       {"object: box.yaml\ntest:\n  shake: {cycles: 0}\n", ":3: 'cycles' must be at least 1"},
   };
   for (const auto& [text, message] : cases) EXPECT_EQ(error_of(text), file + message) << text;
@@ -188,7 +190,7 @@ TEST(Scenario, NoObjectAndBrokenYaml) {
   const std::string file = (scratch() / "scenario.yaml").string();
   EXPECT_EQ(error_of("name: x\n"), file + ": the scenario names no 'object'");
   EXPECT_NE(error_of("object: [box.yaml\n").find(file + ":"), std::string::npos);
-  EXPECT_NE(error_of("object: [box.yaml\n").find("YAML syntax error"), std::string::npos);
+  EXPECT_NE(error_of("object: [box.yaml\n").find("malformed YAML"), std::string::npos);
 }
 
 TEST(Scenario, IsScenarioFile) {
