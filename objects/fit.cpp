@@ -10,6 +10,8 @@
 //   - cone: per signed axis (towards the apex), the axis line through the projection's minimum enclosing circle
 //     centre, then the exact minimum-volume cone about that line (a 2-D problem over the upper hull of the
 //     points' (height, radial distance), solved in closed form per hull vertex).
+// Over 500 lines for a reason: the four fits share the hull, the candidate axes, the 2-D enclosing-circle and
+// rectangle routines and the rotation refinement; apart, each file would need most of the others.
 #include "objects/fit.hpp"
 
 extern "C" {
