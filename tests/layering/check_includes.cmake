@@ -1,10 +1,11 @@
 # cmake -DSOURCE_DIR=<project root> -P check_includes.cmake
 # Fails when a library includes a header of a layer above it. The arrows point one way: objects <- planner,
-# objects <- robots, objects + robots <- sim, and only tools/ sees everything.
-set(forbidden_objects "planner|robots|sim|tools")
-set(forbidden_planner "robots|sim|tools")
-set(forbidden_robots "planner|sim|tools")
-set(forbidden_sim "planner|tools")
+# objects <- robots, objects + robots <- sim, and only tools/ (the pipeline, included as "pipeline/...") sees
+# everything.
+set(forbidden_objects "planner|robots|sim|tools|pipeline")
+set(forbidden_planner "robots|sim|tools|pipeline")
+set(forbidden_robots "planner|sim|tools|pipeline")
+set(forbidden_sim "planner|tools|pipeline")
 set(violations "")
 foreach(layer objects planner robots sim)
   file(GLOB_RECURSE sources RELATIVE ${SOURCE_DIR} ${SOURCE_DIR}/${layer}/*.hpp ${SOURCE_DIR}/${layer}/*.cpp)
