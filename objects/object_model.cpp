@@ -87,7 +87,7 @@ class ObjectFileReader {
     } else {
       const YAML::Node m = root["mesh"];
       y_.require_map(m, "mesh");
-      y_.allow_keys(m, {"path", "scale", "virtual_primitive"}, "mesh");
+      y_.allow_keys(m, {"path", "scale", "virtual_primitive", "collision"}, "mesh");
       const YAML::Node path_node = y_.required(m, "path", "mesh");
       const fs::path relative = y_.text(path_node, "mesh.path");
       const fs::path mesh_path = relative.is_absolute() ? relative : fs::path(y_.file()).parent_path() / relative;
@@ -107,11 +107,18 @@ class ObjectFileReader {
         forced = primitive_kind_from_string(kind);
         if (!forced) y_.fail(vp, "unknown virtual_primitive '" + kind + "' (expected box, sphere, cylinder or cone)");
       }
+      CollisionShape collision = CollisionShape::automatic;
+      if (const YAML::Node c = m["collision"]) {
+        const std::string kind = y_.text(c, "mesh.collision");
+        if (kind == "convex_hull") collision = CollisionShape::convex_hull;
+        else if (kind != "auto") y_.fail(c, "unknown collision '" + kind + "' (expected auto or convex_hull)");
+      }
       std::error_code ec;
       if (!fs::is_regular_file(mesh_path, ec))
         y_.fail(path_node, "mesh file '" + mesh_path.string() + "' not found");
       auto mesh = std::make_shared<const TriangleMesh>(load_mesh(mesh_path.string(), scale));
       object = make_mesh_object(std::move(mesh), name, forced);
+      object.collision = collision;
     }
     object.source = y_.file();
     if (const YAML::Node n = root["mass"]) object.mass_kg = y_.positive(n, "mass");

@@ -12,6 +12,11 @@
 
 namespace graspsim {
 
+// How the simulator builds a mesh object's collider: automatic decomposes a closed concave mesh (slow for a
+// scanned mesh: HACD takes 35-110 s for 16k triangles) and takes the convex hull otherwise; convex_hull always
+// takes the hull (fingers cannot reach into concavities, e.g. a can's recessed lid).
+enum class CollisionShape { automatic, convex_hull };
+
 struct ObjectModel {
   std::string name;
   std::string source;                    // the object or mesh file it was loaded from
@@ -25,6 +30,7 @@ struct ObjectModel {
   std::optional<double> mass_kg;
   std::optional<double> friction;        // Coulomb mu of the object's surface
   std::optional<double> density_kg_m3;
+  CollisionShape collision = CollisionShape::automatic;  // mesh objects only
 };
 
 // Loads an object file (YAML) or a mesh file (by extension: .obj .stl .ply .dae .off ...).
@@ -33,7 +39,8 @@ struct ObjectModel {
 //   primitive: {type: cylinder, radius: 0.04, height: 0.1}   # or box {half_extents: [x,y,z]}, sphere {radius},
 //                                                            # cone {radius, height}; optional pose {xyz, rpy}
 //   mesh: {path: mug.stl, scale: 0.001}   # instead of primitive; path relative to the YAML file; scale scalar
-//                                         # or [sx, sy, sz]; optional virtual_primitive: cylinder
+//                                         # or [sx, sy, sz]; optional virtual_primitive: cylinder;
+//                                         # optional collision: auto | convex_hull (CollisionShape)
 //   mass: 0.3                    # kg, optional;  density: 500 (kg/m^3), optional
 //   friction: 0.5                # optional, >= 0
 // Unknown keys are errors (they are usually typos). Throws InputError naming the file (and line) on any problem:

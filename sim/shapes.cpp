@@ -89,7 +89,8 @@ std::vector<std::vector<Eigen::Vector3d>> convex_decomposition(const TriangleMes
 double min_along(const SimShape& shape, const Eigen::Isometry3d& X_WF, const Eigen::Vector3d& d_W) {
   const Eigen::Isometry3d X_WS = X_WF * shape.X_FS;
   const Eigen::Vector3d d = X_WS.linear().transpose() * d_W;  // direction in the shape frame
-  const double c = d.dot(X_WS.translation());
+  // d_W . (t + R p) = d_W . t + d . p: the origin's term is in the world frame, the support term in the shape's.
+  const double c = d_W.dot(X_WS.translation());
   switch (shape.kind) {
     case SimShape::Kind::box:
       return c - shape.half_extents.cwiseProduct(d.cwiseAbs()).sum();

@@ -69,13 +69,14 @@ class TrialRunner {
   TrialResult run() {
     start();
     settle();
-    if (!floating_) to_pregrasp();
-    approach();
-    close();
-    grip();
-    lift();
-    gravity();
-    shake();
+    // After a physics failure nothing more runs: the state is out of bounds.
+    if (!failed_ && !floating_) to_pregrasp();
+    if (!failed_) approach();
+    if (!failed_) close();
+    if (!failed_) grip();
+    if (!failed_) lift();
+    if (!failed_) gravity();
+    if (!failed_) shake();
     return finish();
   }
 
@@ -178,7 +179,7 @@ class TrialRunner {
       }
     double still_since = -1.0;
     const double t0 = world_.time();
-    while (world_.time() - t0 < ts_.close_max_s) {
+    while (world_.time() - t0 < ts_.close_max_s && !failed_) {
       command_palm(X_WP_grasp_);
       step();
       const double t = world_.time() - t0;
@@ -207,7 +208,7 @@ class TrialRunner {
     X_PO_ref_ = world_.link_pose(g_.palm_link).inverse() * world_.object_pose();
     PhaseObservation close{"close"};
     fill(close, world_.object_contacts());
-    close.held = close.hand_links_touching >= ts_.min_hand_links;
+    close.held = !failed_ && close.hand_links_touching >= ts_.min_hand_links;
     close.ran = true;
     result_.phases.push_back(close);
   }
@@ -225,18 +226,18 @@ class TrialRunner {
     run_for(ts_.hold_s, [&](double) { command_palm(X_WP_lift_); });
     result_.object_lift_m = world_.object_pose().translation().z() - z_before_lift;
     end_phase();
-    result_.held_after_lift = !dropped_;
+    result_.held_after_lift = holding();
   }
 
   // Gravity along the six palm axes.
   void gravity() {
     begin_phase("gravity");
-    if (ts_.gravity_test && !(dropped_ && ts_.stop_after_drop)) {
+    if (ts_.gravity_test && !stopped()) {
       const Eigen::Matrix3d R_WP = world_.link_pose(g_.palm_link).linear();
       const double gmag = model_->physics.gravity_mps2;
-      for (int axis = 0; axis < 3 && !(dropped_ && ts_.stop_after_drop); ++axis) {
+      for (int axis = 0; axis < 3 && !stopped(); ++axis) {
         for (double sign : {1.0, -1.0}) {
-          if (dropped_ && ts_.stop_after_drop) break;
+          if (stopped()) break;
           world_.set_gravity(gmag * sign * R_WP.col(axis));
           run_for(ts_.gravity_phase_s, [&](double) { command_palm(X_WP_lift_); });
         }
@@ -245,15 +246,15 @@ class TrialRunner {
       run_for(ts_.gravity_restore_s, [&](double) { command_palm(X_WP_lift_); });
     }
     end_phase();
-    result_.held_after_gravity = !dropped_ && result_.held_after_lift;
+    result_.held_after_gravity = holding() && result_.held_after_lift;
   }
 
   // Shake: translations along, then rotations about, the three palm axes.
   void shake() {
     begin_phase("shake");
-    if (ts_.shake_test && !(dropped_ && ts_.stop_after_drop)) {
+    if (ts_.shake_test && !stopped()) {
       const double two_pi = 2.0 * std::numbers::pi;
-      for (int axis = 0; axis < 3 && !(dropped_ && ts_.stop_after_drop); ++axis) {
+      for (int axis = 0; axis < 3 && !stopped(); ++axis) {
         const double T = ts_.shake_cycles / ts_.shake_translation_hz;
         run_for(T, [&](double t) {
           Eigen::Isometry3d X = X_WP_lift_;
@@ -262,7 +263,7 @@ class TrialRunner {
           command_palm(X);
         });
       }
-      for (int axis = 0; axis < 3 && !(dropped_ && ts_.stop_after_drop); ++axis) {
+      for (int axis = 0; axis < 3 && !stopped(); ++axis) {
         const double T = ts_.shake_cycles / ts_.shake_rotation_hz;
         const double amplitude = ts_.shake_rotation_deg * std::numbers::pi / 180.0;
         run_for(T, [&](double t) {
@@ -276,10 +277,18 @@ class TrialRunner {
       run_for(ts_.shake_settle_s, [&](double) { command_palm(X_WP_lift_); });
     }
     end_phase();
-    result_.held_after_shake = !dropped_ && result_.held_after_gravity;
+    result_.held_after_shake = holding() && result_.held_after_gravity;
   }
 
   TrialResult finish() {
+    if (failed_) {
+      // The phases that did not start are listed as not run, so every trial lists the same phases.
+      for (const char* name : {"close", "lift", "gravity", "shake"}) {
+        const bool listed = std::any_of(result_.phases.begin(), result_.phases.end(),
+                                        [&](const PhaseObservation& p) { return p.name == name; });
+        if (!listed) result_.phases.push_back(PhaseObservation{name});
+      }
+    }
     if (!dropped_) {
       const auto [slip, rot] = relative_motion();
       result_.slip_m = slip;
@@ -461,7 +470,8 @@ class TrialRunner {
     update_springs();
     world_.step();
     if (ts_.on_step) ts_.on_step(world_, phase_name_, X_cmd_);
-    if (!monitoring_) return;
+    check_physics();
+    if (failed_ || !monitoring_) return;
     const ObjectContacts c = world_.object_contacts();
     phase_.max_penetration_m = std::max(phase_.max_penetration_m, c.max_penetration_m);
     if (dropped_) return;
@@ -485,10 +495,36 @@ class TrialRunner {
     }
   }
 
+  // Ends the trial when the simulation leaves its bounds (TrialSettings::failure_*): the first bound crossed is
+  // the reason. Bounds on the object's motion apply until a drop is decided; a non-finite state always fails.
+  void check_physics() {
+    if (failed_) return;
+    auto fail = [&](const char* reason, double value, double limit) {
+      failed_ = true;
+      result_.physics_failure = PhysicsFailure{reason, phase_name_, world_.time(), value, limit};
+    };
+    const PhysicsHealth& h = world_.health();
+    if (h.nan_steps > 0) return fail("nan", std::numeric_limits<double>::quiet_NaN(), 0.0);
+    if (dropped_) return;
+    if (h.penetration_m > ts_.failure_penetration_m) return fail("penetration", h.penetration_m, ts_.failure_penetration_m);
+    const double speed = world_.object_velocity().norm();
+    if (!(speed <= ts_.failure_object_speed_mps)) return fail("object_speed", speed, ts_.failure_object_speed_mps);
+    const Eigen::Vector3d p_WC = (world_.object_pose() * model_->X_OC).translation();
+    const TablePlacement& table = model_->table;
+    const double below = table.table_top_z - p_WC.z();
+    if (below > ts_.failure_below_table_m) return fail("below_table", below, ts_.failure_below_table_m);
+    const Eigen::Vector3d top_W(table.table_center_xy_W.x(), table.table_center_xy_W.y(), table.table_top_z);
+    const double away = std::min((p_WC - world_.link_pose(g_.palm_link).translation()).norm(), (p_WC - top_W).norm());
+    if (away > ts_.failure_scene_distance_m) fail("out_of_scene", away, ts_.failure_scene_distance_m);
+  }
+
+  bool stopped() const { return failed_ || (dropped_ && ts_.stop_after_drop); }
+  bool holding() const { return !dropped_ && !failed_; }
+
   void run_for(double duration, const std::function<void(double)>& command) {
     const long n = std::lround(duration / dt_);
     for (long i = 0; i < n; ++i) {
-      if (dropped_ && ts_.stop_after_drop) return;
+      if (stopped()) return;
       command(static_cast<double>(i) * dt_);
       step();
     }
@@ -508,11 +544,11 @@ class TrialRunner {
     phase_name_ = name;
     phase_ = PhaseObservation{};
     phase_.name = name;
-    phase_.ran = !(dropped_ && ts_.stop_after_drop);
+    phase_.ran = !stopped();
   }
   void end_phase() {
     fill(phase_, world_.object_contacts());
-    phase_.held = !dropped_;
+    phase_.held = holding();
     result_.phases.push_back(phase_);
   }
 
@@ -533,7 +569,7 @@ class TrialRunner {
   Eigen::Isometry3d X_PO_ref_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d X_WP_grasp_ = Eigen::Isometry3d::Identity(), X_WP_pre_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d X_WP_lift_ = Eigen::Isometry3d::Identity();
-  bool monitoring_ = false, table_check_ = false, dropped_ = false;
+  bool monitoring_ = false, table_check_ = false, dropped_ = false, failed_ = false;
   double lost_since_ = -1.0;
   PhaseObservation phase_;
   TrialResult result_;

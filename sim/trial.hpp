@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,14 @@ struct TrialSettings {
   // velocity), within its effort limit. Independent of the time step.
   double arm_position_gain_per_s = 100.0, hand_position_gain_per_s = 50.0;
   bool stop_after_drop = true;      // skip the remaining phases once dropped
+  // Physics failure: the simulation left its bounds, so the trial says nothing about the grasp. It ends at once,
+  // its reason recorded (TrialResult::physics_failure). Checked after every step until a drop is decided (a
+  // dropped object may fall off the table); a non-finite state always.
+  double failure_penetration_m = 0.01;    // a contact (any pair) deeper than this
+  double failure_object_speed_mps = 4.0;  // object COM speed (the shake moves it at < 0.5 m/s, a drop from the
+                                          // lift lands at 1.7 m/s)
+  double failure_below_table_m = 0.05;    // object COM below the table top by more than this
+  double failure_scene_distance_m = 1.0;  // object COM farther than this from both the palm and the table top centre
   // Diagnostics: called after every step with the phase name and the palm's commanded pose (not serialised).
   std::function<void(const World&, const std::string& phase, const Eigen::Isometry3d& X_WP_commanded)> on_step;
 };
@@ -91,6 +100,15 @@ struct PhaseObservation {
   bool ran = false;  // false when skipped after a drop
 };
 
+// Why and when a trial left the simulation's bounds (TrialSettings::failure_*).
+struct PhysicsFailure {
+  std::string reason;  // "nan", "penetration", "object_speed", "below_table", "out_of_scene"
+  std::string phase;   // "settle", "to_pregrasp", "approach", "close", "lift", "gravity", "shake"
+  double time_s = 0.0;   // simulated time of the step that failed
+  double value = 0.0;    // the measured quantity (m, m/s; NaN for "nan")
+  double limit = 0.0;    // its bound
+};
+
 struct TrialResult {
   std::vector<PhaseObservation> phases;
   bool held_after_lift = false, held_after_gravity = false, held_after_shake = false;
@@ -98,6 +116,9 @@ struct TrialResult {
   double max_penetration_m = 0.0;            // whole trial
   double drop_time_s = -1.0;                 // simulated time of the drop, -1 if held
   std::string drop_reason;                   // "table", "contacts", "slip", "rotation", or empty
+  // Set when the trial ended in a physics failure: it held nothing (held_* false), the phases after it did not
+  // run, and it is neither a hold nor a drop.
+  std::optional<PhysicsFailure> physics_failure;
   double sim_time_s = 0.0;
   long steps = 0;
   PhysicsHealth health;

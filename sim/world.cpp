@@ -169,13 +169,14 @@ World::World(std::shared_ptr<const WorldModel> model, const WorldStart& start)
   {
     SimShape box;
     box.kind = SimShape::Kind::box;
-    box.half_extents = m.table.half_extents;
+    box.half_extents = m.table.table_half_extents;
     btCollisionShape* shape = s.make_shape(box);
     btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape);
     Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
-    X_WT.translation() = m.table.top_center_W - Eigen::Vector3d(0, 0, m.table.half_extents.z());
+    X_WT.translation() = Eigen::Vector3d(m.table.table_center_xy_W.x(), m.table.table_center_xy_W.y(),
+                                         m.table.table_top_z - m.table.table_half_extents.z());
     info.m_startWorldTransform = bt(X_WT);
-    info.m_friction = m.table.friction;
+    info.m_friction = m.table_friction;
     s.table = std::make_unique<btRigidBody>(info);
     s.table->setUserIndex(kTableTag);
     s.world->addRigidBody(s.table.get(), kTableGroup, kRobotGroup | kObjectGroup);

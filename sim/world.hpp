@@ -28,6 +28,7 @@ struct PhysicsHealth {
   int nan_steps = 0;               // steps after which some state was not finite
   int deep_penetration_steps = 0;  // steps with a contact deeper than PhysicsSettings::deep_penetration_m
   double max_penetration_m = 0.0;  // deepest contact seen, any pair [m]
+  double penetration_m = 0.0;      // deepest contact after the last step, any pair [m]
 };
 
 // The Bullet state of one trial, built from the shared model and the trial's start. Not copyable; one per thread.

@@ -144,6 +144,7 @@ struct World::Impl {
       const btPersistentManifold* pm = dispatcher.getManifoldByIndexInternal(i);
       for (int k = 0; k < pm->getNumContacts(); ++k) deepest = std::max(deepest, -pm->getContactPoint(k).getDistance());
     }
+    health.penetration_m = deepest;
     health.max_penetration_m = std::max(health.max_penetration_m, deepest);
     if (deepest > m->physics.deep_penetration_m) ++health.deep_penetration_steps;
     const btVector3 p = object->getWorldTransform().getOrigin();

@@ -94,7 +94,8 @@ ObjectPhysics object_physics(const ObjectModel& object, double default_density_k
   out.X_OC.translation() = mp.com;
   const Eigen::Isometry3d X_CO = out.X_OC.inverse();
   std::vector<std::vector<Eigen::Vector3d>> pieces;
-  const bool convex = !closed || mp.volume_m3 >= 0.97 * hull_mp.volume_m3;
+  const bool convex = !closed || mp.volume_m3 >= 0.97 * hull_mp.volume_m3 ||
+                      object.collision == CollisionShape::convex_hull;
   if (convex) {
     pieces.push_back(hull.vertices);
   } else {
@@ -121,6 +122,7 @@ WorldModel make_world_model(std::shared_ptr<const RobotModel> robot_ptr, const O
   w.base_mode = options.base_mode;
   w.physics = options.physics;
   w.table = options.table;
+  w.table_friction = options.table_friction;
   w.object_friction = options.object_friction;
   w.finger_friction = options.finger_friction;
   w.spinning_friction = options.spinning_friction;
@@ -192,15 +194,19 @@ WorldModel make_world_model(std::shared_ptr<const RobotModel> robot_ptr, const O
                                                       : WorldModel::Symmetry::axial;
     w.object_axis_O = object.primitive->axis();
   }
-  // Rest the object on the table: its lowest point on the top face.
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
-  X_WO.linear() = options.R_WO;
-  X_WO.translation() = Eigen::Vector3d(options.object_xy_W.x(), options.object_xy_W.y(), 0.0);
+  w.X_WO0 = options.X_WO;
+  w.object_rest_gap_m = object_lowest_z(w, w.X_WO0) - options.table.table_top_z;
+  if (!(std::abs(w.object_rest_gap_m) <= options.rest_tolerance_m))
+    throw std::invalid_argument("make_world_model: object '" + object.name + "' at its pose has its lowest collision point " +
+                                std::to_string(w.object_rest_gap_m * 1000) + " mm from the table top (tolerance " +
+                                std::to_string(options.rest_tolerance_m * 1000) + " mm)");
+  return w;
+}
+
+double object_lowest_z(const WorldModel& w, const Eigen::Isometry3d& X_WO) {
   double lowest = std::numeric_limits<double>::infinity();
   for (const SimShape& s : w.object_shapes) lowest = std::min(lowest, min_along(s, X_WO * w.X_OC, Eigen::Vector3d::UnitZ()));
-  X_WO.translation().z() = options.table.top_center_W.z() - lowest;
-  w.X_WO0 = X_WO;
-  return w;
+  return lowest;
 }
 
 BodyLayout body_layout(const WorldModel& w, const WorldStart& start) {

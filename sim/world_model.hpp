@@ -13,6 +13,7 @@
 
 #include "objects/grasp.hpp"
 #include "objects/object_model.hpp"
+#include "objects/scene.hpp"
 #include "robots/robot_model.hpp"
 #include "sim/physics_settings.hpp"
 
@@ -46,12 +47,6 @@ struct SimBodyPhysics {
   std::vector<SimShape> shapes;                            // in the body link's frame, merged links' included
 };
 
-struct TableModel {
-  Eigen::Vector3d top_center_W = Eigen::Vector3d(0.6, 0.0, 0.0);  // centre of the top face [m]
-  Eigen::Vector3d half_extents = Eigen::Vector3d(0.3, 0.3, 0.02);  // [m]
-  double friction = 1.0;  // multiplied by the object's mu (Bullet multiplies the two values)
-};
-
 // Bullet shapes for an object, in its COM frame, plus its mass properties (object_physics below).
 struct ObjectPhysics {
   std::vector<SimShape> shapes;
@@ -76,11 +71,15 @@ struct WorldModelOptions {
   std::vector<double> effort_overrides;
   double default_effort = 1.0;             // for joints whose URDF effort is 0 and that have no override
   double effort_scale = 1.0;               // multiplies every effort limit (e.g. a stronger arm)
-  // Object placement: its frame's orientation in W, and the xy of its origin; z is chosen so it rests on the
-  // table top (lowest point of its geometry on the top face).
-  Eigen::Matrix3d R_WO = Eigen::Matrix3d::Identity();
-  Eigen::Vector2d object_xy_W = Eigen::Vector2d(0.6, 0.0);
-  TableModel table;
+  // The scene the pipeline placed (objects/scene.hpp), taken as it is so that planner, grasp pose solver and
+  // simulator agree on where the object is: the object's pose (normally place_object_on_table's) and the table
+  // as a box under its top face.
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  TablePlacement table;
+  double table_friction = 1.0;  // multiplied by the object's mu (Bullet multiplies the two values)
+  // make_world_model checks that the object's lowest collision point lies on the table top within this [m]
+  // (the convex hull margin by default): a placement made from other geometry than the collider's is reported.
+  double rest_tolerance_m = 0.001;
   PhysicsSettings physics;
   double object_friction = kDefaultFriction;  // the planner's mu
   double finger_friction = 1.0;   // Bullet multiplies: finger 1 x object mu = mu
@@ -116,9 +115,12 @@ struct WorldModel {
   enum class Symmetry { none, axial, full };
   Symmetry object_symmetry = Symmetry::none;
   Eigen::Vector3d object_axis_O = Eigen::Vector3d::UnitZ();  // unit, object frame (axial symmetry)
-  Eigen::Isometry3d X_WO0 = Eigen::Isometry3d::Identity();  // initial object pose, resting on the table
+  Eigen::Isometry3d X_WO0 = Eigen::Isometry3d::Identity();  // initial object pose: WorldModelOptions::X_WO
+  // Lowest point of the object's collision shapes at X_WO0 minus the table top [m] (|.| <= rest_tolerance_m).
+  double object_rest_gap_m = 0.0;
   double object_friction = kDefaultFriction, finger_friction = 1.0, spinning_friction = 0.0, rolling_friction = 0.0;
-  TableModel table;
+  TablePlacement table;
+  double table_friction = 1.0;
   PhysicsSettings physics;
 };
 
@@ -131,7 +133,9 @@ struct WorldStart {
   Eigen::VectorXd q;
 };
 
-// Builds the world description. Throws InputError (robot or object file) when a body cannot be simulated.
+// Builds the world description. Throws InputError (robot or object file) when a body cannot be simulated, and
+// std::invalid_argument when the object at options.X_WO does not rest on the table top (its lowest collision
+// point more than rest_tolerance_m above or below it).
 WorldModel make_world_model(std::shared_ptr<const RobotModel> robot, const ObjectModel& object,
                             const WorldModelOptions& options);
 
@@ -144,6 +148,11 @@ struct BodyLayout {
 // Throws std::invalid_argument when a joint is locked and start.q is not of size nq.
 BodyLayout body_layout(const WorldModel& model, const WorldStart& start);
 
+// A closed concave mesh is decomposed (HACD; 35-110 s for a 16k-triangle scan) unless the object asks for its
+// convex hull (ObjectModel::collision); open and nearly convex meshes use their hull.
 ObjectPhysics object_physics(const ObjectModel& object, double default_density_kg_m3, double fallback_mass_kg);
+
+// Lowest height (world z) of the object's collision shapes, the object at X_WO [m].
+double object_lowest_z(const WorldModel& model, const Eigen::Isometry3d& X_WO);
 
 }  // namespace graspsim

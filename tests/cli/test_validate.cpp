@@ -121,4 +121,43 @@ TEST(Validate, BadPhysicsAndGripSettingsNameTheKey) {
   std::filesystem::remove_all(dir);
 }
 
+// A trial that leaves the simulation's bounds is recorded as a physics failure (reason, phase, time), counted in
+// the summary apart from the comparison, and announced on standard error; the outputs are still written.
+TEST(Validate, PhysicsFailuresAreRecordedCountedAndAnnounced) {
+  const auto dir = std::filesystem::temp_directory_path() / ("graspsim_validate_failure_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "fail.yaml";
+  // No resting object is within 1 mm of both the palm and the table top's centre: every trial fails at once.
+  std::ofstream(file) << "object: " << GRASPSIM_SOURCE_DIR << "/objects/examples/box.yaml\n"
+                      << "mode: floating_hand\ngrasps: 2\n"
+                      << "test: {physics_failure: {scene_distance: 0.001}}\n";
+  const graspsim::test::CommandResult r =
+      graspsim::test::run_graspsim("validate " + file.string() + " --out " + (dir / "out").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("graspsim: warning: 2 of 2 trials ended in a physics failure (out_of_scene 2)"),
+            std::string::npos)
+      << r.err;
+  std::istringstream lines(read_file(dir / "out" / "results.jsonl"));
+  int n = 0;
+  for (std::string line; std::getline(lines, line); ++n) {
+    const nlohmann::json t = nlohmann::json::parse(line);
+    EXPECT_EQ(t["outcome"], "physics_failure");
+    EXPECT_EQ(t["physics_failure"]["reason"], "out_of_scene");
+    EXPECT_EQ(t["physics_failure"]["phase"], "settle");
+    EXPECT_GT(t["physics_failure"]["time_s"].get<double>(), 0.0);
+    EXPECT_TRUE(t["agrees"].is_null());
+    EXPECT_FALSE(t["observed"]["held_after_shake"].get<bool>());
+  }
+  EXPECT_EQ(n, 2);
+  const nlohmann::json summary = nlohmann::json::parse(read_file(dir / "out" / "summary.json"));
+  EXPECT_EQ(summary["physics_failures"], 2);
+  EXPECT_EQ(summary["trials_compared"], 0);
+  ASSERT_EQ(summary["physics_failure_trials"].size(), 2u);
+  EXPECT_EQ(summary["physics_failure_trials"][1]["trial"], 1);
+  EXPECT_TRUE(summary["agreement_rate"].is_null());
+  EXPECT_EQ(summary["test"]["physics_failure"]["scene_distance_m"], 0.001);
+  EXPECT_EQ(summary["test"]["physics_failure"]["penetration_m"], 0.01);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace

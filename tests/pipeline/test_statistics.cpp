@@ -88,6 +88,28 @@ TEST(Statistics, KnownCounts) {
   }
 }
 
+// A physics failure is counted apart: in no matrix, bin or rate, whatever its prediction and held flag.
+TEST(Statistics, PhysicsFailuresAreLeftOutOfTheComparison) {
+  TrialRecord failed = fc(GraspType::pinch, 0.3, 0.005, false);
+  failed.physics_failure = true;
+  TrialRecord failed_nfc = non_fc(GraspType::spherical, false);
+  failed_nfc.physics_failure = true;
+  const std::vector<TrialRecord> records = {fc(GraspType::pinch, 0.3, 0.005, true), non_fc(GraspType::pinch, true),
+                                            failed, failed_nfc};
+  const ValidateStatistics s = validate_statistics(records);
+  EXPECT_EQ(s.trials, 4);
+  EXPECT_EQ(s.physics_failures, 2);
+  EXPECT_EQ(s.compared(), 2);
+  EXPECT_EQ(s.confusion.trials(), 2);
+  EXPECT_EQ(s.confusion.nfc_dropped, 0);
+  EXPECT_EQ(s.by_type.count(GraspType::spherical), 0u);
+  EXPECT_EQ(s.by_J[0].trials, 1);
+  EXPECT_EQ(s.agreement_rate(), 0.5);
+  failed.physics_failure = failed_nfc.physics_failure = true;
+  const std::vector<TrialRecord> only_failures = {failed, failed_nfc};
+  EXPECT_FALSE(validate_statistics(only_failures).agreement_rate().has_value());
+}
+
 // Non-force-closure trials never enter the bins, whatever their values.
 TEST(Statistics, BinsCountForceClosureOnly) {
   const std::vector<TrialRecord> records = {{GraspType::pinch, false, 1.5, false, 0.05, true}};

@@ -11,6 +11,18 @@
 
 namespace graspsim::testing {
 
+// The sim tests' scene: a table 0.6 m square whose top is at z = 0, centred at xy, the object resting on it at xy with
+// orientation R_WO (as the pipeline places it, objects/scene.hpp).
+inline void place_on_test_table(WorldModelOptions& opt, const ObjectModel& object,
+                                const Eigen::Vector2d& xy = Eigen::Vector2d(0.6, 0.0),
+                                const Eigen::Matrix3d& R_WO = Eigen::Matrix3d::Identity()) {
+  opt.table.table_top_z = 0.0;
+  opt.table.table_half_extents = Eigen::Vector3d(0.3, 0.3, 0.02);  // a thin top: the tests' table since they began
+  opt.table.table_center_xy_W = xy;
+  opt.table.object_xy_W = xy;
+  opt.X_WO = place_object_on_table(object, opt.table, R_WO);
+}
+
 struct TestHandJoints {
   int f1_spread, f1_proximal, f1_distal, f2_spread, f2_proximal, f2_distal, thumb_proximal, thumb_distal;
 };

@@ -10,6 +10,7 @@
 #include "robots/kinematics.hpp"
 #include "sim/shapes.hpp"
 #include "sim/world.hpp"
+#include "test_hand.hpp"
 
 namespace graspsim {
 namespace {
@@ -29,8 +30,7 @@ ObjectModel small_box() {
 double palm_drift(const RobotDescription& d, const std::map<int, double>& q, double seconds, double effort_scale,
                   double* max_follower_error = nullptr) {
   WorldModelOptions opt;
-  opt.table.top_center_W = Eigen::Vector3d(1.5, 0, 0.0);  // out of reach
-  opt.object_xy_W = Eigen::Vector2d(1.5, 0);
+  testing::place_on_test_table(opt, small_box(), Eigen::Vector2d(1.5, 0.0));  // out of reach
   opt.effort_scale = effort_scale;
   opt.hand_links = subtree_links(d.model, d.palm.link);
   auto model = std::make_shared<WorldModel>(make_world_model(std::make_shared<RobotModel>(d.model), small_box(), opt));
@@ -60,8 +60,7 @@ double palm_drift(const RobotDescription& d, const std::map<int, double>& q, dou
 // Bullet's link frames after reset_joint equal forward kinematics of the same q (every link, random q).
 double max_fk_mismatch(const RobotDescription& d) {
   WorldModelOptions opt;
-  opt.table.top_center_W = Eigen::Vector3d(1.5, 0, 0.0);
-  opt.object_xy_W = Eigen::Vector2d(1.5, 0);
+  testing::place_on_test_table(opt, small_box(), Eigen::Vector2d(1.5, 0.0));
   auto robot = std::make_shared<RobotModel>(d.model);
   auto model = std::make_shared<WorldModel>(make_world_model(robot, small_box(), opt));
   World world(model, WorldStart{});
@@ -129,6 +128,7 @@ TEST(Robots, GraspsimPhalangesAreCapsulesInBullet) {
   const RobotDescription d = load_robot_description(kOurs);
   WorldModelOptions opt;
   opt.hand_links = subtree_links(d.model, d.palm.link);
+  testing::place_on_test_table(opt, small_box(), Eigen::Vector2d(1.5, 0.0));
   const WorldModel w = make_world_model(std::make_shared<RobotModel>(d.model), small_box(), opt);
   const BodyLayout layout = body_layout(w, WorldStart{});
   for (const FingerDescription& f : d.fingers) {

@@ -37,11 +37,10 @@ struct FloatingWorld {
 FloatingWorld floating_world(std::shared_ptr<const RobotModel> robot, const ObjectModel& object, double mu,
                              const TrialGrasp& g, double table_friction = 1.0) {
   WorldModelOptions opt;
-  opt.table.friction = table_friction;
+  opt.table_friction = table_friction;
   opt.base_mode = BaseMode::floating;
   opt.object_friction = mu;
-  opt.table.top_center_W = Eigen::Vector3d(0.6, 0, 0.0);
-  opt.object_xy_W = Eigen::Vector2d(0.6, 0.0);
+  testing::place_on_test_table(opt, object);
   FloatingWorld w;
   w.model = std::make_shared<const WorldModel>(make_world_model(robot, object, opt));
   w.start.X_WB0 = w.model->X_WO0 * g.X_OP;
@@ -70,6 +69,48 @@ TEST(Trial, ForceClosurePinchOnABoxIsHeldThroughLiftGravityAndShake) {
   EXPECT_TRUE(r.held_after_shake);
   EXPECT_GT(r.object_lift_m, 0.13);
   EXPECT_LT(r.slip_m, 0.01);
+}
+
+// A trial whose simulation leaves its bounds ends there with the reason: a box started 2 cm inside the table is
+// pushed out violently (penetration); a bound no resting object meets (scene distance 1 mm) fails at once. The
+// phases after the failure did not run and nothing counts as held.
+TEST(Trial, PhysicsOutOfBoundsEndsTheTrialWithItsReason) {
+  auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
+  const TrialGrasp g = testing::top_grasp(*robot, 0.10);
+  const ObjectModel box = box_object({0.025, 0.04, 0.05});
+  {
+    WorldModelOptions opt;
+    opt.base_mode = BaseMode::floating;
+    opt.object_friction = 0.5;
+    testing::place_on_test_table(opt, box);
+    opt.X_WO.translation().z() -= 0.02;
+    opt.rest_tolerance_m = 0.05;
+    const auto model = std::make_shared<const WorldModel>(make_world_model(robot, box, opt));
+    WorldStart start;
+    start.X_WB0 = model->X_WO0 * g.X_OP;
+    start.X_WB0.translation() += Eigen::Vector3d(0, 0, 0.06);
+    const TrialResult r = run_trial(model, start, g, TrialSettings{});
+    ASSERT_TRUE(r.physics_failure.has_value());
+    EXPECT_EQ(r.physics_failure->reason, "penetration");
+    EXPECT_EQ(r.physics_failure->phase, "settle");
+    EXPECT_GT(r.physics_failure->value, 0.01);
+    EXPECT_NEAR(r.physics_failure->time_s, model->physics.time_step_s, 1e-12);
+    EXPECT_FALSE(r.held_after_lift || r.held_after_gravity || r.held_after_shake);
+    EXPECT_EQ(r.steps, 1);
+    ASSERT_EQ(r.phases.size(), 4u);
+    for (const PhaseObservation& p : r.phases) EXPECT_FALSE(p.ran || p.held) << p.name;
+  }
+  const FloatingWorld w = floating_world(robot, box, 0.5, g);
+  TrialSettings ts;
+  ts.failure_scene_distance_m = 0.001;
+  const TrialResult r = run_trial(w.model, w.start, g, ts);
+  ASSERT_TRUE(r.physics_failure.has_value());
+  EXPECT_EQ(r.physics_failure->reason, "out_of_scene");
+  EXPECT_FALSE(r.held_after_shake);
+  // The same grasp within the default bounds is held, with no failure.
+  const TrialResult ok = run_trial(w.model, w.start, g, TrialSettings{});
+  EXPECT_FALSE(ok.physics_failure.has_value());
+  EXPECT_TRUE(ok.held_after_shake);
 }
 
 // The grip holds the box where it was closed on when the table goes away (the fingers close along their opening
@@ -178,8 +219,7 @@ TEST(Trial, TrialsFromOneModelStartFromTheirOwnStarts) {
   const testing::TestHandJoints j = testing::test_hand_joints(*robot);
   WorldModelOptions opt;
   opt.base_mode = BaseMode::floating;
-  opt.table.top_center_W = Eigen::Vector3d(0.6, 0, 0.0);
-  opt.object_xy_W = Eigen::Vector2d(0.6, 0.0);
+  testing::place_on_test_table(opt, box_object({0.025, 0.04, 0.05}));
   opt.locked_joints = spread_joints(testing::top_grasp(*robot, 0.10), *robot);
   ASSERT_EQ(opt.locked_joints, (std::vector<int>{j.f1_spread, j.f2_spread}));
   const auto model = std::make_shared<const WorldModel>(make_world_model(robot, box_object({0.025, 0.04, 0.05}), opt));

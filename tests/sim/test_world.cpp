@@ -21,11 +21,11 @@ ObjectModel box_object(const Eigen::Vector3d& half, double mass = 0.3, double mu
   return o;
 }
 
+// For the box of half extents {0.025, 0.04, 0.05} every test here uses.
 WorldModelOptions floating_options() {
   WorldModelOptions opt;
   opt.base_mode = BaseMode::floating;
-  opt.table.top_center_W = Eigen::Vector3d(0.6, 0, 0.0);
-  opt.object_xy_W = Eigen::Vector2d(0.6, 0.0);
+  testing::place_on_test_table(opt, box_object({0.025, 0.04, 0.05}));
   return opt;
 }
 

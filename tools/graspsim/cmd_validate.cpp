@@ -1,6 +1,7 @@
 // graspsim validate SCENARIO|OBJECT: plans grasps, executes each in Bullet, and compares the planner's
 // force-closure prediction with what physics shows (pipeline/validate.hpp). Writes DIR/results.jsonl (one trial
 // per line, in trial order) and DIR/summary.json (keys in pipeline/validate_json.hpp are a contract).
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
@@ -21,6 +22,9 @@ int run_validate(const ValidateArgs& a) {
   if (a.out.empty()) throw InputError("", "validate needs --out DIR");
   const pipeline::ValidateRun run = pipeline::run_validate(a.request);
   pipeline::write_validate_outputs(run, a.out);
+  // The outputs are written either way; the line makes sure nobody reads a failed simulation as a result.
+  if (const std::string failures = pipeline::physics_failure_summary(run); !failures.empty())
+    std::fprintf(stderr, "graspsim: warning: %s\n", failures.c_str());
   return 0;
 }
 

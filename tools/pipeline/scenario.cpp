@@ -135,7 +135,7 @@ Scenario load_scenario(const std::string& path) {
     TrialSettings& ts = s.trial;
     check_keys(t, {"grip_effort_fraction", "touch_effort_fraction", "balanced_grip", "squeeze", "lift", "hold",
                    "gravity_test", "gravity_phase", "shake_test", "shake", "drop", "approach", "home_to_pregrasp",
-                   "close_speed", "settle"},
+                   "close_speed", "settle", "physics_failure"},
                "test", path);
     if (t["grip_effort_fraction"]) ts.grip_effort_fraction = positive(t["grip_effort_fraction"], "grip_effort_fraction", path);
     if (t["touch_effort_fraction"])
@@ -167,6 +167,13 @@ Scenario load_scenario(const std::string& path) {
       if (d["distance"]) ts.drop_distance_m = positive(d["distance"], "distance", path);
       if (d["rotation_deg"]) ts.drop_rotation_deg = positive(d["rotation_deg"], "rotation_deg", path);
       if (d["min_hand_links"]) ts.min_hand_links = get<int>(d["min_hand_links"], "min_hand_links", path);
+    }
+    if (const YAML::Node f = t["physics_failure"]) {
+      check_keys(f, {"penetration", "object_speed", "below_table", "scene_distance"}, "test.physics_failure", path);
+      if (f["penetration"]) ts.failure_penetration_m = positive(f["penetration"], "penetration", path);
+      if (f["object_speed"]) ts.failure_object_speed_mps = positive(f["object_speed"], "object_speed", path);
+      if (f["below_table"]) ts.failure_below_table_m = positive(f["below_table"], "below_table", path);
+      if (f["scene_distance"]) ts.failure_scene_distance_m = positive(f["scene_distance"], "scene_distance", path);
     }
   }
   return s;

@@ -25,6 +25,7 @@
 //     gravity_phase: 1.0          # s per direction; gravity_test: true
 //     shake: {translation: 0.03, translation_hz: 2.0, rotation_deg: 15, rotation_hz: 1.0, cycles: 1}
 //     drop: {distance: 0.02, rotation_deg: 15, min_hand_links: 2}
+//     physics_failure: {penetration: 0.01, object_speed: 4.0, below_table: 0.05, scene_distance: 1.0}  # m, m/s
 // Unknown keys are errors (a typo must not silently change an experiment).
 #include <Eigen/Core>
 #include <optional>

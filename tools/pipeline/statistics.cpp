@@ -27,6 +27,10 @@ ValidateStatistics validate_statistics(std::span<const TrialRecord> records) {
   ValidateStatistics s;
   s.trials = static_cast<int>(records.size());
   for (const TrialRecord& r : records) {
+    if (r.physics_failure) {
+      ++s.physics_failures;
+      continue;
+    }
     count(s.confusion, r.force_closure, r.held);
     count(s.by_type[r.type], r.force_closure, r.held);
     if (!r.force_closure) continue;

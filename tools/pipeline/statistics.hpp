@@ -20,6 +20,7 @@ struct TrialRecord {
   bool J_unbounded = false;
   std::optional<double> epsilon;   // force closure only
   bool held = false;               // observed: held after the shake
+  bool physics_failure = false;    // the trial left the simulation's bounds: counted apart, compared with nothing
 };
 
 struct Confusion {
@@ -41,16 +42,19 @@ std::vector<SuccessBin> j_bins();
 std::vector<SuccessBin> epsilon_bins();
 
 struct ValidateStatistics {
-  int trials = 0;
+  int trials = 0;            // every trial, physics failures included
+  int physics_failures = 0;  // trials that ended in a physics failure: in no matrix, bin or rate below
   Confusion confusion;
   std::map<GraspType, Confusion> by_type;  // only the types that ran
   // Force-closure trials only: by J (bounded J), those with J unbounded, and by epsilon.
   std::vector<SuccessBin> by_J = j_bins();
   SuccessBin J_unbounded;
   std::vector<SuccessBin> by_epsilon = epsilon_bins();
-  // (fc held + non-fc dropped) / trials; nullopt without trials.
+  int compared() const { return trials - physics_failures; }  // trials whose physics says something
+  // (fc held + non-fc dropped) / compared trials; nullopt without any.
   std::optional<double> agreement_rate() const {
-    return trials ? std::optional<double>(double(confusion.fc_held + confusion.nfc_dropped) / trials) : std::nullopt;
+    return compared() ? std::optional<double>(double(confusion.fc_held + confusion.nfc_dropped) / compared())
+                      : std::nullopt;
   }
 };
 

@@ -21,10 +21,9 @@ TrialWorld make_trial_world(const RobotDescription& desc, const ObjectModel& obj
   wopt.base_mode = floating ? BaseMode::floating : BaseMode::fixed;
   wopt.floating_root_link = floating ? hand_root_link(desc) : -1;
   wopt.hand_links = subtree_links(desc.model, hand_root_link(desc));
-  wopt.R_WO = X_WO.linear();
-  wopt.object_xy_W = X_WO.translation().head<2>();
-  wopt.table.top_center_W = Eigen::Vector3d(placement.table_center_xy_W.x(), placement.table_center_xy_W.y(), placement.table_top_z);
-  wopt.table.half_extents = placement.table_half_extents;
+  // The scene as placed for the planner and the grasp pose solver; the simulator checks that it rests.
+  wopt.X_WO = X_WO;
+  wopt.table = placement;
   wopt.physics = physics;
   wopt.object_friction = mu;
   // One decomposition of the object for every trial's world.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
+#include <string>
 #include <thread>
 
 #include "objects/error.hpp"
@@ -72,9 +74,23 @@ std::vector<TrialRecord> trial_records(const ValidatePlan& plan, const std::vect
   for (std::size_t i = 0; i < plan.trials.size(); ++i) {
     const TrialJob& t = plan.trials[i];
     records.push_back({t.candidate.type, t.quality.force_closure, t.quality.J, t.quality.J_unbounded,
-                       t.quality.epsilon, runs[i].result.held_after_shake});
+                       t.quality.epsilon, runs[i].result.held_after_shake,
+                       runs[i].result.physics_failure.has_value()});
   }
   return records;
+}
+
+std::string physics_failure_summary(const ValidateRun& run) {
+  std::map<std::string, int> by_reason;  // sorted, so the line is the same on every run
+  int n = 0;
+  for (const TrialRun& r : run.runs)
+    if (r.result.physics_failure) ++n, ++by_reason[r.result.physics_failure->reason];
+  if (n == 0) return "";
+  std::string reasons;
+  for (const auto& [reason, count] : by_reason)
+    reasons += (reasons.empty() ? "" : ", ") + reason + " " + std::to_string(count);
+  return std::to_string(n) + " of " + std::to_string(run.runs.size()) + " trials ended in a physics failure (" +
+         reasons + "); they are left out of the statistics (physics_failure in results.jsonl)";
 }
 
 void write_validate_outputs(const ValidateRun& run, const std::string& dir) {

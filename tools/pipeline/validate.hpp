@@ -50,6 +50,10 @@ ValidateRun run_validate(const ValidateRequest& request);
 // The statistics' input: one record per trial of the run.
 std::vector<TrialRecord> trial_records(const ValidatePlan& plan, const std::vector<TrialRun>& runs);
 
+// A one-line account of the run's physics failures ("2 of 6 trials ended in a physics failure (penetration 1,
+// object_speed 1): ..."), empty when there were none.
+std::string physics_failure_summary(const ValidateRun& run);
+
 // Writes DIR/results.jsonl and DIR/summary.json (creating DIR), each atomically.
 void write_validate_outputs(const ValidateRun& run, const std::string& dir);
 

@@ -42,7 +42,20 @@ json trial_settings_json(const TrialSettings& t, double pregrasp_backoff_m) {
           {"shake_cycles", t.shake_cycles}, {"drop_distance_m", t.drop_distance_m},
           {"drop_rotation_deg", t.drop_rotation_deg}, {"min_hand_links", t.min_hand_links},
           {"approach_s", t.approach_s}, {"pregrasp_backoff_m", pregrasp_backoff_m},
-          {"home_to_pregrasp_s", t.home_to_pregrasp_s}};
+          {"home_to_pregrasp_s", t.home_to_pregrasp_s},
+          {"physics_failure",
+           {{"penetration_m", t.failure_penetration_m}, {"object_speed_mps", t.failure_object_speed_mps},
+            {"below_table_m", t.failure_below_table_m}, {"scene_distance_m", t.failure_scene_distance_m}}}};
+}
+
+json physics_failure_json(const PhysicsFailure& f) {
+  return {{"reason", f.reason}, {"phase", f.phase}, {"time_s", f.time_s}, {"value", number_or_null(f.value)},
+          {"limit", f.limit}};
+}
+
+// "held", "dropped", or "physics_failure" (the trial says nothing about the grasp).
+const char* outcome(const TrialResult& r) {
+  return r.physics_failure ? "physics_failure" : r.held_after_shake ? "held" : "dropped";
 }
 
 json confusion_json(const Confusion& c) {
@@ -82,7 +95,7 @@ json trial_json(const ValidateRun& run, std::size_t i) {
                       {"rotation_deg", p.rotation_deg}, {"contact_points", p.contact_points},
                       {"hand_links_touching", p.hand_links_touching}, {"contact_force_n", p.contact_force_n},
                       {"max_penetration_m", p.max_penetration_m}, {"end_time_s", p.end_time_s}});
-  return {
+  json record = {
       {"trial", i},
       {"scenario", run.scenario.name},
       {"object", run.object_name},
@@ -99,11 +112,14 @@ json trial_json(const ValidateRun& run, std::size_t i) {
         {"drop_time_s", r.drop_time_s < 0 ? json(nullptr) : json(r.drop_time_s)},
         {"object_lift_m", r.object_lift_m}, {"phases", phases},
         {"physics_trouble", {{"nan_steps", r.health.nan_steps}, {"deep_penetration_steps", r.health.deep_penetration_steps}}}}},
-      {"agrees", fc == held},
+      {"agrees", r.physics_failure ? json(nullptr) : json(fc == held)},  // null: physics says nothing
       {"sim_time_s", r.sim_time_s},
       {"steps", r.steps},
       {"wall_time_s", run.runs[i].wall_s},
-      {"seed", t.seed}};
+      {"seed", t.seed},
+      {"outcome", outcome(r)}};
+  if (r.physics_failure) record["physics_failure"] = physics_failure_json(*r.physics_failure);
+  return record;
 }
 
 std::string results_jsonl(const ValidateRun& run) {
@@ -124,6 +140,13 @@ json summary_json(const ValidateRun& run, double wall_s) {
   }
   json by_type = json::object();  // grasp type -> its confusion matrix
   for (const auto& [type, confusion] : stats.by_type) by_type[std::string(to_string(type))] = confusion_json(confusion);
+  json failures = json::array();  // the physics failures, in trial order
+  for (std::size_t i = 0; i < run.runs.size(); ++i)
+    if (const auto& f = run.runs[i].result.physics_failure) {
+      json entry = physics_failure_json(*f);
+      entry["trial"] = i;
+      failures.push_back(entry);
+    }
   json j_success = bins_json(stats.by_J);
   j_success.push_back({{"J_unbounded", true}, {"trials", stats.J_unbounded.trials}, {"held", stats.J_unbounded.held},
                        {"success_rate", optional_rate(stats.J_unbounded.success_rate())}});
@@ -137,6 +160,9 @@ json summary_json(const ValidateRun& run, double wall_s) {
       {"friction", run.friction},
       {"seed", sc.seed},
       {"trials", stats.trials},
+      {"trials_compared", stats.compared()},
+      {"physics_failures", stats.physics_failures},
+      {"physics_failure_trials", failures},
       {"requested", {{"grasps", sc.grasps * plan.groups},
                      {"accepted", plan.accepted_wanted * plan.groups},
                      {"rejected", plan.rejected_wanted * plan.groups},

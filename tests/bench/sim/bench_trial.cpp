@@ -71,9 +71,8 @@ Setup make_setup(bool floating) {
   wopt.base_mode = floating ? BaseMode::floating : BaseMode::fixed;
   wopt.floating_root_link = floating ? hand_root : -1;
   wopt.hand_links = subtree_links(s.desc.model, hand_root);
-  wopt.object_xy_W = X_WO.translation().head<2>();
-  wopt.table.top_center_W = Eigen::Vector3d(placement.table_center_xy_W.x(), placement.table_center_xy_W.y(), placement.table_top_z);
-  wopt.table.half_extents = placement.table_half_extents;
+  wopt.X_WO = X_WO;
+  wopt.table = placement;
   if (wopt.physics.lock_spread_joints) wopt.locked_joints = spread_joints(g, s.desc.model);  // as validate
   auto model = std::make_shared<WorldModel>(make_world_model(std::make_shared<RobotModel>(s.desc.model), s.object, wopt));
   s.start.q = pose.q;
