@@ -108,7 +108,7 @@ Scenario load_scenario(const std::string& path) {
     TrialSettings& ts = s.trial;
     r.allow_keys(t, {"grip_effort_fraction", "touch_effort_fraction", "balanced_grip", "squeeze", "lift", "hold",
                      "gravity_test", "gravity_phase", "shake_test", "shake", "drop", "approach", "home_to_pregrasp",
-                     "close_speed", "settle"},
+                     "close_speed", "settle", "physics_failure"},
                  "test");
     if (t["grip_effort_fraction"]) ts.grip_effort_fraction = r.positive(t["grip_effort_fraction"], "grip_effort_fraction");
     if (t["touch_effort_fraction"])
@@ -124,6 +124,13 @@ Scenario load_scenario(const std::string& path) {
     if (t["home_to_pregrasp"]) ts.home_to_pregrasp_s = r.positive(t["home_to_pregrasp"], "home_to_pregrasp");
     if (t["close_speed"]) ts.close_speed_rad_s = r.positive(t["close_speed"], "close_speed");
     if (t["settle"]) ts.settle_s = r.non_negative(t["settle"], "settle");
+    if (const YAML::Node f = t["physics_failure"]) {
+      r.allow_keys(f, {"penetration", "object_speed", "below_table", "scene_distance"}, "test.physics_failure");
+      if (f["penetration"]) ts.failure_penetration_m = r.positive(f["penetration"], "penetration");
+      if (f["object_speed"]) ts.failure_object_speed_mps = r.positive(f["object_speed"], "object_speed");
+      if (f["below_table"]) ts.failure_below_table_m = r.positive(f["below_table"], "below_table");
+      if (f["scene_distance"]) ts.failure_scene_distance_m = r.positive(f["scene_distance"], "scene_distance");
+    }
     if (const YAML::Node sh = t["shake"]) {
       r.allow_keys(sh, {"translation", "translation_hz", "rotation_deg", "rotation_hz", "cycles"}, "test.shake");
       if (sh["translation"]) ts.shake_translation_m = r.non_negative(sh["translation"], "translation");
