@@ -38,6 +38,9 @@ find_package(PkgConfig REQUIRED)
 # translation unit that sees a Bullet header must share (float headers + double libraries segfault).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_library(BULLET_HACD_LIBRARY NAMES HACD-float64 REQUIRED)
+# GLPK (libglpk-dev) has no CMake or pkg-config file: the planner's force-limited LPs use its C API.
+find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
+find_library(GLPK_LIBRARY NAMES glpk REQUIRED)
 
 # Every folder's headers are included as "folder/header.hpp" from the project root.
 set(GRASPSIM_INCLUDE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -13,6 +13,7 @@ add_library(graspsim_planner
   ray_shooting.cpp
   hull.cpp
   fast_hull.cpp
+  force_limited.cpp
   # taxonomy, preformed grasps and the planning loop (paper section 3)
   taxonomy.cpp
   preformed_grasp.cpp
@@ -23,4 +24,5 @@ add_library(graspsim::planner ALIAS graspsim_planner)
 target_include_directories(graspsim_planner PUBLIC ${GRASPSIM_INCLUDE_ROOT})
 target_link_libraries(graspsim_planner
   PUBLIC graspsim_objects Eigen3::Eigen
-  PRIVATE graspsim_warnings Qhull::qhull_r yaml-cpp)
+  PRIVATE graspsim_warnings Qhull::qhull_r yaml-cpp ${GLPK_LIBRARY})
+target_include_directories(graspsim_planner SYSTEM PRIVATE ${GLPK_INCLUDE_DIR})

@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
-  libeigen3-dev libassimp-dev libembree-dev libtbb-dev libqhull-dev
+  libeigen3-dev libassimp-dev libembree-dev libtbb-dev libqhull-dev libglpk-dev
   liburdfdom-dev libtinyxml-dev
   libbullet-dev libbullet-extras-dev
   libosmesa6-dev libpng-dev
