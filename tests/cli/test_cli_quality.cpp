@@ -245,5 +245,95 @@ TEST_F(CliQuality, BadInputIsReportedWithFileLineAndKey) {
   EXPECT_NE(missing.err.find("absent.json: cannot open file"), std::string::npos) << missing.err;
 }
 
+// Force-limited keys: two opposed fingertips on a box (normals +-x through the centre), mu 0.5, limit F = 10 N,
+// the weight of 0.3 kg along a face (z) and along the normal (x): s = 2 mu F / (m g) and F / (m g).
+json opposed_pair_case() {
+  return {{"contacts", {contact_json({-0.03, 0, 0}, {1, 0, 0}), contact_json({0.03, 0, 0}, {-1, 0, 0})}},
+          {"torque_scale", 0.03}};
+}
+
+TEST_F(CliQuality, ForceLimitedKeysGiveTheResistedScales) {
+  const double mg = 0.3 * 9.81, mu = 0.6, F = 10;
+  json c = opposed_pair_case();
+  for (json& k : c["contacts"]) k["friction"] = mu;
+  c["max_normal_force"] = F;
+  c["test_wrenches"] = {{0, 0, -mg, 0, 0, 0}, {mg, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 0, 0}};
+  const Outcome r = run(write("pair.json", c.dump()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json result = json::parse(r.out);
+  EXPECT_EQ(keys(result), (std::set<std::string>{"force_closure", "rank", "wrench_count", "PO", "resisted_scale",
+                                                 "min_resisted_scale", "resisted_unbounded", "weak_direction"}));
+  ASSERT_EQ(result["resisted_scale"].size(), 3u);
+  EXPECT_NEAR(result["resisted_scale"][0].get<double>(), 2 * mu * F / mg, 1e-9);
+  EXPECT_NEAR(result["resisted_scale"][1].get<double>(), F / mg, 1e-9);
+  EXPECT_TRUE(result["resisted_scale"][2].is_null());
+  EXPECT_EQ(result["resisted_unbounded"], true);
+  EXPECT_NEAR(result["min_resisted_scale"].get<double>(), F / mg, 1e-9);
+  // Rank 5: the torque about the finger axis, in torque_scale'd coordinates like PO.
+  const json& u = result["weak_direction"];
+  ASSERT_EQ(u.size(), 6u);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(u[i].get<double>(), i == 3 ? 1.0 : 0.0, 1e-9) << i;
+
+  // Per-contact limits win over the case's; doubling them doubles s; the weak direction is not resisted.
+  c["contacts"][0]["max_normal_force"] = 2 * F;
+  c["contacts"][1]["max_normal_force"] = 2 * F;
+  c["test_wrenches"] = {{0, 0, -mg, 0, 0, 0}, {0, 0, 0, 0.03, 0, 0}};
+  const json doubled = json::parse(run(write("doubled.json", c.dump())).out);
+  EXPECT_NEAR(doubled["resisted_scale"][0].get<double>(), 4 * mu * F / mg, 1e-9);
+  EXPECT_NEAR(doubled["resisted_scale"][1].get<double>(), 0.0, 1e-9);
+  EXPECT_FALSE(doubled.contains("resisted_unbounded"));
+}
+
+TEST_F(CliQuality, ForceClosureWithLimitsHasNoWeakDirectionAndOldKeysAreUnchanged) {
+  json c = pinch_case(0.0, 0.5);
+  const Outcome plain = run(write("plain.json", c.dump()));
+  c["max_normal_force"] = 5;
+  c["test_wrenches"] = {{0, 0, -1, 0, 0, 0}};
+  const Outcome limited = run(write("limited.json", c.dump()));
+  ASSERT_EQ(limited.status, 0) << limited.err;
+  json a = json::parse(plain.out), b = json::parse(limited.out);
+  EXPECT_FALSE(b.contains("weak_direction"));
+  EXPECT_GT(b["resisted_scale"][0].get<double>(), 0.0);
+  for (const char* key : {"resisted_scale", "min_resisted_scale"}) b.erase(key);
+  EXPECT_EQ(a, b);
+}
+
+TEST_F(CliQuality, BadForceLimitsAreReportedWithTheKeyPath) {
+  struct Bad {
+    std::string text, message;
+  };
+  json pair = opposed_pair_case();
+  auto with = [&](const char* key, json value) {
+    json c = pair;
+    c[key] = value;
+    return c;
+  };
+  json per_contact = pair;
+  per_contact["contacts"][0]["max_normal_force"] = 3;
+  json negative_contact = pair;
+  negative_contact["max_normal_force"] = 1;
+  negative_contact["contacts"][1]["max_normal_force"] = -2;
+  json wrench_case = {{"wrenches", {{1, 0, 0, 0, 0, 0}}}, {"max_normal_force", 1}};
+  const std::vector<Bad> bad = {
+      {with("max_normal_force", -1).dump(), "max_normal_force: must be >= 0"},
+      {with("max_normal_force", "ten").dump(), "max_normal_force: expected a number"},
+      {with("test_wrenches", json::array({{1, 0, 0, 0, 0, 0}})).dump(), "test_wrenches: needs \"max_normal_force\""},
+      {[&] { json c = with("max_normal_force", 1); c["test_wrenches"] = {{1, 0, 0}}; return c.dump(); }(),
+       "test_wrenches[0]: expected 6 numbers, got 3"},
+      {[&] { json c = with("max_normal_force", 1); c["test_wrenches"] = 5; return c.dump(); }(),
+       "test_wrenches: expected an array"},
+      {per_contact.dump(), "contacts[1]: missing \"max_normal_force\""},
+      {negative_contact.dump(), "contacts[1].max_normal_force: must be >= 0"},
+      {wrench_case.dump(), "max_normal_force: needs \"contacts\""},
+  };
+  for (const Bad& b : bad) {
+    const std::string path = write("bad.json", b.text);
+    const Outcome r = run(path);
+    EXPECT_EQ(r.status, 2) << b.text;
+    EXPECT_NE(r.err.find("bad.json:1: " + b.message), std::string::npos) << "got: " << r.err;
+  }
+  // A non-finite limit cannot be written in JSON (1e999 fails in the JSON reader itself, before any key).
+}
+
 }  // namespace
 }  // namespace graspsim

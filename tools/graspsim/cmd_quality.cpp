@@ -5,9 +5,13 @@
 //          | {"wrenches":[[fx,fy,fz,tx,ty,tz], ...]}
 //   result = {"force_closure", "rank", "wrench_count", "PO", "PQ" (when the hull exists), "J" and "epsilon"
 //             (force closure only; "J": null with "J_unbounded": true when P == O)}
+//   A contacts case may add "max_normal_force" (case-wide or per contact, N) and "test_wrenches" ([f, t] in N
+//   and N m about center): the result adds "resisted_scale", "min_resisted_scale", "resisted_unbounded" and,
+//   when not force closure, "weak_direction" (planner/force_limited.hpp).
 // FILE ("-" = stdin) holds one case (one result is printed) or an array of cases (an array, same order).
 // Unknown keys are ignored. Cases are read and evaluated in pipeline/quality_cases.hpp, in parallel; the output
 // does not depend on --jobs.
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,6 +23,32 @@ namespace graspsim::cli {
 namespace {
 
 using nlohmann::json;
+
+// The force-limited keys, only for cases that asked for them: "resisted_scale" (one per test wrench; null for a
+// zero wrench, unbounded, with "resisted_unbounded": true), "min_resisted_scale" (null when every entry is), and
+// "weak_direction" for a non-force-closure case.
+void add_force_limited(json& r, const pipeline::ForceLimitedCase& c, const pipeline::ForceLimitedResult& f) {
+  if (!c.test_wrenches.empty()) {
+    json scales = json::array();
+    bool unbounded = false;
+    for (double s : f.resisted_scale) {
+      if (std::isinf(s)) {
+        scales.push_back(nullptr);
+        unbounded = true;
+      } else {
+        scales.push_back(s);
+      }
+    }
+    r["resisted_scale"] = scales;
+    const double m = min_resisted_scale(f.resisted_scale);
+    r["min_resisted_scale"] = std::isinf(m) ? json(nullptr) : json(m);
+    if (unbounded) r["resisted_unbounded"] = true;
+  }
+  if (f.weak_direction) {
+    const Wrench& u = *f.weak_direction;
+    r["weak_direction"] = {u[0], u[1], u[2], u[3], u[4], u[5]};
+  }
+}
 
 json result_json(const Quality& q) {
   json r = {{"force_closure", q.force_closure}, {"rank", q.rank}, {"wrench_count", q.wrench_count}, {"PO", q.PO}};
@@ -38,12 +68,18 @@ json result_json(const Quality& q) {
 int run_quality(const std::string& path, const std::string& out_path, int jobs) {
   const pipeline::QualityCases cases = pipeline::read_quality_cases(read_text(path), path);
   const std::vector<Quality> results = pipeline::evaluate_quality_cases(cases.cases, jobs);
+  const auto limited = pipeline::evaluate_force_limited_cases(cases.force_limited, cases.cases, results, jobs);
+  auto result = [&](std::size_t i) {
+    json r = result_json(results[i]);
+    if (limited[i]) add_force_limited(r, *cases.force_limited[i], *limited[i]);
+    return r;
+  };
   if (!cases.batch) {
-    write_json(result_json(results[0]), out_path);
+    write_json(result(0), out_path);
     return 0;
   }
   json out = json::array();
-  for (const Quality& q : results) out.push_back(result_json(q));
+  for (std::size_t i = 0; i < results.size(); ++i) out.push_back(result(i));
   write_json(out, out_path);
   return 0;
 }

@@ -14,6 +14,7 @@ add_library(graspsim_pipeline
   plan.cpp
   ik_self_test.cpp
   quality_cases.cpp
+  force_limited_cases.cpp
 )
 add_library(graspsim::pipeline ALIAS graspsim_pipeline)
 target_include_directories(graspsim_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/tools ${GRASPSIM_INCLUDE_ROOT})

@@ -150,12 +150,14 @@ class CaseReader {
     return v;
   }
 
-  // Returns the primitive wrenches of the case.
-  Eigen::Matrix<double, 6, Eigen::Dynamic> wrenches(const json& c) const {
+  // Returns the primitive wrenches of the case; its force-limited keys, if any, go to force_limited.
+  Eigen::Matrix<double, 6, Eigen::Dynamic> wrenches(const json& c, std::optional<ForceLimitedCase>& force_limited) const {
     if (!c.is_object()) fail({}, "a case must be an object with \"contacts\" or \"wrenches\"");
     const bool has_contacts = c.contains("contacts"), has_wrenches = c.contains("wrenches");
     if (has_contacts == has_wrenches) fail({}, "a case needs exactly one of \"contacts\" and \"wrenches\"");
     if (has_wrenches) {
+      for (const char* key : {"max_normal_force", "test_wrenches"})
+        if (c.contains(key)) fail({key}, "needs \"contacts\" (force limits apply to contacts, not to wrenches)");
       const json& list = c["wrenches"];
       if (!list.is_array()) fail({"wrenches"}, "expected an array of wrenches [fx,fy,fz,tx,ty,tz]");
       if (list.empty()) fail({"wrenches"}, "needs at least 1 wrench");
@@ -214,7 +216,46 @@ class CaseReader {
           fail({"contacts", k, "torsional_friction"}, "must be >= 0, got " + item["torsional_friction"].dump());
       }
     }
+    force_limited = force_limits(c, contacts, settings);
     return primitive_wrenches(contacts, settings);
+  }
+
+  // "max_normal_force" (a number for every contact, or a key of each contact, which wins) and "test_wrenches"
+  // ([fx,fy,fz,tx,ty,tz] about center, physical units). nullopt when the case has neither.
+  std::optional<ForceLimitedCase> force_limits(const json& c, const std::vector<Contact>& contacts,
+                                               const WrenchSettings& settings) const {
+    const json& list = c["contacts"];
+    bool any_limit = c.contains("max_normal_force");
+    for (const json& item : list) any_limit = any_limit || item.contains("max_normal_force");
+    if (!any_limit) {
+      if (c.contains("test_wrenches")) fail({"test_wrenches"}, "needs \"max_normal_force\" (case or contacts)");
+      return std::nullopt;
+    }
+    auto limit = [&](const json& value, Where where) {
+      const double f = number(value, where);
+      if (f < 0.0) fail(where, "must be >= 0, got " + value.dump());
+      return f;
+    };
+    std::optional<double> shared;
+    if (c.contains("max_normal_force")) shared = limit(c["max_normal_force"], {"max_normal_force"});
+    ForceLimitedCase out;
+    out.contacts = contacts;
+    out.cone_edges = settings.cone_edges;
+    out.center = settings.center;
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      if (list[k].contains("max_normal_force"))
+        out.max_normal_force.push_back(limit(list[k]["max_normal_force"], {"contacts", k, "max_normal_force"}));
+      else if (shared)
+        out.max_normal_force.push_back(*shared);
+      else
+        fail({"contacts", k}, "missing \"max_normal_force\" (other contacts have one, the case none)");
+    }
+    if (c.contains("test_wrenches")) {
+      const json& tests = c["test_wrenches"];
+      if (!tests.is_array()) fail({"test_wrenches"}, "expected an array of wrenches [fx,fy,fz,tx,ty,tz]");
+      for (std::size_t j = 0; j < tests.size(); ++j) out.test_wrenches.push_back(vector(tests[j], 6, {"test_wrenches", j}));
+    }
+    return out;
   }
 
  private:
@@ -232,10 +273,12 @@ QualityCases read_quality_cases(const std::string& text, const std::string& path
   out.batch = document.is_array();
   if (out.batch) {
     out.cases.reserve(document.size());
+    out.force_limited.resize(document.size());
     for (std::size_t i = 0; i < document.size(); ++i)
-      out.cases.push_back(CaseReader(path, locator, i).wrenches(document[i]));
+      out.cases.push_back(CaseReader(path, locator, i).wrenches(document[i], out.force_limited[i]));
   } else {
-    out.cases.push_back(CaseReader(path, locator, std::nullopt).wrenches(document));
+    out.force_limited.resize(1);
+    out.cases.push_back(CaseReader(path, locator, std::nullopt).wrenches(document, out.force_limited[0]));
   }
   return out;
 }

@@ -8,10 +8,12 @@
 // object and are normalised here.
 // Evaluation runs on `jobs` threads; results land by index, so they do not depend on the thread count.
 #include <Eigen/Core>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "pipeline/force_limited_cases.hpp"
 #include "planner/quality.hpp"
 
 namespace graspsim::pipeline {
@@ -21,6 +23,8 @@ using WrenchMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic>;  // primitive wre
 struct QualityCases {
   bool batch = false;  // the document was an array (print an array of results)
   std::vector<WrenchMatrix> cases;
+  // Parallel to cases: the force-limited keys of a case ("max_normal_force", "test_wrenches"), if it has them.
+  std::vector<std::optional<ForceLimitedCase>> force_limited;
 };
 
 // Parses and checks the cases of a document (text read from path; path names it in errors). Sequential: the
