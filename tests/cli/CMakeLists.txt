@@ -6,3 +6,12 @@ graspsim_add_test(test_cli_validate SOURCES test_validate.cpp LIBS nlohmann_json
 foreach(test test_cli_plan test_cli_quality test_cmd_robot test_cli_validate)
   add_dependencies(${test} graspsim)
 endforeach()
+
+# Force-limited resisted scales against scipy's linprog on 200 random three-finger cases (1e-6 relative).
+find_program(GRASPSIM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(GRASPSIM_PYTHON3)
+  set(reference ${PROJECT_SOURCE_DIR}/tools/scripts/quality_reference.py)
+  add_test(NAME force_limited_reference
+           COMMAND sh -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \"$0\" \"$1\" generate --count 200 --seed 3 --force-limited --out $d/cases.json; \"$2\" quality $d/cases.json --out $d/ours.json; \"$0\" \"$1\" reference $d/cases.json --out $d/ref.json; \"$0\" \"$1\" compare $d/ours.json $d/ref.json"
+                   ${GRASPSIM_PYTHON3} ${reference} $<TARGET_FILE:graspsim>)
+endif()

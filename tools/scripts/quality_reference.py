@@ -4,6 +4,11 @@
   quality_reference.py generate --count N [--seed S] [--out cases.json]   random 3-finger cases (3 contacts x 8 edges)
   quality_reference.py reference CASES [--out ref.json]                   results computed from scipy's ConvexHull
   quality_reference.py compare OURS REF                                   agreement report; status 1 if they disagree
+  quality_reference.py generate --force-limited ...                        adds max_normal_force and 6 test_wrenches
+
+Force-limited cases (planner/force_limited.hpp): for each test wrench w (physical: N, N m about center, no
+torque_scale) the LP  max s  s.t.  sum alpha_ij [e_ij, (p_i - c) x e_ij] + s w = 0, sum_j alpha_ij <= f_max_i,
+alpha >= 0, s >= 0, solved with scipy.optimize.linprog (HiGHS); "resisted_scale" null for w = 0.
 
 Definitions (as in planner/quality.hpp): W = primitive wrenches (edge j of contact k: f = n + mu (cos t1 + sin t2),
 t1 = normalize(e x n) with e the least aligned axis, ties lowest; wrench [f, (p - center) x f / torque_scale]);
@@ -17,6 +22,7 @@ import sys
 import time
 
 import numpy as np
+from scipy.optimize import linprog
 from scipy.spatial import ConvexHull, QhullError
 
 TOLERANCE = 1e-9  # relative, as QualityOptions' rank and closure tolerances
@@ -53,6 +59,46 @@ def case_wrenches(case):
     return np.array(columns).T
 
 
+def physical_wrenches(case):
+    """Cone edge wrenches in N and N m about center (torque_scale 1), and the contact of each column."""
+    physical = dict(case, torque_scale=1.0)
+    m = int(case.get("cone_edges", 8))
+    return case_wrenches(physical), np.repeat(np.arange(len(case["contacts"])), m)
+
+
+def case_limits(case):
+    shared = case.get("max_normal_force")
+    return np.array([float(c.get("max_normal_force", shared)) for c in case["contacts"]])
+
+
+def resisted_scale(W, owner, limits, w):
+    w = np.asarray(w, dtype=float)
+    if not np.any(w):
+        return None
+    n = W.shape[1]
+    a_eq = np.hstack([W, w.reshape(6, 1)])
+    a_ub = np.zeros((len(limits), n + 1))
+    a_ub[owner, np.arange(n)] = 1.0
+    cost = np.zeros(n + 1)
+    cost[-1] = -1.0
+    res = linprog(cost, A_ub=a_ub, b_ub=limits, A_eq=a_eq, b_eq=np.zeros(6), bounds=(0, None), method="highs")
+    if res.status != 0:
+        raise SystemExit(f"quality_reference.py: linprog failed: {res.message}")
+    return float(res.x[-1])
+
+
+def evaluate_case(case):
+    result = evaluate(case_wrenches(case))
+    if "test_wrenches" in case:
+        W, owner = physical_wrenches(case)
+        limits = case_limits(case)
+        scales = [resisted_scale(W, owner, limits, w) for w in case["test_wrenches"]]
+        result["resisted_scale"] = scales
+        finite = [x for x in scales if x is not None]
+        result["min_resisted_scale"] = min(finite) if finite else None
+    return result
+
+
 def evaluate(W):
     s = np.linalg.svd(W, compute_uv=False)
     rank = int(np.sum(s > TOLERANCE * s[0])) if s[0] > 0 else 0
@@ -81,6 +127,17 @@ def evaluate(W):
     if PQ > PO + TOLERANCE * size:
         result.update({"force_closure": True, "J": (PQ - PO) / PO, "epsilon": epsilon})
     return result
+
+
+def add_force_limits(cases, seed):
+    """Per-contact limits in [1, 20] N and six test wrenches: forces up to 5 N, torques up to 0.1 N m."""
+    rng = np.random.default_rng(seed + 1000003)
+    for case in cases:
+        for contact in case["contacts"]:
+            contact["max_normal_force"] = float(rng.uniform(1.0, 20.0))
+        case["test_wrenches"] = [list(np.concatenate([rng.uniform(-5, 5, 3), rng.uniform(-0.1, 0.1, 3)]))
+                                 for _ in range(6)]
+    return cases
 
 
 def generate(count, seed):
@@ -128,7 +185,7 @@ def compare(ours, ref, rel=1e-6):
         print(f"different numbers of results: {len(ours)} vs {len(ref)}")
         return 1
     problems = 0
-    worst = {key: 0.0 for key in ("PO", "PQ", "J", "epsilon")}
+    worst = {key: 0.0 for key in ("PO", "PQ", "J", "epsilon", "resisted_scale")}
     closures = 0
     for i, (a, b) in enumerate(zip(ours, ref)):
         closures += bool(b["force_closure"])
@@ -143,7 +200,21 @@ def compare(ours, ref, rel=1e-6):
                 problems += 1
                 print(f"case {i}: force_closure {a['force_closure']} vs {b['force_closure']} (margin {margin:.3g})")
             continue
-        for key in worst:
+        if ("resisted_scale" in a) != ("resisted_scale" in b):
+            problems += 1
+            print(f"case {i}: resisted_scale present {'resisted_scale' in a} vs {'resisted_scale' in b}")
+        for j, (x, y) in enumerate(zip(a.get("resisted_scale", []), b.get("resisted_scale", []))):
+            if (x is None) != (y is None):
+                problems += 1
+                print(f"case {i}: resisted_scale[{j}] {x} vs {y}")
+            elif x is not None:
+                # Relative, or absolute for s near 0 (an unresisted wrench): 1e-6 either way.
+                error = abs(x - y) / max(abs(y), 1.0)
+                worst["resisted_scale"] = max(worst["resisted_scale"], error)
+                if error > rel:
+                    problems += 1
+                    print(f"case {i}: resisted_scale[{j}] {x!r} vs {y!r} (relative error {error:.3g})")
+        for key in ("PO", "PQ", "J", "epsilon"):
             x, y = a.get(key), b.get(key)
             if (x is None) != (y is None):
                 problems += 1
@@ -166,6 +237,7 @@ def main():
     g.add_argument("--count", type=int, default=10000)
     g.add_argument("--seed", type=int, default=1)
     g.add_argument("--out")
+    g.add_argument("--force-limited", action="store_true", help="add max_normal_force and test_wrenches")
     r = sub.add_parser("reference")
     r.add_argument("cases")
     r.add_argument("--out")
@@ -174,12 +246,13 @@ def main():
     c.add_argument("ref")
     args = parser.parse_args()
     if args.command == "generate":
-        dump(generate(args.count, args.seed), args.out)
+        cases = generate(args.count, args.seed)
+        dump(add_force_limits(cases, args.seed) if args.force_limited else cases, args.out)
     elif args.command == "reference":
         cases = load(args.cases)
         single = isinstance(cases, dict)
         start = time.perf_counter()
-        results = [evaluate(case_wrenches(c)) for c in ([cases] if single else cases)]
+        results = [evaluate_case(c) for c in ([cases] if single else cases)]
         elapsed = time.perf_counter() - start
         print(f"reference: {len(results)} cases in {elapsed:.3f} s ({1e6 * elapsed / max(len(results), 1):.1f} us "
               "per case, computation only)", file=sys.stderr)
