@@ -8,6 +8,7 @@
 
 #include "planner/contact.hpp"
 #include "planner/fast_hull.hpp"
+#include "planner/force_limited.hpp"
 #include "planner/hull.hpp"
 #include "planner/quality.hpp"
 #include "planner/ray_shooting.hpp"
@@ -66,6 +67,20 @@ void BM_QualityWithEpsilon(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_QualityWithEpsilon)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+// Force-limited quality: the resisted scale of 6 test wrenches (the weight along +-x, +-y, +-z of 0.3 kg), limits
+// 10 N, 3 contacts x 8 edges: one LP per wrench. Reported per grasp (6 LPs).
+void BM_ResistedScale6(benchmark::State& state) {
+  const auto& all = grasps();
+  std::vector<Wrench> tests;
+  for (int axis = 0; axis < 3; ++axis)
+    for (double sign : {1.0, -1.0}) tests.push_back(sign * 0.3 * 9.81 * Wrench::Unit(axis));
+  const std::vector<double> limits = {10, 10, 10};
+  std::size_t i = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(resisted_scales(all[i++ % all.size()], limits, tests, 8, kSettings.center));
+}
+BENCHMARK(BM_ResistedScale6)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 // The pieces: wrenches, the ray LP alone, the rank, and Qhull with various options.
 std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>> wrench_sets() {
