@@ -2,6 +2,7 @@
 // Errors for bad input. Every loader throws InputError naming the file (and line where known); the command line
 // prints "graspsim: error: <file>[:<line>]: <what>" and exits with status 2. Outcomes such as "no force-closure
 // grasp found" or "dropped" are values in results, never errors.
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -32,5 +33,12 @@ class InputError : public std::runtime_error {
   int line_;
   std::string detail_;
 };
+
+// A folder named where a file is expected is bad input; left to the readers it fails oddly (an ifstream opens a
+// folder and reports an enormous size).
+inline void reject_folder(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a folder, not a file");
+}
 
 }  // namespace graspsim

@@ -89,6 +89,7 @@ double signed_volume(const TriangleMesh& mesh) {
 TriangleMesh load_mesh(const std::string& path, const Eigen::Vector3d& scale) {
   if (!scale.allFinite() || (scale.array() == 0.0).any())
     throw InputError(path, "mesh scale must be finite and non-zero on every axis");
+  reject_folder(path);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "mesh file not found");
 

@@ -1,6 +1,7 @@
 #include "objects/object_model.hpp"
 
 #include <algorithm>
+#include <Eigen/Geometry>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -153,6 +154,16 @@ ObjectModel make_primitive_object(const Primitive& primitive, std::string name) 
 ObjectModel make_mesh_object(std::shared_ptr<const TriangleMesh> mesh, std::string name,
                              std::optional<PrimitiveKind> virtual_kind) {
   if (!mesh) throw std::invalid_argument("make_mesh_object: null mesh");
+  // A mesh without area (no triangles, or every vertex on one line) has no surface to grasp or fit.
+  double area = 0.0;
+  Eigen::AlignedBox3d box;
+  for (const Vector3d& v : mesh->vertices) box.extend(v);
+  for (const Eigen::Vector3i& t : mesh->triangles) {
+    const Vector3d& a = mesh->vertices[t[0]];
+    area += 0.5 * (mesh->vertices[t[1]] - a).cross(mesh->vertices[t[2]] - a).norm();
+  }
+  if (mesh->triangles.empty() || !(area > 1e-12 * box.diagonal().squaredNorm()))
+    throw InputError(mesh->source, "the mesh is degenerate (zero area / all vertices collinear)");
   ObjectModel object;
   object.name = std::move(name);
   object.source = mesh->source;

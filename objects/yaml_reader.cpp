@@ -9,6 +9,7 @@
 namespace graspsim {
 
 YAML::Node YamlReader::load(std::string_view not_found) const {
+  reject_folder(file_);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file_, ec)) throw InputError(file_, std::string(not_found));
   try {

@@ -95,6 +95,7 @@ Taxonomy parse_taxonomy(std::string_view yaml_text, const std::string& file) {
 }
 
 Taxonomy load_taxonomy(const std::string& path) {
+  reject_folder(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "cannot read taxonomy file");
   std::ostringstream text;

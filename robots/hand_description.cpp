@@ -1,8 +1,10 @@
 #include "robots/hand_description.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iterator>
 #include <optional>
 #include <set>
@@ -325,6 +327,23 @@ RobotDescription load_description(const std::string& path, const YAML::Node& roo
 
 RobotDescription load_robot_description(const std::string& path, const std::vector<std::string>& package_paths,
                                         const UrdfLoadOptions& urdf_options) {
+  reject_folder(path);
+  // A URDF where its description is wanted is an easy mistake; YAML's own message ("illegal map value") says
+  // nothing about it.
+  {
+    std::ifstream in(path, std::ios::binary);
+    std::string head(512, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+    const std::size_t first = head.find_first_not_of(" \t\r\n");
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext == ".urdf" || ext == ".xacro" || (first != std::string::npos && head[first] == '<'))
+      throw InputError(path,
+                       "this looks like a URDF; `graspsim robot` (and --robot) wants the robot description YAML that "
+                       "names it (see tools/README.md, 'Robot descriptions')");
+  }
   // Const: looking a key up never inserts it.
   const YAML::Node root = YamlReader(path).load("cannot open robot description");
   try {
