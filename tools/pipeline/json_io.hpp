@@ -20,4 +20,11 @@ void write_json(const nlohmann::json& value, const std::string& out_path);
 // Writes text atomically (temporary file + rename). Throws InputError(path, ...) on failure.
 void write_text_atomically(const std::string& path, const std::string& text);
 
+// Checks, before any work, that an output can be written, so that a long run does not fail at its end:
+// check_output_file: `path` ("" = standard output) is not a folder and its folder exists and is writable;
+// check_output_folder: `dir` is a writable folder, or can be created (its nearest existing ancestor is a
+// writable folder). Throw InputError(path, ...) naming the flag `flag`; nothing is created or written.
+void check_output_file(const std::string& path, const std::string& flag);
+void check_output_folder(const std::string& dir, const std::string& flag);
+
 }  // namespace graspsim::pipeline

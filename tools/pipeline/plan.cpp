@@ -1,7 +1,10 @@
 #include "pipeline/plan.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <iostream>
 #include <random>
+#include <sstream>
 
 #include "objects/error.hpp"
 #include "pipeline/robot_grasp.hpp"
@@ -26,6 +29,26 @@ RobotFilter filter_for_robot(const RobotDescription& robot, const ObjectModel& o
   return out;
 }
 
+void warn_about_object_size(const ObjectModel& object) {
+  Eigen::AlignedBox3d box;
+  if (object.mesh) {
+    for (const Eigen::Vector3d& v : object.mesh->vertices) box.extend(v);
+  } else if (object.primitive) {
+    for (const Eigen::Vector3d& v : primitive_mesh(*object.primitive, 16).vertices) box.extend(v);
+  }
+  if (box.isEmpty()) return;
+  const double across = box.sizes().maxCoeff();
+  if (across >= 0.005 && across <= 5.0) return;
+  std::ostringstream message;
+  message.precision(3);
+  message << "graspsim: warning: " << object.source << ": the object is " << across << " m across; ";
+  if (across > 5.0)
+    message << "is it in millimetres? set 'scale: 0.001' in an object file";
+  else
+    message << "graspsim reads metres: is its unit right? set 'scale' in an object file";
+  std::cerr << message.str() << "\n";
+}
+
 PlanRun run_plan(const PlanRequest& a) {
   PlanRun run;
   PlanOptions& options = run.options;
@@ -45,6 +68,7 @@ PlanRun run_plan(const PlanRequest& a) {
 
   const Taxonomy taxonomy = a.taxonomy.empty() ? default_taxonomy() : load_taxonomy(a.taxonomy);
   run.object = load_object(a.object);
+  warn_about_object_size(run.object);
 
   if (!a.robot.empty()) {
     run.robot = load_robot_description(a.robot, a.package_paths);

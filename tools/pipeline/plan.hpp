@@ -65,6 +65,10 @@ struct PlanRun {
   std::vector<RobotInfeasibleGrasp> infeasible;
 };
 
+// Objects larger than 5 m or smaller than 5 mm across (their bounding box's longest side) are likely in the wrong
+// unit (a mesh in millimetres read as metres); the run goes on, after a warning on standard error naming the file.
+void warn_about_object_size(const ObjectModel& object);
+
 // Checks the flags (before reading any file), loads, plans and filters. Throws InputError on bad input.
 PlanRun run_plan(const PlanRequest& request);
 

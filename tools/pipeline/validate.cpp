@@ -8,6 +8,7 @@
 #include "objects/object_model.hpp"
 #include "pipeline/default_robot.hpp"
 #include "pipeline/json_io.hpp"
+#include "pipeline/plan.hpp"
 #include "pipeline/validate_json.hpp"
 #include "robots/grasp_pose.hpp"
 #include "robots/hand_description.hpp"
@@ -37,6 +38,7 @@ ValidateRun run_validate(const ValidateRequest& a) {
   run.jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
 
   const ObjectModel object = load_object(sc.object_path);
+  warn_about_object_size(object);  // pipeline/plan.hpp
   const RobotDescription desc = load_robot_description(sc.robot_path);
   run.object_name = object.name;
   run.robot_name = desc.name;
@@ -78,7 +80,9 @@ std::vector<TrialRecord> trial_records(const ValidatePlan& plan, const std::vect
 }
 
 void write_validate_outputs(const ValidateRun& run, const std::string& dir) {
-  std::filesystem::create_directories(dir);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir, "cannot create the output folder: " + ec.message());
   write_text_atomically((std::filesystem::path(dir) / "results.jsonl").string(), results_jsonl(run));
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - run.started).count();
   write_json(summary_json(run, wall_s), (std::filesystem::path(dir) / "summary.json").string());
