@@ -4,6 +4,7 @@
 // Plans grasps for an object file (YAML) or a mesh file (pipeline/plan.hpp) and prints them as JSON (keys below
 // are a contract).
 // Exit status: 0 at least one force-closure grasp found, 1 none found, 2 bad input.
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
@@ -101,6 +102,7 @@ struct PlanArgs {
 
 int run_plan(const PlanArgs& args) {
   const pipeline::PlanRequest& a = args.request;
+  pipeline::check_output_file(args.out, "--out");
   const pipeline::PlanRun run = pipeline::run_plan(a);
   const PlanOptions& options = run.options;
   const ObjectModel& object = run.object;
@@ -178,7 +180,17 @@ int run_plan(const PlanArgs& args) {
        {{"total_ms", 1e3 * result.timing.total_s},
         {"first_grasp_ms", result.timing.first_grasp_s ? json(1e3 * *result.timing.first_grasp_s) : json(nullptr)}}}};
   write_json(output, args.out);
-  return result.found() ? 0 : 1;
+  if (result.found()) return 0;
+  // Status 1 says why on standard error too: the JSON may be in a file nobody reads.
+  std::string names;
+  for (GraspType t : result.types) names.append(names.empty() ? "" : ", ").append(to_string(t));
+  std::string why = "graspsim: no force-closure grasp found (";
+  why.append(std::to_string(result.samples)).append(" samples over types ").append(names.empty() ? "none" : names);
+  if (robot && !run.infeasible.empty())
+    why = "graspsim: no force-closure grasp the robot reaches (" + std::to_string(run.infeasible.size()) +
+          " planned, all infeasible; first: " + run.infeasible.front().reason;
+  std::cerr << why << ")\n";
+  return 1;
 }
 
 }  // namespace

@@ -36,6 +36,7 @@ json result_json(const Quality& q) {
 }
 
 int run_quality(const std::string& path, const std::string& out_path, int jobs) {
+  pipeline::check_output_file(out_path, "--out");
   const pipeline::QualityCases cases = pipeline::read_quality_cases(read_text(path), path);
   const std::vector<Quality> results = pipeline::evaluate_quality_cases(cases.cases, jobs);
   if (!cases.batch) {

@@ -3,6 +3,7 @@
 // self-test (pipeline/ik_self_test.hpp) as JSON.
 #include <cmath>
 #include <cstdint>
+#include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,6 +46,7 @@ struct RobotArgs {
 
 int run_robot(const RobotArgs& args) {
   if (args.ik_trials < 0) throw InputError("", "--ik-trials must not be negative");
+  pipeline::check_output_file(args.out, "--out");
   const RobotDescription d = load_robot_description(args.file, args.package_paths);
   const RobotModel& m = d.model;
   nlohmann::json out;
@@ -158,7 +160,10 @@ int run_robot(const RobotArgs& args) {
       {"mean_restarts", ik.mean_restarts}};
   write_json(out, args.out);
   // A self-test below the required success rate is a run whose checks fail.
-  return ik.passed() ? 0 : 1;
+  if (ik.passed()) return 0;
+  std::cerr << "graspsim: IK self-test below target: success rate " << ik.success_rate << " over " << ik.trials
+            << " poses, required " << pipeline::kIkRequiredSuccessRate << "\n";
+  return 1;
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // graspsim validate SCENARIO|OBJECT: plans grasps, executes each in Bullet, and compares the planner's
 // force-closure prediction with what physics shows (pipeline/validate.hpp). Writes DIR/results.jsonl (one trial
 // per line, in trial order) and DIR/summary.json (keys in pipeline/validate_json.hpp are a contract).
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
@@ -19,8 +20,13 @@ struct ValidateArgs {
 
 int run_validate(const ValidateArgs& a) {
   if (a.out.empty()) throw InputError("", "validate needs --out DIR");
+  pipeline::check_output_folder(a.out, "--out");  // before minutes of simulation, not after
   const pipeline::ValidateRun run = pipeline::run_validate(a.request);
   pipeline::write_validate_outputs(run, a.out);
+  // Empty results are easy to miss: say so (the run itself did what was asked).
+  if (run.plan.trials.empty())
+    std::cerr << "graspsim: warning: no trial ran: the planner gave no grasp to try (" << run.plan.infeasible.size()
+              << " infeasible for the robot); " << a.out << "/results.jsonl is empty\n";
   return 0;
 }
 
