@@ -6,3 +6,6 @@ graspsim_add_test(test_cli_validate SOURCES test_validate.cpp LIBS nlohmann_json
 foreach(test test_cli_plan test_cli_quality test_cmd_robot test_cli_validate)
   add_dependencies(${test} graspsim)
 endforeach()
+graspsim_add_test(test_cli_errors SOURCES test_cli_errors.cpp)
+target_compile_definitions(test_cli_errors PRIVATE GRASPSIM_TEST_VERSION="${PROJECT_VERSION}")
+add_dependencies(test_cli_errors graspsim)
