@@ -7,6 +7,9 @@ graspsim_add_test(test_cli_validate_ycb SOURCES test_validate_ycb.cpp LIBS nlohm
 foreach(test test_cli_plan test_cli_quality test_cmd_robot test_cli_validate test_cli_validate_ycb)
   add_dependencies(${test} graspsim)
 endforeach()
+graspsim_add_test(test_cli_errors SOURCES test_cli_errors.cpp)
+target_compile_definitions(test_cli_errors PRIVATE GRASPSIM_TEST_VERSION="${PROJECT_VERSION}")
+add_dependencies(test_cli_errors graspsim)
 
 # Force-limited resisted scales against scipy's linprog on 200 random three-finger cases (1e-6 relative).
 find_program(GRASPSIM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

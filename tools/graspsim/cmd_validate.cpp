@@ -1,7 +1,7 @@
 // graspsim validate SCENARIO|OBJECT: plans grasps, executes each in Bullet, and compares the planner's
 // force-closure prediction with what physics shows (pipeline/validate.hpp). Writes DIR/results.jsonl (one trial
 // per line, in trial order) and DIR/summary.json (keys in pipeline/validate_json.hpp are a contract).
-#include <cstdio>
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,11 +20,18 @@ struct ValidateArgs {
 
 int run_validate(const ValidateArgs& a) {
   if (a.out.empty()) throw InputError("", "validate needs --out DIR");
+  pipeline::check_output_folder(a.out, "--out");  // before minutes of simulation, not after
   const pipeline::ValidateRun run = pipeline::run_validate(a.request);
   pipeline::write_validate_outputs(run, a.out);
   // The outputs are written either way; the line makes sure nobody reads a failed simulation as a result.
   if (const std::string failures = pipeline::physics_failure_summary(run); !failures.empty())
-    std::fprintf(stderr, "graspsim: warning: %s\n", failures.c_str());
+    std::cerr << "graspsim: warning: " << failures << "\n";
+  // A run that tested nothing did not do what was asked.
+  if (run.plan.trials.empty()) {
+    std::cerr << "graspsim: no trial ran: the planner gave no grasp the robot can make (" << run.plan.infeasible.size()
+              << " infeasible, listed in " << a.out << "/summary.json)\n";
+    return 1;
+  }
   return 0;
 }
 
