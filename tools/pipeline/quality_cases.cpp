@@ -1,17 +1,16 @@
 #include "pipeline/quality_cases.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string_view>
-#include <thread>
 #include <variant>
 
 #include "objects/error.hpp"
 #include "pipeline/json_io.hpp"
+#include "pipeline/parallel.hpp"
 #include "planner/contact.hpp"
 
 namespace graspsim::pipeline {
@@ -285,17 +284,9 @@ QualityCases read_quality_cases(const std::string& text, const std::string& path
 
 std::vector<Quality> evaluate_quality_cases(std::span<const WrenchMatrix> cases, int jobs) {
   std::vector<Quality> results(cases.size());
-  const std::size_t workers = std::clamp<std::size_t>(
-      jobs > 0 ? static_cast<std::size_t>(jobs) : std::max(1u, std::thread::hardware_concurrency()), 1,
-      std::max<std::size_t>(1, cases.size() / 8));
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < cases.size();) results[i] = evaluate_wrenches(cases[i]);
-  };
-  std::vector<std::thread> threads;
-  for (std::size_t t = 1; t < workers; ++t) threads.emplace_back(work);
-  work();
-  for (std::thread& t : threads) t.join();
+  // At least 8 cases a thread: below that, starting a thread costs more than the cases.
+  for_each_index(cases.size(), worker_count(jobs, cases.size() / 8),
+                 [&](std::size_t i) { results[i] = evaluate_wrenches(cases[i]); });
   return results;
 }
 

@@ -1,15 +1,14 @@
 #include "pipeline/trial_runner.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
+#include "pipeline/parallel.hpp"
 #include "pipeline/trial_start.hpp"
 #include "sim/shapes.hpp"
 
@@ -64,23 +63,17 @@ std::vector<TrialRun> run_trials(const TrialWorld& world, std::span<const TrialJ
                                  int jobs) {
   std::vector<TrialRun> runs(trials.size());
   std::vector<std::string> errors(trials.size());
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < trials.size(); i = next++) {
-      const auto t0 = std::chrono::steady_clock::now();
-      try {
-        TrialSettings trial_settings = ts;
-        trace_if_asked(i, trials[i].start.grasp, trial_settings);
-        runs[i].result = run_trial(world.model, trials[i].start.world, trials[i].start.grasp, trial_settings);
-      } catch (const std::exception& e) {
-        errors[i] = e.what();
-      }
-      runs[i].wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for_each_index(trials.size(), worker_count(jobs, trials.size()), [&](std::size_t i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      TrialSettings trial_settings = ts;
+      trace_if_asked(i, trials[i].start.grasp, trial_settings);
+      runs[i].result = run_trial(world.model, trials[i].start.world, trials[i].start.grasp, trial_settings);
+    } catch (const std::exception& e) {
+      errors[i] = e.what();
     }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < std::min<int>(jobs, static_cast<int>(trials.size())); ++t) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
+    runs[i].wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  });
   for (std::size_t i = 0; i < trials.size(); ++i)
     if (!errors[i].empty()) throw std::runtime_error("trial " + std::to_string(i) + ": " + errors[i]);
   return runs;
