@@ -209,6 +209,28 @@ double solve_scale(const ContactWrenches& cw, const ScaledProblem& sp, const Wre
   throw std::runtime_error("force-limited quality: GLPK found no checked optimum for the resisted scale");
 }
 
+// Per-contact sums of the edge weights (normal forces) and the forces and soft-finger torsion they make.
+BalancingForces forces_from_edges(const ContactWrenches& cw, std::span<const Contact> contacts,
+                                  const Eigen::VectorXd& edge_weights, const Eigen::Vector3d& center) {
+  const std::size_t k = contacts.size();
+  BalancingForces out;
+  out.edge_weights = edge_weights;
+  out.forces.assign(k, Eigen::Vector3d::Zero());
+  out.normal_forces.assign(k, 0.0);
+  out.torsion.assign(k, 0.0);
+  for (Eigen::Index c = 0; c < edge_weights.size(); ++c) {
+    const std::size_t i = static_cast<std::size_t>(cw.contact[static_cast<std::size_t>(c)]);
+    const double a = edge_weights[c];
+    const Eigen::Vector3d f = cw.wrenches.col(c).head<3>();
+    out.forces[i] += a * f;
+    out.normal_forces[i] += a;
+    const Eigen::Vector3d p = contacts[i].position - center;
+    out.torsion[i] += a * contacts[i].normal.dot(cw.wrenches.col(c).tail<3>() - p.cross(f));
+  }
+  out.max_normal_force = *std::max_element(out.normal_forces.begin(), out.normal_forces.end());
+  return out;
+}
+
 }  // namespace
 
 ContactWrenches physical_wrenches(std::span<const Contact> contacts, int cone_edges, const Eigen::Vector3d& center) {
@@ -288,24 +310,44 @@ std::optional<BalancingForces> balancing_forces(std::span<const Contact> contact
     out.edge_weights.resize(n);
     for (int c = 0; c < n; ++c) out.edge_weights[c] = std::max(0.0, lp.value(c));
     if (!forces_ok(sp, cw.contact, out.edge_weights, load)) continue;
-    out.edge_weights *= sp.force;
-    out.forces.assign(static_cast<std::size_t>(k), Eigen::Vector3d::Zero());
-    out.normal_forces.assign(static_cast<std::size_t>(k), 0.0);
-    out.torsion.assign(static_cast<std::size_t>(k), 0.0);
-    for (int c = 0; c < n; ++c) {
-      const std::size_t i = static_cast<std::size_t>(cw.contact[static_cast<std::size_t>(c)]);
-      const double a = out.edge_weights[c];
-      const Eigen::Vector3d f = cw.wrenches.col(c).head<3>();
-      out.forces[i] += a * f;
-      out.normal_forces[i] += a;
-      const Eigen::Vector3d p = contacts[i].position - center;
-      out.torsion[i] += a * contacts[i].normal.dot(cw.wrenches.col(c).tail<3>() - p.cross(f));
-    }
-    out.max_normal_force = *std::max_element(out.normal_forces.begin(), out.normal_forces.end());
-    return out;
+    return forces_from_edges(cw, contacts, out.edge_weights * sp.force, center);
   }
   if (infeasible) return std::nullopt;
   throw std::runtime_error("force-limited quality: GLPK found no checked solution for the balancing forces");
+}
+
+std::optional<BalancingForces> internal_squeeze(std::span<const Contact> contacts,
+                                                std::span<const double> min_normal_force, int cone_edges,
+                                                const Eigen::Vector3d& center) {
+  check_inputs(contacts, min_normal_force, cone_edges);
+  const double reference = *std::max_element(min_normal_force.begin(), min_normal_force.end());
+  if (!(reference > 0.0)) throw std::invalid_argument("internal_squeeze: every minimum normal force is 0");
+  const ContactWrenches cw = physical_wrenches(contacts, cone_edges, center);
+  const ScaledProblem sp = scaled_problem(cw, contacts, min_normal_force, center);
+  const int n = static_cast<int>(cw.wrenches.cols());
+  const int k = static_cast<int>(contacts.size());
+  Lp lp(6 + k, n, GLP_MIN);
+  for (int c = 0; c < n; ++c) {
+    for (int r = 0; r < 6; ++r) lp.entry(r, c, sp.W(r, c));
+    lp.entry(6 + cw.contact[static_cast<std::size_t>(c)], c, 1.0);
+    lp.col_bounds(c, GLP_LO, 0.0, 0.0);
+    lp.objective(c, 1.0);
+  }
+  for (int r = 0; r < 6; ++r) lp.row_bounds(r, GLP_FX, 0.0, 0.0);
+  for (int i = 0; i < k; ++i) lp.row_bounds(6 + i, GLP_LO, sp.limits[static_cast<std::size_t>(i)], 0.0);
+  for (bool exact : {false, true}) {
+    if (!lp.solve(exact)) continue;
+    if (lp.status() == GLP_NOFEAS) {
+      if (exact) return std::nullopt;
+      continue;  // confirm in exact arithmetic
+    }
+    if (lp.status() != GLP_OPT) continue;
+    Eigen::VectorXd alpha(n);
+    for (int c = 0; c < n; ++c) alpha[c] = std::max(0.0, lp.value(c));
+    if ((sp.W * alpha).cwiseAbs().maxCoeff() > kCheckTolerance * std::max(1.0, alpha.sum())) continue;
+    return forces_from_edges(cw, contacts, alpha * sp.force, center);
+  }
+  throw std::runtime_error("force-limited quality: GLPK found no checked solution for the internal squeeze");
 }
 
 std::optional<Wrench> weak_direction(const Eigen::Ref<const Matrix6X>& W, double rank_tolerance) {

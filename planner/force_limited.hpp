@@ -72,6 +72,15 @@ std::optional<BalancingForces> balancing_forces(std::span<const Contact> contact
                                                 double s_required, int cone_edges = 8,
                                                 const Eigen::Vector3d& center = Eigen::Vector3d::Zero());
 
+// A squeeze: contact forces that cancel on the object (zero net force and torque), each contact pressing with at
+// least min_normal_force[i] (0: a passive support such as the palm, which presses only as balance needs), the
+// total normal force as small as possible (one LP: minimise sum_ij alpha_ij subject to sum alpha_ij w_ij = 0 and
+// sum_j alpha_ij >= min_i). Scaling every minimum scales the answer. nullopt when no such forces exist (e.g. all
+// contacts push the same way). At least one minimum must be > 0.
+std::optional<BalancingForces> internal_squeeze(std::span<const Contact> contacts,
+                                                std::span<const double> min_normal_force, int cone_edges = 8,
+                                                const Eigen::Vector3d& center = Eigen::Vector3d::Zero());
+
 // Weak direction of a set of primitive wrenches (columns of W, in W's own coordinates): a unit wrench u that no
 // non-negative combination of the columns balances, i.e. the applied load u has resisted scale 0 at any limits.
 // It comes from a hyperplane h with h . w_i <= 0 for every column and u = -h:

@@ -35,6 +35,34 @@ double angle_deg(const Eigen::Matrix3d& R) {
   return Eigen::AngleAxisd(R).angle() * 180.0 / std::numbers::pi;
 }
 
+// A shake segment: x(t) = A sin(w t) sin^2(pi t / T), T = cycles / frequency. It starts and ends at rest with
+// zero acceleration (no velocity step: a step is an impulse), and A is chosen so that max |x''| is the nominal
+// peak acceleration (found on a fine grid: x'' is A times a fixed function of w t).
+struct ShakeProfile {
+  double omega = 0.0, duration_s = 0.0, amplitude = 0.0;
+  ShakeProfile(double frequency_hz, int cycles, double peak_acceleration) {
+    omega = 2.0 * std::numbers::pi * frequency_hz;
+    duration_s = cycles / frequency_hz;
+    double peak = 0.0;
+    constexpr int kSamples = 4000;
+    for (int i = 0; i <= kSamples; ++i) peak = std::max(peak, std::abs(unit_acceleration(duration_s * i / kSamples)));
+    amplitude = peak > 0.0 ? peak_acceleration / peak : 0.0;
+  }
+  double position(double t) const {
+    if (t <= 0.0 || t >= duration_s) return 0.0;
+    const double w = std::sin(std::numbers::pi * t / duration_s);
+    return amplitude * std::sin(omega * t) * w * w;
+  }
+  // d^2/dt^2 of sin(w t) sin^2(pi t / T).
+  double unit_acceleration(double t) const {
+    const double k = std::numbers::pi / duration_s;
+    const double s = std::sin(omega * t), c = std::cos(omega * t);
+    const double window = std::sin(k * t) * std::sin(k * t);
+    const double window_d = k * std::sin(2.0 * k * t), window_dd = 2.0 * k * k * std::cos(2.0 * k * t);
+    return -omega * omega * s * window + 2.0 * omega * c * window_d + s * window_dd;
+  }
+};
+
 // Per RobotModel joint: whether it is a joint of one of the grasp's fingers.
 std::vector<bool> finger_joints(const TrialGrasp& grasp, const RobotModel& robot) {
   std::vector<bool> out(robot.joints.size(), false);
@@ -61,6 +89,7 @@ class TrialRunner {
     if (!g_.closing_sign.empty() && g_.closing_sign.size() != robot_.joints.size())
       throw std::invalid_argument("run_trial: closing_sign needs one sign per joint");
     finger_joint_ = finger_joints(g_, robot_);
+    finger_of_body_ = finger_of_bodies();
     result_.grip_torque.assign(robot_.joints.size(), 0.0);
   }
 
@@ -76,7 +105,10 @@ class TrialRunner {
     if (!failed_) grip();
     if (!failed_) lift();
     if (!failed_) gravity();
+    if (!failed_) torque_probes();
+    if (!failed_) weak_probe();
     if (!failed_) shake();
+    if (!failed_) breakaway();
     return finish();
   }
 
@@ -203,8 +235,19 @@ class TrialRunner {
 
   // Grip, the object still on the table; the reference for slip and rotation is taken at its end.
   void grip() {
-    apply_grip();
+    if (g_.grip_normal_force_n.empty()) {
+      apply_grip();
+    } else {
+      apply_force_grip();
+      const double T = std::max(ts_.grip_ramp_s, dt_);
+      run_for(T, [&](double t) {
+        grip_level_ = smooth_step((t + dt_) / T);
+        command_palm(X_WP_grasp_);
+      });
+      grip_level_ = 1.0;
+    }
     run_for(ts_.grip_settle_s, [&](double) { command_palm(X_WP_grasp_); });
+    result_.contacts_made = contacts_now();
     X_PO_ref_ = world_.link_pose(g_.palm_link).inverse() * world_.object_pose();
     PhaseObservation close{"close"};
     fill(close, world_.object_contacts());
@@ -225,13 +268,24 @@ class TrialRunner {
     table_check_ = true;
     run_for(ts_.hold_s, [&](double) { command_palm(X_WP_lift_); });
     result_.object_lift_m = world_.object_pose().translation().z() - z_before_lift;
+    // The grip as the tests will load it: its strength kept from here on, its contacts recorded.
+    if (calibrating_) freeze_force_grip();
+    if (holding()) result_.contacts_lifted = contacts_now();
+    result_.grip_finger_normal_force_n.assign(g_.fingers.size(), 0.0);
+    for (const MadeContact& c : result_.contacts_lifted.empty() ? result_.contacts_made : result_.contacts_lifted)
+      if (c.finger >= 0) result_.grip_finger_normal_force_n[c.finger] += c.normal_force_n;
+    if (!force_joints_.empty() && result_.grip_strength_ratio > 1.0)
+      for (std::size_t f = 0; f < g_.fingers.size(); ++f)
+        if (g_.grip_normal_force_n[f] > 0.0 &&
+            result_.grip_finger_normal_force_n[f] < (1.0 - kGripForceTolerance) * g_.grip_normal_force_n[f])
+          result_.grip_short_of_strength = true;
     end_phase();
     result_.held_after_lift = holding();
   }
 
   // Gravity along the six palm axes.
   void gravity() {
-    begin_phase("gravity");
+    begin_phase("gravity", ts_.gravity_test);
     if (ts_.gravity_test && !stopped()) {
       const Eigen::Matrix3d R_WP = world_.link_pose(g_.palm_link).linear();
       const double gmag = model_->physics.gravity_mps2;
@@ -249,41 +303,151 @@ class TrialRunner {
     result_.held_after_gravity = holding() && result_.held_after_lift;
   }
 
-  // Shake: translations along, then rotations about, the three palm axes.
+  // Torque probes: gravity off, +-(weight x lever) about the three palm axes through the centre of mass.
+  void torque_probes() {
+    const bool run = ts_.torque_test && g_.torque_lever_m > 0.0;
+    begin_phase("torque", run);
+    if (run && !stopped()) {
+      const Eigen::Matrix3d R_WP = world_.link_pose(g_.palm_link).linear();
+      const double torque = weight() * g_.torque_lever_m;
+      for (int axis = 0; axis < 3 && !stopped(); ++axis)
+        for (double sign : {1.0, -1.0}) {
+          if (stopped()) break;
+          probe(Eigen::Vector3d::Zero(), sign * torque * R_WP.col(axis));
+        }
+      restore_gravity();
+    }
+    end_phase();
+    result_.held_after_torque = holding() && result_.held_after_gravity;
+  }
+
+  // The weak-direction probe: the load the grasp is predicted not to resist, gravity off.
+  void weak_probe() {
+    begin_phase("weak_direction", !g_.weak_probe_O.isZero());
+    if (!g_.weak_probe_O.isZero() && !stopped()) {
+      const Eigen::Matrix3d R_WO = world_.object_pose().linear();
+      probe(R_WO * g_.weak_probe_O.head<3>(), R_WO * g_.weak_probe_O.tail<3>());
+      restore_gravity();
+    }
+    end_phase();
+    result_.held_after_weak_probe = holding() && result_.held_after_torque;
+  }
+
+  // One probe: gravity off, the load ramped in smoothly over probe_ramp_s and held to probe_phase_s, then off.
+  void probe(const Eigen::Vector3d& force_W, const Eigen::Vector3d& torque_W) {
+    world_.set_gravity(Eigen::Vector3d::Zero());
+    const double ramp = std::max(ts_.probe_ramp_s, dt_);
+    run_for(ts_.probe_phase_s, [&](double t) {
+      const double s = smooth_step((t + dt_) / ramp);
+      world_.set_object_load(s * force_W, s * torque_W);
+      command_palm(X_WP_lift_);
+    });
+    world_.set_object_load(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  }
+
+  void restore_gravity() {
+    world_.set_gravity(Eigen::Vector3d(0, 0, -model_->physics.gravity_mps2));
+    run_for(ts_.gravity_restore_s, [&](double) { command_palm(X_WP_lift_); });
+  }
+
+  // Shake: translations along, then rotations about, the three palm axes, each a windowed sine whose peak
+  // acceleration is the nominal one (shake_profile). The palm's measured peak accelerations are recorded.
   void shake() {
-    begin_phase("shake");
+    begin_phase("shake", ts_.shake_test);
     if (ts_.shake_test && !stopped()) {
-      const double two_pi = 2.0 * std::numbers::pi;
+      const ShakeProfile linear(ts_.shake_translation_hz, ts_.shake_cycles, ts_.shake_peak_accel_mps2);
+      const ShakeProfile angular(ts_.shake_rotation_hz, ts_.shake_cycles, ts_.shake_peak_angular_accel_radps2);
+      std::vector<Eigen::Isometry3d> track;
+      auto record = [&] { track.push_back(world_.link_pose(g_.palm_link)); };
       for (int axis = 0; axis < 3 && !stopped(); ++axis) {
-        const double T = ts_.shake_cycles / ts_.shake_translation_hz;
-        run_for(T, [&](double t) {
+        track.clear();
+        run_for(linear.duration_s, [&](double t) {
+          record();
           Eigen::Isometry3d X = X_WP_lift_;
-          X.translation() += X_WP_lift_.linear().col(axis) * ts_.shake_translation_m *
-                             std::sin(two_pi * ts_.shake_translation_hz * (t + dt_));
+          X.translation() += X_WP_lift_.linear().col(axis) * linear.position(t + dt_);
           command_palm(X);
         });
+        result_.shake_peak_accel_mps2 = std::max(result_.shake_peak_accel_mps2, peak_acceleration(track, false));
       }
       for (int axis = 0; axis < 3 && !stopped(); ++axis) {
-        const double T = ts_.shake_cycles / ts_.shake_rotation_hz;
-        const double amplitude = ts_.shake_rotation_deg * std::numbers::pi / 180.0;
-        run_for(T, [&](double t) {
+        track.clear();
+        const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis);
+        run_for(angular.duration_s, [&](double t) {
+          record();
           Eigen::Isometry3d X = X_WP_lift_;
-          const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis);
-          X.linear() = X_WP_lift_.linear() *
-                       Eigen::AngleAxisd(amplitude * std::sin(two_pi * ts_.shake_rotation_hz * (t + dt_)), e).toRotationMatrix();
+          X.linear() = X_WP_lift_.linear() * Eigen::AngleAxisd(angular.position(t + dt_), e).toRotationMatrix();
           command_palm(X);
         });
+        result_.shake_peak_angular_accel_radps2 =
+            std::max(result_.shake_peak_angular_accel_radps2, peak_acceleration(track, true));
       }
       run_for(ts_.shake_settle_s, [&](double) { command_palm(X_WP_lift_); });
     }
     end_phase();
-    result_.held_after_shake = holding() && result_.held_after_gravity;
+    result_.held_after_shake = holding() && result_.held_after_weak_probe;
+  }
+
+  // Peak acceleration of a pose track sampled every step: second differences over a few steps (the motion is
+  // smooth over that span, the step-to-step jitter of the contact solver is not), linear or angular.
+  double peak_acceleration(const std::vector<Eigen::Isometry3d>& track, bool angular) const {
+    constexpr int kStride = 5;
+    const double h = kStride * dt_;
+    double peak = 0.0;
+    for (std::size_t i = kStride; i + kStride < track.size(); ++i) {
+      Eigen::Vector3d a;
+      if (!angular) {
+        a = (track[i + kStride].translation() - 2.0 * track[i].translation() + track[i - kStride].translation()) / (h * h);
+      } else {
+        const Eigen::AngleAxisd before(Eigen::Matrix3d(track[i].linear() * track[i - kStride].linear().transpose()));
+        const Eigen::AngleAxisd after(Eigen::Matrix3d(track[i + kStride].linear() * track[i].linear().transpose()));
+        a = (after.angle() * after.axis() - before.angle() * before.axis()) / (h * h);
+      }
+      peak = std::max(peak, a.norm());
+    }
+    return peak;
+  }
+
+  // Breakaway probes: gravity off, a load along each palm axis through the centre of mass, ramped until the
+  // object has moved breakaway_slip_m relative to the palm (or the ramp's top is reached). The grasp may give
+  // way: that is what is measured, so it is not a drop; each probe starts where the last one left the object.
+  void breakaway() {
+    if (!ts_.breakaway_test || stopped()) return;
+    phase_name_ = "breakaway";
+    monitoring_ = false;
+    const Eigen::Matrix3d R_WP = world_.link_pose(g_.palm_link).linear();
+    for (int axis = 0; axis < 3 && !failed_; ++axis)
+      for (double sign : {1.0, -1.0}) {
+        if (failed_) break;
+        BreakawayProbe b;
+        b.direction_P = sign * Eigen::Vector3d::Unit(axis);
+        const Eigen::Isometry3d X_PO0 = world_.link_pose(g_.palm_link).inverse() * world_.object_pose();
+        world_.set_gravity(Eigen::Vector3d::Zero());
+        const double T = ts_.breakaway_max_weights / ts_.breakaway_rate_weights_per_s;
+        const long n = std::lround(T / dt_);
+        for (long i = 0; i < n && !failed_; ++i) {
+          const double weights = ts_.breakaway_rate_weights_per_s * static_cast<double>(i + 1) * dt_;
+          world_.set_object_load(weights * weight() * (R_WP * b.direction_P), Eigen::Vector3d::Zero());
+          command_palm(X_WP_lift_);
+          step();
+          const Eigen::Isometry3d X_PO = world_.link_pose(g_.palm_link).inverse() * world_.object_pose();
+          if ((X_PO.translation() - X_PO0.translation()).norm() > ts_.breakaway_slip_m) {
+            b.breakaway_weights = weights;
+            b.gave_way = true;
+            break;
+          }
+        }
+        if (!b.gave_way) b.breakaway_weights = ts_.breakaway_max_weights;
+        world_.set_object_load(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+        result_.breakaway.push_back(b);
+        // A probe that gave way moved the object by breakaway_slip_m: the next probe starts from there.
+        restore_gravity();
+      }
   }
 
   TrialResult finish() {
     if (failed_) {
       // The phases that did not start are listed as not run, so every trial lists the same phases.
-      for (const char* name : {"close", "lift", "gravity", "shake"}) {
+      for (const char* name : {"close", "lift", "gravity", "torque", "weak_direction", "shake"}) {
         const bool listed = std::any_of(result_.phases.begin(), result_.phases.end(),
                                         [&](const PhaseObservation& p) { return p.name == name; });
         if (!listed) result_.phases.push_back(PhaseObservation{name});
@@ -404,6 +568,167 @@ class TrialRunner {
     }
   }
 
+  double weight() const { return model_->object_mass * model_->physics.gravity_mps2; }
+
+  // Per simulated body: the finger (index into g_.fingers) whose joints move it, -1 for none (palm, arm).
+  std::vector<int> finger_of_bodies() const {
+    std::vector<int> out(model_->bodies.size(), -1);
+    for (std::size_t b = 0; b < model_->bodies.size(); ++b)
+      for (int link = model_->bodies[b].link; link >= 0 && link != robot_.root_link && out[b] < 0;) {
+        const int j = robot_.links[link].parent_joint;
+        if (j < 0) break;
+        for (std::size_t f = 0; f < g_.fingers.size() && out[b] < 0; ++f)
+          if (std::find(g_.fingers[f].begin(), g_.fingers[f].end(), j) != g_.fingers[f].end()) out[b] = static_cast<int>(f);
+        link = robot_.joints[j].parent_link;
+      }
+    return out;
+  }
+
+  struct ForceJoint {
+    double base_torque = 0.0;  // J^T f of the targets, closing direction positive
+    double anchor = 0.0;       // the spring's zero-travel position [rad or m]
+    int finger = -1;           // index into g_.fingers
+  };
+
+  // The force-controlled grip: each finger's target normal force, spread over the contact points it made and
+  // along their normals, mapped to joint torques through the finger's contact Jacobians (J^T f; a mimic
+  // follower's share goes to its leader through the gear). Each such joint becomes a stiff spring that reaches
+  // its torque after grip_preload_travel_rad and cannot push harder (so a finger gives way, as the force-limited
+  // analysis assumes, rather than squeeze beyond its target), and whose anchor follows the joint when it advances
+  // (so the squeeze is kept when the object moves, instead of running out of travel). The torques ramp in from
+  // the touch effort. A finger that touches nothing keeps its touch spring. Torques above a joint's effort limit
+  // are clamped, and the ratio recorded.
+  void apply_force_grip() {
+    if (g_.grip_normal_force_n.size() != g_.fingers.size())
+      throw std::invalid_argument("run_trial: grip_normal_force_n needs one force per finger");
+    const std::vector<int>& finger_of_body = finger_of_body_;
+    std::vector<std::vector<World::ContactPoint>> points(g_.fingers.size());
+    for (const World::ContactPoint& c : world_.object_contact_points())
+      if (finger_of_body[c.body] >= 0) points[finger_of_body[c.body]].push_back(c);
+    std::map<int, double> torque;  // driven closing joint -> torque, closing direction positive
+    for (std::size_t f = 0; f < g_.fingers.size(); ++f) {
+      if (points[f].empty() || !(g_.grip_normal_force_n[f] > 0.0)) continue;
+      for (int j : g_.fingers[f])
+        if (world_.simulated(j) && sign(j) != 0 && !robot_.joints[j].mimic) torque[j] = 0.0;
+      for (const World::ContactPoint& c : points[f]) {
+        const Eigen::Vector3d force = g_.grip_normal_force_n[f] / static_cast<double>(points[f].size()) * c.normal_W;
+        for (int link = model_->bodies[c.body].link; link != robot_.root_link;) {
+          const int j = robot_.links[link].parent_joint;
+          if (j < 0) break;
+          link = robot_.joints[j].parent_link;
+          if (!world_.simulated(j)) continue;
+          const Joint& joint = robot_.joints[j];
+          const Eigen::Isometry3d X_WJ = world_.link_pose(joint.child_link);  // the joint frame at q
+          const Eigen::Vector3d axis = X_WJ.linear() * joint.axis;
+          const Eigen::Vector3d column =
+              joint.type == JointType::prismatic ? axis : Eigen::Vector3d(axis.cross(c.point_W - X_WJ.translation()));
+          const int driven = joint.mimic ? joint.mimic->joint : j;
+          const double gear = joint.mimic ? joint.mimic->multiplier : 1.0;
+          if (torque.count(driven)) torque[driven] += sign(driven) * gear * column.dot(force);
+        }
+      }
+    }
+    for (const auto& [j, tau] : torque) {
+      springs_.erase(j);
+      ForceJoint fj;
+      fj.base_torque = tau;
+      fj.anchor = world_.joint_position(j);
+      for (std::size_t f = 0; f < g_.fingers.size(); ++f)
+        if (std::find(g_.fingers[f].begin(), g_.fingers[f].end(), j) != g_.fingers[f].end()) fj.finger = static_cast<int>(f);
+      force_joints_[j] = fj;
+    }
+    finger_force_scale_.assign(g_.fingers.size(), 1.0);
+    grip_level_ = 0.0;
+    calibrating_ = true;
+  }
+
+  // From the squeeze to the end of the hold: each finger's torques are scaled until the normal force it makes is
+  // its target (a multiplicative integrator, as a hand with fingertip force sensors does). J^T f alone does not
+  // fix the normal force: a pad pressing on a face can turn part of the torque into friction and a moment, and
+  // on the table the table takes some of it. The scales are kept from the tests on, so they load a grip of
+  // fixed strength.
+  void calibrate_force_grip() {
+    if (!calibrating_ || force_joints_.empty()) return;
+    std::vector<double> measured(g_.fingers.size(), 0.0);
+    for (const World::ContactPoint& c : world_.object_contact_points())
+      if (finger_of_body_[c.body] >= 0) measured[finger_of_body_[c.body]] += c.normal_force_n;
+    for (std::size_t f = 0; f < g_.fingers.size(); ++f) {
+      const double target = grip_level_ * g_.grip_normal_force_n[f];
+      if (!(target > 0.0) || !(measured[f] > 0.0)) continue;
+      const double error = (target - measured[f]) / target;
+      double& scale = finger_force_scale_[f];
+      scale *= 1.0 + std::clamp(error, -0.5, 0.5) * std::min(1.0, dt_ / ts_.grip_force_time_constant_s);
+      // No wind-up past the scale at which the finger's first joint reaches its limit (a little above it, so
+      // that the strength ratio shows the hand was short).
+      double limit = 4.0;
+      for (const auto& [k, fj] : force_joints_)
+        if (fj.finger == static_cast<int>(f) && std::abs(fj.base_torque) > 0.0)
+          limit = std::min(limit, 1.05 * model_->joint_effort[k] / std::abs(fj.base_torque));
+      scale = std::clamp(scale, 0.25, std::max(0.25, limit));
+    }
+  }
+
+  // A finger's torques keep their J^T f proportions up to the first joint's effort limit: clamping joints one by
+  // one would turn the force away from the normal (into friction, or buckling the finger).
+  double force_joint_torque(int j, const ForceJoint& fj) const {
+    if (fj.finger < 0) return std::clamp(fj.base_torque, -model_->joint_effort[j], model_->joint_effort[j]);
+    double scale = finger_force_scale_[static_cast<std::size_t>(fj.finger)];
+    for (const auto& [k, other] : force_joints_)
+      if (other.finger == fj.finger && std::abs(other.base_torque) > 0.0)
+        scale = std::min(scale, model_->joint_effort[k] / std::abs(other.base_torque));
+    return scale * fj.base_torque;
+  }
+
+  // The grip's torques as the tests will load them: recorded, and the strength asked of the hand.
+  void freeze_force_grip() {
+    calibrating_ = false;
+    for (const auto& [j, fj] : force_joints_) {
+      const double scale = fj.finger >= 0 ? finger_force_scale_[static_cast<std::size_t>(fj.finger)] : 1.0;
+      result_.grip_strength_ratio =
+          std::max(result_.grip_strength_ratio, std::abs(scale * fj.base_torque) / model_->joint_effort[j]);
+      result_.grip_torque[j] = force_joint_torque(j, fj);
+    }
+  }
+
+  // Each step: the force-controlled joints' springs. The torque now (ramped from the touch effort) is reached at
+  // the preload travel past the anchor; the motor asks for the speed that closes the gap in grip_time_constant_s
+  // and may spend at most the spring's force, capped at the torque (implicit, so stiff springs stay stable).
+  void update_force_grip() {
+    for (auto& [j, fj] : force_joints_) {
+      const double torque = (1.0 - grip_level_) * touch_effort(j) + grip_level_ * force_joint_torque(j, fj);
+      const double direction = torque >= 0.0 ? 1.0 : -1.0;
+      // The joint's stiffness is a property of the hand (effort limit over grip_stiffness_travel_rad), not of the
+      // target: a light squeeze is as stiff as a hard one.
+      const double stiffness = model_->joint_effort[j] / ts_.grip_stiffness_travel_rad;
+      const double travel = std::abs(torque) / stiffness;
+      // Closing-direction coordinate of the joint past its anchor; the anchor follows an advancing joint.
+      const double advanced = direction * sign(j) * (world_.joint_position(j) - fj.anchor);
+      if (advanced > 0.0) fj.anchor += direction * sign(j) * advanced * std::min(1.0, dt_ / ts_.grip_reanchor_s);
+      const double gap = travel - direction * sign(j) * (world_.joint_position(j) - fj.anchor);
+      const double speed = std::clamp(gap / ts_.grip_time_constant_s, -ts_.grip_speed_rad_s, ts_.grip_speed_rad_s);
+      // Pushed back past its preload, the spring stiffens on (up to the joint's limit): a finger whose distal
+      // joint gave way at its share would buckle, its proximal joint curling in.
+      world_.set_velocity_target(j, direction * sign(j) * speed, std::min(stiffness * std::abs(gap), model_->joint_effort[j]));
+    }
+  }
+
+  // The hand's contacts with the object now, in the object frame.
+  std::vector<MadeContact> contacts_now() const {
+    const Eigen::Isometry3d X_OW = world_.object_pose().inverse();
+    std::vector<MadeContact> out;
+    for (const World::ContactPoint& c : world_.object_contact_points()) {
+      MadeContact m;
+      m.link = model_->bodies[c.body].link;
+      m.finger = finger_of_body_[c.body];
+      m.p_O = X_OW * c.point_W;
+      m.normal_O = X_OW.linear() * c.normal_W;
+      m.normal_force_n = c.normal_force_n;
+      m.friction_force_O = X_OW.linear() * c.friction_force_W;
+      out.push_back(m);
+    }
+    return out;
+  }
+
   void command_arm(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
     for (std::size_t i = 0; i < g_.arm_joints.size(); ++i)
       world_.set_position_target(g_.arm_joints[i], q[i], qd[i], ts_.arm_position_gain_per_s * dt_);
@@ -450,25 +775,28 @@ class TrialRunner {
 
   // Displacement of the object's origin relative to the palm since closing, and its rotation (only the part its
   // shape shows: none for a sphere, the tilt of the axis for a cylinder or cone).
-  std::pair<double, double> relative_motion() const {
+  std::pair<double, double> relative_motion() const { return relative_motion(X_PO_ref_); }
+  std::pair<double, double> relative_motion(const Eigen::Isometry3d& X_PO_ref) const {
     const Eigen::Isometry3d X_PO = world_.link_pose(g_.palm_link).inverse() * world_.object_pose();
-    const double slip = (X_PO.translation() - X_PO_ref_.translation()).norm();
+    const double slip = (X_PO.translation() - X_PO_ref.translation()).norm();
     switch (model_->object_symmetry) {
       case WorldModel::Symmetry::full:
         return {slip, 0.0};
       case WorldModel::Symmetry::axial: {
-        const Eigen::Vector3d a0 = X_PO_ref_.linear() * model_->object_axis_O, a1 = X_PO.linear() * model_->object_axis_O;
+        const Eigen::Vector3d a0 = X_PO_ref.linear() * model_->object_axis_O, a1 = X_PO.linear() * model_->object_axis_O;
         return {slip, std::atan2(a0.cross(a1).norm(), a0.dot(a1)) * 180.0 / std::numbers::pi};
       }
       case WorldModel::Symmetry::none:
         break;
     }
-    return {slip, angle_deg(X_PO_ref_.linear().transpose() * X_PO.linear())};
+    return {slip, angle_deg(X_PO_ref.linear().transpose() * X_PO.linear())};
   }
 
   void step() {
     update_springs();
+    update_force_grip();
     world_.step();
+    calibrate_force_grip();
     if (ts_.on_step) ts_.on_step(world_, phase_name_, X_cmd_);
     check_physics();
     if (failed_ || !monitoring_) return;
@@ -476,6 +804,9 @@ class TrialRunner {
     phase_.max_penetration_m = std::max(phase_.max_penetration_m, c.max_penetration_m);
     if (dropped_) return;
     const auto [slip, rot] = relative_motion();
+    const auto [phase_slip, phase_rot] = relative_motion(phase_ref_);
+    phase_.phase_slip_m = std::max(phase_.phase_slip_m, phase_slip);
+    phase_.phase_rotation_deg = std::max(phase_.phase_rotation_deg, phase_rot);
     std::string reason;
     if (table_check_ && c.table_touching) reason = "table";
     if (c.hand_links_touching < ts_.min_hand_links) {
@@ -484,11 +815,12 @@ class TrialRunner {
     } else {
       lost_since_ = -1.0;
     }
-    if (reason.empty() && slip > ts_.drop_distance_m) reason = "slip";
-    if (reason.empty() && rot > ts_.drop_rotation_deg) reason = "rotation";
+    if (reason.empty() && phase_slip > ts_.drop_distance_m) reason = "slip";
+    if (reason.empty() && phase_rot > ts_.drop_rotation_deg) reason = "rotation";
     if (!reason.empty()) {
       dropped_ = true;
       result_.drop_reason = reason;
+      result_.ended_phase = phase_name_;
       result_.drop_time_s = world_.time();
       result_.slip_m = slip;
       result_.rotation_deg = rot;
@@ -540,11 +872,13 @@ class TrialRunner {
     p.rotation_deg = rot;
   }
 
-  void begin_phase(const std::string& name) {
+  // active: the phase has something to do (a test switched off or a probe without a load does not run).
+  void begin_phase(const std::string& name, bool active = true) {
     phase_name_ = name;
     phase_ = PhaseObservation{};
     phase_.name = name;
-    phase_.ran = !stopped();
+    phase_.ran = active && !stopped();
+    phase_ref_ = world_.link_pose(g_.palm_link).inverse() * world_.object_pose();
   }
   void end_phase() {
     fill(phase_, world_.object_contacts());
@@ -566,6 +900,12 @@ class TrialRunner {
     double target = 0.0, stiffness = 0.0;
   };
   std::map<int, Spring> springs_;  // gripping joints
+  std::map<int, ForceJoint> force_joints_;  // force-controlled joints
+  std::vector<double> finger_force_scale_;  // per finger: the calibration of its torques
+  std::vector<int> finger_of_body_;         // finger_of_bodies()
+  bool calibrating_ = false;
+  double grip_level_ = 1.0;            // of the force grip's ramp, 0 to 1
+  Eigen::Isometry3d phase_ref_ = Eigen::Isometry3d::Identity();  // X_PO at the current phase's start
   Eigen::Isometry3d X_PO_ref_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d X_WP_grasp_ = Eigen::Isometry3d::Identity(), X_WP_pre_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d X_WP_lift_ = Eigen::Isometry3d::Identity();

@@ -1,6 +1,7 @@
 #pragma once
-// One grasp trial in physics: approach, close, lift and hold, six gravity directions in the
-// palm frame, shake; held or dropped after every phase.
+// One grasp trial in physics: approach, close, a force-controlled squeeze, a smooth lift and hold, gravity along
+// the six palm axes, torque probes about the three palm axes, a probe along a weak direction, a smooth shake, and
+// optionally ramped breakaway probes; held or dropped after every phase, with the phase that ended the grasp.
 //
 // The trial knows nothing of the planner: it takes a grasp as a palm pose in the object frame plus finger and
 // arm joint values (what the robot's grasp pose solver returns) and reports observations as plain values. The
@@ -36,6 +37,16 @@ struct TrialGrasp {
   // Fixed base (arm) only: the arm joints, base to tool, and their values at home and at the pre-grasp.
   std::vector<int> arm_joints;
   Eigen::VectorXd q_arm_home, q_arm_pregrasp;
+  // Force-controlled grip: per finger (as `fingers`), the normal force [N] it is to press its contact with.
+  // Each closing joint then applies J^T f of its finger's contacts (f: the target along the contact normals
+  // made), ramped in, and keeps that torque wherever the finger goes. Empty: the spring grip of
+  // TrialSettings::balanced_grip.
+  std::vector<double> grip_normal_force_n;
+  // A load [N, N m; object frame O, torque about the centre of mass] the grasp is predicted not to resist at all
+  // (the weak direction of a grasp that is not force closure, scaled to the object's weight): applied, gravity
+  // off, in its own phase. Zero: no such phase.
+  Eigen::Matrix<double, 6, 1> weak_probe_O = Eigen::Matrix<double, 6, 1>::Zero();
+  double torque_lever_m = 0.0;  // the torque probes' lever [m]; 0: no torque probe
 };
 
 struct TrialSettings {
@@ -59,16 +70,42 @@ struct TrialSettings {
   bool balanced_grip = true;
   double min_grip_share = 0.1;      // of the grip effort: the least any closing joint pushes
   double grip_settle_s = 0.2;       // the grip settles, the object still on the table
-  double lift_m = 0.15, lift_s = 1.0, hold_s = 2.0;
+  // Force-controlled grip (TrialGrasp::grip_normal_force_n): the torques ramp in from the touch effort over
+  // grip_ramp_s (smoothly); each joint's motor may reach grip_speed_rad_s where nothing resists it.
+  double grip_ramp_s = 0.25, grip_speed_rad_s = 0.5;
+  // Each force-controlled joint is a spring of stiffness effort limit / grip_stiffness_travel_rad, preloaded to
+  // its torque past its anchor; the anchor follows an advancing joint with grip_reanchor_s, so the squeeze is
+  // kept when the object moves.
+  double grip_stiffness_travel_rad = 0.1, grip_reanchor_s = 0.3;
+  // From the squeeze to the end of the hold, each finger's torques are rescaled until its normal force is its
+  // target, with this time constant; the scales are then kept for the tests.
+  double grip_force_time_constant_s = 0.04;
+  double lift_m = 0.15, lift_s = 1.0, hold_s = 2.0;  // the lift follows a quintic profile
   bool gravity_test = true;
   double gravity_phase_s = 1.0;     // per direction: +x, -x, +y, -y, +z, -z of the palm frame
-  double gravity_restore_s = 0.2;   // gravity back to -z, the palm held still, before the shake
+  double gravity_restore_s = 0.2;   // gravity back to -z, the palm held still, before the next phase
+  // Torque probes: gravity off, +-(weight x TrialGrasp::torque_lever_m) about the three palm axes through the
+  // centre of mass, each ramped in over probe_ramp_s and held for the rest of probe_phase_s.
+  bool torque_test = true;
+  double probe_phase_s = 0.6, probe_ramp_s = 0.2;
+  // The weak-direction probe (TrialGrasp::weak_probe_O) takes probe_phase_s too.
+  // Smooth shake along, then about, the three palm axes: each segment is a sin(w t) sin^2(pi t / T) profile
+  // (T = shake_cycles / frequency) scaled so that its peak acceleration is the nominal one; it starts and ends
+  // at rest with zero acceleration.
   bool shake_test = true;
-  double shake_translation_m = 0.03, shake_translation_hz = 2.0;
-  double shake_rotation_deg = 15.0, shake_rotation_hz = 1.0;
-  int shake_cycles = 1;             // full periods per axis
+  double shake_peak_accel_mps2 = 5.0, shake_translation_hz = 2.0;
+  double shake_peak_angular_accel_radps2 = 10.0, shake_rotation_hz = 1.0;
+  int shake_cycles = 1;
   double shake_settle_s = 0.2;      // the palm held still after shaking
-  double drop_distance_m = 0.02, drop_rotation_deg = 15.0;  // relative to the palm since closing
+  // Breakaway probes (off by default: each runs until the object moves): gravity off, a load along each palm
+  // axis ramped at breakaway_rate_weights_per_s weights per second up to breakaway_max_weights, recording the
+  // load at which the object has moved breakaway_slip_m relative to the palm since the probe began. After the
+  // shake; a grasp that gives way is not counted as dropped.
+  bool breakaway_test = false;
+  double breakaway_rate_weights_per_s = 2.0, breakaway_max_weights = 10.0, breakaway_slip_m = 0.002;
+  // A phase ends the grasp when the object moves more than this relative to the palm since the phase began
+  // (lift: since the grip), or fewer than min_hand_links touch it for longer than contact_loss_grace_s.
+  double drop_distance_m = 0.01, drop_rotation_deg = 10.0;
   int min_hand_links = 2;
   double contact_loss_grace_s = 0.1;  // fewer hand links than min for longer than this = dropped
   // Motor position gains [1/s]: a joint off its target by e is driven back at gain * e (plus the feed-forward
@@ -88,10 +125,11 @@ struct TrialSettings {
 };
 
 struct PhaseObservation {
-  std::string name;  // "close", "lift", "gravity", "shake"
+  std::string name;  // "close", "lift", "gravity", "torque", "weak_direction", "shake", "breakaway"
   bool held = false;
   double slip_m = 0.0;        // object displacement relative to the palm since closing, at the phase's end
   double rotation_deg = 0.0;  // object rotation relative to the palm since closing (shape symmetry ignored)
+  double phase_slip_m = 0.0, phase_rotation_deg = 0.0;  // largest since the phase began
   int contact_points = 0;
   int hand_links_touching = 0;
   double contact_force_n = 0.0;
@@ -109,8 +147,27 @@ struct PhysicsFailure {
   double limit = 0.0;    // its bound
 };
 
+// A contact the hand made with the object.
+struct MadeContact {
+  int link = -1;                  // RobotModel link
+  int finger = -1;                // index into TrialGrasp::fingers; -1: not a finger link (the palm)
+  Eigen::Vector3d p_O = Eigen::Vector3d::Zero();       // object frame [m]
+  Eigen::Vector3d normal_O = Eigen::Vector3d::UnitZ(); // unit, into the object
+  double normal_force_n = 0.0;
+  Eigen::Vector3d friction_force_O = Eigen::Vector3d::Zero();  // on the object [N]
+};
+
+// A ramped breakaway probe: the load (in weights) at which the object gave way along one palm axis.
+struct BreakawayProbe {
+  Eigen::Vector3d direction_P = Eigen::Vector3d::UnitX();  // unit, palm frame
+  double breakaway_weights = 0.0;  // load / weight when the object had moved breakaway_slip_m
+  bool gave_way = false;           // false: held up to breakaway_max_weights
+};
+
 struct TrialResult {
   std::vector<PhaseObservation> phases;
+  bool held_after_torque = false, held_after_weak_probe = false;
+  std::string ended_phase;  // the phase that ended the grasp (empty when held to the end)
   bool held_after_lift = false, held_after_gravity = false, held_after_shake = false;
   double slip_m = 0.0, rotation_deg = 0.0;   // at the end (or at the drop)
   double max_penetration_m = 0.0;            // whole trial
@@ -127,7 +184,23 @@ struct TrialResult {
   // Per RobotModel joint: the grip torque [N m or N] of a gripping (closing) joint, closing direction positive; 0
   // for the others.
   std::vector<double> grip_torque;
+  // Force-controlled grip: the largest |torque| / effort limit the targets asked of a joint (> 1: clamped to
+  // the limit, the hand is too weak for the targets), and the measured normal force per finger at the end of
+  // the grip, lifted and held (as TrialGrasp::fingers) [N].
+  double grip_strength_ratio = 0.0;
+  std::vector<double> grip_finger_normal_force_n;
+  // The force-controlled grip reached a joint's effort limit before every finger made its target (within
+  // kGripForceTolerance): at the contacts it made, the hand could not give the planned forces.
+  bool grip_short_of_strength = false;
+  std::vector<MadeContact> contacts_made;    // at the end of the grip (the object on the table), in contact order
+  std::vector<MadeContact> contacts_lifted;  // at the end of the hold, before the tests (empty if dropped by then)
+  std::vector<BreakawayProbe> breakaway;   // when breakaway_test ran
+  // The shake's measured peak accelerations of the palm (second differences of its pose) [m/s^2, rad/s^2].
+  double shake_peak_accel_mps2 = 0.0, shake_peak_angular_accel_radps2 = 0.0;
 };
+
+// How close to its target a force-controlled finger's normal force must come (relative).
+inline constexpr double kGripForceTolerance = 0.1;
 
 // The grasp's finger joints that do not close (spread joints), ascending: what WorldModelOptions::locked_joints
 // takes when PhysicsSettings::lock_spread_joints is set (the WorldStart then gives their grasp values).

@@ -209,6 +209,13 @@ void World::step() {
     impl_->mb->setBaseOmega(bt(Eigen::Vector3d(gain * turn.angle() / dt * turn.axis())));
   }
   impl_->update_limits();
+  if (!impl_->object_force_W.isZero() || !impl_->object_torque_W.isZero()) {
+    btRigidBody& o = *impl_->object;
+    o.activate(true);
+    // Forces are cleared after every step (stepSimulation's clearForces): applied again each step.
+    o.applyCentralForce(bt(impl_->object_force_W));
+    o.setAngularVelocity(o.getAngularVelocity() + o.getInvInertiaTensorWorld() * bt(impl_->object_torque_W) * dt);
+  }
   impl_->world->stepSimulation(dt, 0, dt);
   ++impl_->steps;
   impl_->record_penetration();
@@ -296,6 +303,14 @@ Eigen::Isometry3d World::object_pose() const {
 }
 
 Eigen::Vector3d World::object_velocity() const { return eig(impl_->object->getLinearVelocity()); }
+Eigen::Vector3d World::object_angular_velocity() const { return eig(impl_->object->getAngularVelocity()); }
+Eigen::Vector3d World::object_com() const { return eig(impl_->object->getWorldTransform().getOrigin()); }
+
+void World::set_object_load(const Eigen::Vector3d& force_W, const Eigen::Vector3d& torque_W) {
+  if (!force_W.allFinite() || !torque_W.allFinite()) throw std::invalid_argument("World: object load is not finite");
+  impl_->object_force_W = force_W;
+  impl_->object_torque_W = torque_W;
+}
 
 void World::set_base_target(const Eigen::Isometry3d& X_WB) {
   if (!impl_->base_target) throw std::logic_error("World: set_base_target needs a floating base");

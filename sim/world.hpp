@@ -59,6 +59,14 @@ class World {
   Eigen::Isometry3d link_pose(int link) const;  // X_WL
   Eigen::Isometry3d object_pose() const;        // X_WO
   Eigen::Vector3d object_velocity() const;      // of the COM, in W [m/s]
+  Eigen::Vector3d object_angular_velocity() const;  // in W [rad/s]
+  Eigen::Vector3d object_com() const;           // p_W of the object's centre of mass [m]
+
+  // An external load on the object about its centre of mass, applied at every step until changed (zero: none).
+  // The torque is given to the object as the angular velocity increment I^-1 tau dt before each step: Bullet's
+  // friction rows leave an applied torque out (it would be resisted one step late and creep), and with the
+  // increment a friction couple holds up to its analytic limit.
+  void set_object_load(const Eigen::Vector3d& force_W, const Eigen::Vector3d& torque_W);
 
   // Floating base: the pose the base is driven to from the next step on (PhysicsSettings::base_tracking_gain).
   void set_base_target(const Eigen::Isometry3d& X_WB);
@@ -76,6 +84,7 @@ class World {
     Eigen::Vector3d normal_W;       // unit, from the hand link into the object
     double distance_m = 0.0;        // < 0: overlap
     double normal_force_n = 0.0;    // last step's normal force [N]
+    Eigen::Vector3d friction_force_W = Eigen::Vector3d::Zero();  // last step's friction force on the object [N]
   };
   std::vector<ContactPoint> object_contact_points() const;
   // Every touching pair now, deepest first: names are link names, "object" or "table" (diagnostics).

@@ -89,6 +89,11 @@ std::vector<World::ContactPoint> World::object_contact_points() const {
       c.normal_W = object_is_a ? eig(pt.m_normalWorldOnB) : Eigen::Vector3d(-eig(pt.m_normalWorldOnB));
       c.distance_m = pt.getDistance();
       c.normal_force_n = pt.m_appliedImpulse / model_->physics.time_step_s;
+      // Bullet's friction impulses act on body A along the lateral directions: flip them for the object as B.
+      const btVector3 friction = (pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
+                                  pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2) /
+                                 model_->physics.time_step_s;
+      c.friction_force_W = object_is_a ? eig(friction) : Eigen::Vector3d(-eig(friction));
       out.push_back(c);
     }
   }

@@ -61,6 +61,7 @@ struct World::Impl {
   std::vector<JointMotor*> motor_of_joint;  // per RobotModel joint, null if none
   std::vector<std::vector<int>> followers;             // per RobotModel joint: mimic followers
   std::optional<Eigen::Isometry3d> base_target;  // floating base: COM frame pose it is driven to
+  Eigen::Vector3d object_force_W = Eigen::Vector3d::Zero(), object_torque_W = Eigen::Vector3d::Zero();
   struct Limit {
     std::unique_ptr<btMultiBodyJointLimitConstraint> c;
     int link = 0;

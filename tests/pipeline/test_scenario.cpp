@@ -92,7 +92,12 @@ TEST(Scenario, EveryKeyIsRead) {
       "  home_to_pregrasp: 0.8\n"
       "  close_speed: 2.0\n"
       "  settle: 0.1\n"
-      "  shake: {translation: 0.02, translation_hz: 3.0, rotation_deg: 10, rotation_hz: 0.5, cycles: 2}\n"
+      "  torque_test: false\n"
+      "  torque_lever: 0.5\n"
+      "  probe_phase: 0.4\n"
+      "  breakaway_test: true\n"
+      "  grip: {force_control: false, safety_factor: 3, friction_factor: 0.7, max_normal_force: 40}\n"
+      "  shake: {peak_accel: 4.0, translation_hz: 3.0, peak_angular_accel: 8.0, rotation_hz: 0.5, cycles: 2}\n"
       "  drop: {distance: 0.03, rotation_deg: 20, min_hand_links: 3}\n");
   const Scenario s = load_scenario(path);
   const fs::path dir = fs::path(path).parent_path();
@@ -129,9 +134,17 @@ TEST(Scenario, EveryKeyIsRead) {
   EXPECT_EQ(t.home_to_pregrasp_s, 0.8);
   EXPECT_EQ(t.close_speed_rad_s, 2.0);
   EXPECT_EQ(t.settle_s, 0.1);
-  EXPECT_EQ(t.shake_translation_m, 0.02);
+  EXPECT_FALSE(t.torque_test);
+  EXPECT_EQ(s.grip.torque_lever_fraction, 0.5);
+  EXPECT_EQ(t.probe_phase_s, 0.4);
+  EXPECT_TRUE(t.breakaway_test);
+  EXPECT_FALSE(s.grip.force_control);
+  EXPECT_EQ(s.grip.safety_factor, 3.0);
+  EXPECT_EQ(s.grip.friction_factor, 0.7);
+  EXPECT_EQ(s.grip.max_normal_force_n, 40.0);
+  EXPECT_EQ(t.shake_peak_accel_mps2, 4.0);
   EXPECT_EQ(t.shake_translation_hz, 3.0);
-  EXPECT_EQ(t.shake_rotation_deg, 10.0);
+  EXPECT_EQ(t.shake_peak_angular_accel_radps2, 8.0);
   EXPECT_EQ(t.shake_rotation_hz, 0.5);
   EXPECT_EQ(t.shake_cycles, 2);
   EXPECT_EQ(t.drop_distance_m, 0.03);

@@ -97,7 +97,7 @@ TEST(Trial, PhysicsOutOfBoundsEndsTheTrialWithItsReason) {
     EXPECT_NEAR(r.physics_failure->time_s, model->physics.time_step_s, 1e-12);
     EXPECT_FALSE(r.held_after_lift || r.held_after_gravity || r.held_after_shake);
     EXPECT_EQ(r.steps, 1);
-    ASSERT_EQ(r.phases.size(), 4u);
+    ASSERT_EQ(r.phases.size(), 6u);
     for (const PhaseObservation& p : r.phases) EXPECT_FALSE(p.ran || p.held) << p.name;
   }
   const FloatingWorld w = floating_world(robot, box, 0.5, g);

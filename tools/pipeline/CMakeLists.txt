@@ -6,6 +6,8 @@ add_library(graspsim_pipeline
   default_robot.cpp
   robot_grasp.cpp
   trial_start.cpp
+  grip_plan.cpp
+  execution.cpp
   validate_plan.cpp
   trial_runner.cpp
   statistics.cpp

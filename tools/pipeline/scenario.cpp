@@ -108,7 +108,8 @@ Scenario load_scenario(const std::string& path) {
     TrialSettings& ts = s.trial;
     r.allow_keys(t, {"grip_effort_fraction", "touch_effort_fraction", "balanced_grip", "squeeze", "lift", "hold",
                      "gravity_test", "gravity_phase", "shake_test", "shake", "drop", "approach", "home_to_pregrasp",
-                     "close_speed", "settle", "physics_failure"},
+                     "close_speed", "settle", "physics_failure", "torque_test", "torque_lever", "probe_phase",
+                     "breakaway_test", "grip"},
                  "test");
     if (t["grip_effort_fraction"]) ts.grip_effort_fraction = r.positive(t["grip_effort_fraction"], "grip_effort_fraction");
     if (t["touch_effort_fraction"])
@@ -131,11 +132,26 @@ Scenario load_scenario(const std::string& path) {
       if (f["below_table"]) ts.failure_below_table_m = r.positive(f["below_table"], "below_table");
       if (f["scene_distance"]) ts.failure_scene_distance_m = r.positive(f["scene_distance"], "scene_distance");
     }
+    if (t["torque_test"]) ts.torque_test = r.boolean(t["torque_test"], "torque_test");
+    if (t["torque_lever"]) s.grip.torque_lever_fraction = r.positive(t["torque_lever"], "torque_lever");
+    if (t["probe_phase"]) ts.probe_phase_s = r.positive(t["probe_phase"], "probe_phase");
+    if (t["breakaway_test"]) ts.breakaway_test = r.boolean(t["breakaway_test"], "breakaway_test");
+    if (const YAML::Node g = t["grip"]) {
+      r.allow_keys(g, {"force_control", "safety_factor", "friction_factor", "max_normal_force"}, "test.grip");
+      if (g["force_control"]) s.grip.force_control = r.boolean(g["force_control"], "force_control");
+      if (g["safety_factor"]) s.grip.safety_factor = r.positive(g["safety_factor"], "safety_factor");
+      if (g["friction_factor"]) {
+        s.grip.friction_factor = r.positive(g["friction_factor"], "friction_factor");
+        if (s.grip.friction_factor > 1.0) r.fail(g["friction_factor"], "'friction_factor' must be in (0, 1]");
+      }
+      if (g["max_normal_force"]) s.grip.max_normal_force_n = r.positive(g["max_normal_force"], "max_normal_force");
+    }
     if (const YAML::Node sh = t["shake"]) {
-      r.allow_keys(sh, {"translation", "translation_hz", "rotation_deg", "rotation_hz", "cycles"}, "test.shake");
-      if (sh["translation"]) ts.shake_translation_m = r.non_negative(sh["translation"], "translation");
+      r.allow_keys(sh, {"peak_accel", "translation_hz", "peak_angular_accel", "rotation_hz", "cycles"}, "test.shake");
+      if (sh["peak_accel"]) ts.shake_peak_accel_mps2 = r.non_negative(sh["peak_accel"], "peak_accel");
       if (sh["translation_hz"]) ts.shake_translation_hz = r.positive(sh["translation_hz"], "translation_hz");
-      if (sh["rotation_deg"]) ts.shake_rotation_deg = r.non_negative(sh["rotation_deg"], "rotation_deg");
+      if (sh["peak_angular_accel"])
+        ts.shake_peak_angular_accel_radps2 = r.non_negative(sh["peak_angular_accel"], "peak_angular_accel");
       if (sh["rotation_hz"]) ts.shake_rotation_hz = r.positive(sh["rotation_hz"], "rotation_hz");
       if (sh["cycles"]) ts.shake_cycles = static_cast<int>(r.at_least(sh["cycles"], "cycles", 1));
     }

@@ -23,8 +23,12 @@
 //     lift: 0.15                  # m
 //     hold: 2.0                   # s
 //     gravity_phase: 1.0          # s per direction; gravity_test: true
-//     shake: {translation: 0.03, translation_hz: 2.0, rotation_deg: 15, rotation_hz: 1.0, cycles: 1}
-//     drop: {distance: 0.02, rotation_deg: 15, min_hand_links: 2}
+//     grip: {force_control: true, safety_factor: 2.0, friction_factor: 0.8, max_normal_force: 60}  # N
+//     torque_test: true           # torque probes; torque_lever: 0.25 (of the contacts' mean distance from the COM)
+//     probe_phase: 0.6            # s per probe (torque and weak-direction probes)
+//     shake: {peak_accel: 5.0, translation_hz: 2.0, peak_angular_accel: 10.0, rotation_hz: 1.0, cycles: 1}
+//     breakaway_test: false       # ramped breakaway probes along the six palm axes after the shake
+//     drop: {distance: 0.01, rotation_deg: 10, min_hand_links: 2}   # per phase, from the phase's start
 //     physics_failure: {penetration: 0.01, object_speed: 4.0, below_table: 0.05, scene_distance: 1.0}  # m, m/s
 // Unknown keys are errors (a typo must not silently change an experiment).
 #include <Eigen/Core>
@@ -33,6 +37,7 @@
 #include <vector>
 
 #include "objects/grasp.hpp"
+#include "pipeline/grip_plan.hpp"
 #include "sim/physics_settings.hpp"
 #include "sim/trial.hpp"
 
@@ -54,6 +59,7 @@ struct Scenario {
   std::optional<double> table_top_z;  // default: the grasp pose solver's placement
   PhysicsSettings physics;
   TrialSettings trial;
+  GripPolicy grip;  // test.grip and test.torque_lever
 };
 
 // Whether a YAML file is a scenario (a top-level map with an `object` key) rather than an object file.

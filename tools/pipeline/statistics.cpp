@@ -31,6 +31,19 @@ ValidateStatistics validate_statistics(std::span<const TrialRecord> records) {
       ++s.physics_failures;
       continue;
     }
+    if (r.beyond_hand_strength) {
+      ++s.beyond_hand_strength;
+      continue;
+    }
+    const bool predicted = r.predicted_scale >= 1.0;
+    const bool marginal = r.predicted_scale >= kMarginalLow && r.predicted_scale <= kMarginalHigh;
+    for (AgreementSet* a : {&s.agreement, &s.agreement_by_type[r.type]}) {
+      a->force_closure.add(r.force_closure, r.held);
+      a->force_limited.add(predicted, r.held);
+      (marginal ? a->force_limited_marginal : a->force_limited_outside_marginal).add(predicted, r.held);
+      if (r.execution_scale) a->execution.add(*r.execution_scale >= 1.0, r.held);
+    }
+    for (const TrialRecord::Phase& p : r.phases) s.force_limited_by_phase[p.name].add(p.predicted_scale >= 1.0, p.held);
     count(s.confusion, r.force_closure, r.held);
     count(s.by_type[r.type], r.force_closure, r.held);
     if (!r.force_closure) continue;

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "objects/grasp.hpp"
@@ -21,7 +22,35 @@ struct TrialRecord {
   std::optional<double> epsilon;   // force closure only
   bool held = false;               // observed: held after the shake
   bool physics_failure = false;    // the trial left the simulation's bounds: counted apart, compared with nothing
+  bool beyond_hand_strength = false;  // not simulated: counted apart, compared with nothing
+  // Force-limited scales: on the planned contacts with the commanded forces (predicted; >= 1: held), and on the
+  // contacts made with the forces measured at the end of the grip (nullopt: not measured).
+  double predicted_scale = 0.0;
+  std::optional<double> execution_scale{};
+  // Each test phase that ran ("gravity", "torque", "weak_direction"): the predicted scale of its own loads and
+  // whether the grasp held through it (having held until it began).
+  struct Phase {
+    std::string name;
+    double predicted_scale = 0.0;
+    bool held = false;
+  };
+  std::vector<Phase> phases{};
 };
+
+// How often a prediction matched the outcome.
+struct Agreement {
+  int compared = 0, agreed = 0;
+  void add(bool predicted_held, bool held) { ++compared, agreed += predicted_held == held; }
+  std::optional<double> rate() const { return compared ? std::optional<double>(double(agreed) / compared) : std::nullopt; }
+};
+
+// The three comparisons: plain force closure; force-limited s >= 1 on the planned contacts with the commanded
+// forces (checks the planner), outside the marginal band 0.8 <= s <= 1.25 and within it; the same on the contacts
+// made with the measured forces (checks the execution).
+struct AgreementSet {
+  Agreement force_closure, force_limited, force_limited_outside_marginal, force_limited_marginal, execution;
+};
+inline constexpr double kMarginalLow = 0.8, kMarginalHigh = 1.25;
 
 struct Confusion {
   int fc_held = 0, fc_dropped = 0, nfc_held = 0, nfc_dropped = 0;
@@ -50,7 +79,11 @@ struct ValidateStatistics {
   std::vector<SuccessBin> by_J = j_bins();
   SuccessBin J_unbounded;
   std::vector<SuccessBin> by_epsilon = epsilon_bins();
-  int compared() const { return trials - physics_failures; }  // trials whose physics says something
+  int beyond_hand_strength = 0;  // not simulated: in no matrix, bin or rate
+  AgreementSet agreement;
+  std::map<GraspType, AgreementSet> agreement_by_type;
+  std::map<std::string, Agreement> force_limited_by_phase;  // prediction against held after that phase
+  int compared() const { return trials - physics_failures - beyond_hand_strength; }  // trials whose physics says something
   // (fc held + non-fc dropped) / compared trials; nullopt without any.
   std::optional<double> agreement_rate() const {
     return compared() ? std::optional<double>(double(confusion.fc_held + confusion.nfc_dropped) / compared())

@@ -33,6 +33,20 @@ TrialWorld make_trial_world(const RobotDescription& desc, const ObjectModel& obj
   return TrialWorld{std::make_shared<const WorldModel>(make_world_model(robot, object, wopt))};
 }
 
+void plan_grips(std::vector<TrialJob>& trials, const RobotDescription& desc, const TrialWorld& world,
+                const Eigen::Isometry3d& X_WO, const GripPolicy& policy) {
+  const WorldModel& m = *world.model;
+  const Eigen::Vector3d p_OC = m.X_OC.translation();
+  for (TrialJob& job : trials) {
+    job.grip = predict_grip(job.candidate.contacts, job.pose, desc, X_WO, p_OC, m.object_mass, m.physics.gravity_mps2,
+                            m.joint_effort, policy);
+    TrialGrasp& g = job.start.grasp;
+    g.torque_lever_m = torque_lever(job.candidate.contacts, p_OC, policy);
+    if (job.grip.loads.back().name == "weak_direction") g.weak_probe_O = job.grip.loads.back().w_O;
+    if (policy.force_control) g.grip_normal_force_n = job.grip.finger_normal_force_n;
+  }
+}
+
 namespace {
 
 // GRASPSIM_TRACE=<trial index>: a line every 100 steps on stderr (diagnostics, never in results).
@@ -65,6 +79,10 @@ std::vector<TrialRun> run_trials(const TrialWorld& world, std::span<const TrialJ
   std::vector<std::string> errors(trials.size());
   for_each_index(trials.size(), worker_count(jobs, trials.size()), [&](std::size_t i) {
     const auto t0 = std::chrono::steady_clock::now();
+    if (trials[i].grip.beyond_hand_strength) {
+      runs[i].ran = false;
+      return;
+    }
     try {
       TrialSettings trial_settings = ts;
       trace_if_asked(i, trials[i].start.grasp, trial_settings);

@@ -37,9 +37,16 @@ TrialWorld make_trial_world(const RobotDescription& robot, const ObjectModel& ob
 struct TrialRun {
   TrialResult result;
   double wall_s = 0.0;  // wall-clock time of this trial [s]
+  bool ran = true;      // false: not simulated (its grip is beyond the hand's strength)
 };
 
-// Runs every trial on `jobs` threads
+// Fills every trial's grip from the shared world (the object's mass and centre of mass, the joints' effort
+// limits): with policy.force_control the finger normal-force targets, the torque-probe lever and the
+// weak-direction probe go into its TrialGrasp (see grip_plan.hpp); the prediction goes into TrialJob::grip.
+void plan_grips(std::vector<TrialJob>& trials, const RobotDescription& robot, const TrialWorld& world,
+                const Eigen::Isometry3d& X_WO, const GripPolicy& policy);
+
+// Runs every trial on `jobs` threads (a trial whose grip is beyond the hand's strength is not simulated)
 // (>= 1). Returns one TrialRun per trial, in trial order. A trial that throws makes the whole call throw
 // std::runtime_error("trial I: what") after every thread has finished.
 // GRASPSIM_TRACE=<trial index> prints a line every 100 steps of that trial on stderr (diagnostics only).

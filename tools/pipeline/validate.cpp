@@ -1,6 +1,8 @@
 #include "pipeline/validate.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -62,22 +64,65 @@ ValidateRun run_validate(const ValidateRequest& a) {
 
   const TrialWorld world =
       make_trial_world(desc, object, X_WO, placement, sc.physics, run.friction, run.floating_hand);
+  plan_grips(run.plan.trials, desc, world, X_WO, sc.grip);
   const auto sim_start = std::chrono::steady_clock::now();
   run.runs = run_trials(world, run.plan.trials, run.test, run.jobs);
   run.trials_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sim_start).count();
-  const std::vector<TrialRecord> records = trial_records(run.plan, run.runs);
+  run.grip = sc.grip;
+  for (std::size_t i = 0; i < run.runs.size(); ++i)
+    run.execution.push_back(execution_report(run.plan.trials[i], run.runs[i].result, desc, *world.model));
+  const std::vector<TrialRecord> records = trial_records(run.plan, run.runs, run.execution);
   run.statistics = validate_statistics(records);
   return run;
 }
 
-std::vector<TrialRecord> trial_records(const ValidatePlan& plan, const std::vector<TrialRun>& runs) {
+namespace {
+
+// The smallest predicted scale over the loads whose names start with `prefix`; +inf when there are none.
+double phase_scale(const GripPrediction& grip, const std::string& prefix) {
+  double s = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < grip.loads.size(); ++k)
+    if (grip.loads[k].name.rfind(prefix, 0) == 0) s = std::min(s, grip.resisted_scale[k]);
+  return s;
+}
+
+}  // namespace
+
+const char* trial_outcome(const TrialJob& job, const TrialRun& run) {
+  if (!run.ran && job.grip.beyond_hand_strength) return "beyond_hand_strength";
+  if (run.result.physics_failure) return "physics_failure";
+  return run.result.held_after_shake ? "held" : "dropped";
+}
+
+std::vector<TrialRecord> trial_records(const ValidatePlan& plan, const std::vector<TrialRun>& runs,
+                                       const std::vector<ExecutionReport>& execution) {
   std::vector<TrialRecord> records;
   records.reserve(plan.trials.size());
   for (std::size_t i = 0; i < plan.trials.size(); ++i) {
     const TrialJob& t = plan.trials[i];
-    records.push_back({t.candidate.type, t.quality.force_closure, t.quality.J, t.quality.J_unbounded,
-                       t.quality.epsilon, runs[i].result.held_after_shake,
-                       runs[i].result.physics_failure.has_value()});
+    const TrialResult& r = runs[i].result;
+    TrialRecord rec;
+    rec.type = t.candidate.type;
+    rec.force_closure = t.quality.force_closure;
+    rec.J = t.quality.J;
+    rec.J_unbounded = t.quality.J_unbounded;
+    rec.epsilon = t.quality.epsilon;
+    rec.held = r.held_after_shake;
+    rec.physics_failure = r.physics_failure.has_value();
+    rec.beyond_hand_strength = std::string(trial_outcome(t, runs[i])) == "beyond_hand_strength";
+    rec.predicted_scale = t.grip.min_resisted_scale;
+    if (i < execution.size() && execution[i].measured) rec.execution_scale = execution[i].min_resisted_scale;
+    // A test phase is compared when the grasp held until it began and it ran.
+    bool held_before = r.held_after_lift;
+    const std::pair<const char*, bool> after[] = {
+        {"gravity", r.held_after_gravity}, {"torque", r.held_after_torque}, {"weak_direction", r.held_after_weak_probe}};
+    for (const auto& [name, held] : after) {
+      const auto p = std::find_if(r.phases.begin(), r.phases.end(), [&](const PhaseObservation& o) { return o.name == name; });
+      const double s = phase_scale(t.grip, name);
+      if (held_before && p != r.phases.end() && p->ran && std::isfinite(s)) rec.phases.push_back({name, s, held});
+      held_before = held;
+    }
+    records.push_back(rec);
   }
   return records;
 }

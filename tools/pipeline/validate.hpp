@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/execution.hpp"
 #include "pipeline/scenario.hpp"
 #include "pipeline/statistics.hpp"
 #include "pipeline/trial_runner.hpp"
@@ -39,6 +40,8 @@ struct ValidateRun {
   double pre_grasp_distance_m = 0.0;  // the grasp pose solver's pre-grasp back-off (a grasp's own may be shorter)
   ValidatePlan plan;
   std::vector<TrialRun> runs;  // one per plan.trials entry, same order
+  std::vector<ExecutionReport> execution;  // one per plan.trials entry, same order
+  GripPolicy grip;             // the scenario's
   ValidateStatistics statistics;
   double trials_wall_s = 0.0;  // wall-clock time of running the trials
   std::chrono::steady_clock::time_point started;  // when the run began (summary's timing.wall_s)
@@ -48,7 +51,14 @@ struct ValidateRun {
 ValidateRun run_validate(const ValidateRequest& request);
 
 // The statistics' input: one record per trial of the run.
-std::vector<TrialRecord> trial_records(const ValidatePlan& plan, const std::vector<TrialRun>& runs);
+std::vector<TrialRecord> trial_records(const ValidatePlan& plan, const std::vector<TrialRun>& runs,
+                                       const std::vector<ExecutionReport>& execution);
+
+// The outcome of a trial: "held", "dropped", "physics_failure" (the trial says nothing about the grasp) or
+// "beyond_hand_strength" (the grip it needs exceeds the hand's limits at the planned grasp: not simulated). A
+// grip that falls short of its targets in physics is held or dropped as observed, flagged in the record
+// (observed.grip_short_of_target) and compared: the execution comparison explains it.
+const char* trial_outcome(const TrialJob& job, const TrialRun& run);
 
 // A one-line account of the run's physics failures ("2 of 6 trials ended in a physics failure (penetration 1,
 // object_speed 1): ..."), empty when there were none.

@@ -1,5 +1,6 @@
 #include "pipeline/validate_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -9,6 +10,12 @@ namespace {
 using json = nlohmann::json;
 
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json vec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+json numbers(const std::vector<double>& v) {
+  json a = json::array();
+  for (double x : v) a.push_back(number_or_null(x));
+  return a;
+}
 json optional_number(const std::optional<double>& v) { return v && std::isfinite(*v) ? json(*v) : json(nullptr); }
 
 json contacts_json(const std::vector<Contact>& contacts) {
@@ -37,11 +44,14 @@ json trial_settings_json(const TrialSettings& t, double pregrasp_backoff_m) {
   return {{"grip_effort_fraction", t.grip_effort_fraction}, {"touch_effort_fraction", t.touch_effort_fraction},
           {"balanced_grip", t.balanced_grip}, {"squeeze_rad", t.squeeze_rad}, {"lift_m", t.lift_m}, {"hold_s", t.hold_s},
           {"gravity_test", t.gravity_test}, {"gravity_phase_s", t.gravity_phase_s}, {"shake_test", t.shake_test},
-          {"shake_translation_m", t.shake_translation_m}, {"shake_translation_hz", t.shake_translation_hz},
-          {"shake_rotation_deg", t.shake_rotation_deg}, {"shake_rotation_hz", t.shake_rotation_hz},
+          {"shake_translation_hz", t.shake_translation_hz}, {"shake_rotation_hz", t.shake_rotation_hz},
           {"shake_cycles", t.shake_cycles}, {"drop_distance_m", t.drop_distance_m},
           {"drop_rotation_deg", t.drop_rotation_deg}, {"min_hand_links", t.min_hand_links},
           {"approach_s", t.approach_s}, {"pregrasp_backoff_m", pregrasp_backoff_m},
+          {"torque_test", t.torque_test}, {"probe_phase_s", t.probe_phase_s}, {"probe_ramp_s", t.probe_ramp_s},
+          {"grip_ramp_s", t.grip_ramp_s}, {"shake_peak_accel_mps2", t.shake_peak_accel_mps2},
+          {"shake_peak_angular_accel_radps2", t.shake_peak_angular_accel_radps2},
+          {"breakaway_test", t.breakaway_test},
           {"home_to_pregrasp_s", t.home_to_pregrasp_s},
           {"physics_failure",
            {{"penetration_m", t.failure_penetration_m}, {"object_speed_mps", t.failure_object_speed_mps},
@@ -53,9 +63,70 @@ json physics_failure_json(const PhysicsFailure& f) {
           {"limit", f.limit}};
 }
 
-// "held", "dropped", or "physics_failure" (the trial says nothing about the grasp).
-const char* outcome(const TrialResult& r) {
-  return r.physics_failure ? "physics_failure" : r.held_after_shake ? "held" : "dropped";
+json grip_policy_json(const GripPolicy& g) {
+  return {{"force_control", g.force_control}, {"safety_factor", g.safety_factor},
+          {"friction_factor", g.friction_factor}, {"torque_lever_fraction", g.torque_lever_fraction},
+          {"max_normal_force_n", g.max_normal_force_n}};
+}
+
+json agreement_json(const Agreement& a) {
+  return {{"compared", a.compared}, {"agreed", a.agreed}, {"rate", a.rate() ? json(*a.rate()) : json(nullptr)}};
+}
+
+json agreement_set_json(const AgreementSet& a) {
+  return {{"force_closure", agreement_json(a.force_closure)},
+          {"force_limited", agreement_json(a.force_limited)},
+          {"force_limited_outside_marginal", agreement_json(a.force_limited_outside_marginal)},
+          {"force_limited_marginal", agreement_json(a.force_limited_marginal)},
+          {"execution", agreement_json(a.execution)}};
+}
+
+json made_contacts_json(const ExecutionReport& e, const TrialResult& r) {
+  json a = json::array();
+  for (std::size_t i = 0; i < r.contacts_made.size(); ++i) {
+    const MadeContact& c = r.contacts_made[i];
+    a.push_back({{"link", i < e.contact_links.size() ? e.contact_links[i] : std::string()}, {"finger", c.finger},
+                 {"position", vec3(c.p_O)}, {"normal", vec3(c.normal_O)}, {"normal_force_n", c.normal_force_n},
+                 {"friction_force_n", vec3(c.friction_force_O)}});
+  }
+  return a;
+}
+
+json execution_json(const ExecutionReport& e, const TrialResult& r) {
+  if (!e.measured) return nullptr;
+  return {{"contacts", made_contacts_json(e, r)},
+          {"planned_distance_m", numbers(e.planned_distance_m)},
+          {"max_planned_distance_m", number_or_null(e.max_planned_distance_m)},
+          {"contacts_within_tolerance", e.contacts_within_tolerance},
+          {"unplanned_links", e.unplanned_links},
+          {"unplanned_force_share", e.unplanned_force_share},
+          {"total_normal_force_n", e.total_normal_force_n},
+          {"resisted_scale", numbers(e.resisted_scale)},
+          {"min_resisted_scale", number_or_null(e.min_resisted_scale)}};
+}
+
+// The predicted scale of the gravity load along a breakaway probe's direction (loads are one weight, so the
+// scale is the predicted breakaway load in weights).
+double breakaway_prediction(const TrialJob& t, const BreakawayProbe& b) {
+  int axis = 0;
+  b.direction_P.cwiseAbs().maxCoeff(&axis);
+  const std::string name = std::string("gravity_") + (b.direction_P[axis] > 0 ? "+" : "-") + "xyz"[axis] + "_palm";
+  for (std::size_t k = 0; k < t.grip.loads.size(); ++k)
+    if (t.grip.loads[k].name == name) return t.grip.resisted_scale[k];
+  return std::nan("");
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+json load_scales_json(const std::vector<TestLoad>& loads, const std::vector<double>& scales) {
+  json o = json::object();
+  for (std::size_t k = 0; k < loads.size() && k < scales.size(); ++k) o[loads[k].name] = number_or_null(scales[k]);
+  return o;
 }
 
 json confusion_json(const Confusion& c) {
@@ -64,6 +135,7 @@ json confusion_json(const Confusion& c) {
 }
 
 json optional_rate(const std::optional<double>& rate) { return rate ? json(*rate) : json(nullptr); }
+
 
 json bins_json(const std::vector<SuccessBin>& bins) {
   json arr = json::array();
@@ -89,10 +161,14 @@ json trial_json(const ValidateRun& run, std::size_t i) {
   const TrialResult& r = run.runs[i].result;
   const bool fc = t.quality.force_closure;
   const bool held = r.held_after_shake;
+  const std::string outcome = trial_outcome(t, run.runs[i]);
+  const bool compared = outcome == "held" || outcome == "dropped";
+  const ExecutionReport* exec = i < run.execution.size() ? &run.execution[i] : nullptr;
   json phases = json::array();
   for (const PhaseObservation& p : r.phases)
     phases.push_back({{"name", p.name}, {"ran", p.ran}, {"held", p.held}, {"slip_m", p.slip_m},
-                      {"rotation_deg", p.rotation_deg}, {"contact_points", p.contact_points},
+                      {"rotation_deg", p.rotation_deg}, {"phase_slip_m", p.phase_slip_m},
+                      {"phase_rotation_deg", p.phase_rotation_deg}, {"contact_points", p.contact_points},
                       {"hand_links_touching", p.hand_links_touching}, {"contact_force_n", p.contact_force_n},
                       {"max_penetration_m", p.max_penetration_m}, {"end_time_s", p.end_time_s}});
   json record = {
@@ -103,7 +179,15 @@ json trial_json(const ValidateRun& run, std::size_t i) {
       {"source", std::string(to_string(t.source))},
       {"predicted",
        {{"force_closure", fc}, {"J", optional_number(t.quality.J)}, {"J_unbounded", t.quality.J_unbounded},
-        {"epsilon", optional_number(t.quality.epsilon)}, {"contacts", contacts_json(t.candidate.contacts)}}},
+        {"epsilon", optional_number(t.quality.epsilon)}, {"contacts", contacts_json(t.candidate.contacts)},
+        {"min_resisted_scale", number_or_null(t.grip.min_resisted_scale)},
+        {"resisted_scale", load_scales_json(t.grip.loads, t.grip.resisted_scale)},
+        {"grip_normal_force_n", numbers(t.grip.contact_normal_force_n)},
+        {"squeeze_cancels", t.grip.squeeze_cancels},
+        {"strength_ratio", t.grip.strength_ratio},
+        {"scaled_to_strength", t.grip.scaled_to_strength},
+        {"strength_reason", t.grip.strength_reason.empty() ? json(nullptr) : json(t.grip.strength_reason)},
+        {"torque_lever_m", t.start.grasp.torque_lever_m}}},
       {"observed",
        {{"held_after_lift", r.held_after_lift}, {"held_after_gravity", r.held_after_gravity},
         {"held_after_shake", r.held_after_shake}, {"slip_m", number_or_null(r.slip_m)},
@@ -111,14 +195,34 @@ json trial_json(const ValidateRun& run, std::size_t i) {
         {"drop_reason", r.drop_reason.empty() ? json(nullptr) : json(r.drop_reason)},
         {"drop_time_s", r.drop_time_s < 0 ? json(nullptr) : json(r.drop_time_s)},
         {"object_lift_m", r.object_lift_m}, {"phases", phases},
+        {"held_after_torque", r.held_after_torque}, {"held_after_weak_probe", r.held_after_weak_probe},
+        {"ended_phase", r.ended_phase.empty() ? json(nullptr) : json(r.ended_phase)},
+        {"grip_strength_ratio", r.grip_strength_ratio},
+        {"grip_finger_normal_force_n", numbers(r.grip_finger_normal_force_n)},
+        {"grip_short_of_target", r.grip_short_of_strength},
+        {"shake_peak_accel_mps2", r.shake_peak_accel_mps2},
+        {"shake_peak_angular_accel_radps2", r.shake_peak_angular_accel_radps2},
+        {"execution", exec ? execution_json(*exec, r) : json(nullptr)},
         {"physics_trouble", {{"nan_steps", r.health.nan_steps}, {"deep_penetration_steps", r.health.deep_penetration_steps}}}}},
-      {"agrees", r.physics_failure ? json(nullptr) : json(fc == held)},  // null: physics says nothing
+      // null: physics says nothing (a physics failure, or not simulated)
+      {"agrees", compared ? json((t.grip.min_resisted_scale >= 1.0) == held) : json(nullptr)},
+      {"agrees_force_closure", compared ? json(fc == held) : json(nullptr)},
+      {"agrees_execution", compared && exec && exec->measured ? json((exec->min_resisted_scale >= 1.0) == held)
+                                                             : json(nullptr)},
       {"sim_time_s", r.sim_time_s},
       {"steps", r.steps},
       {"wall_time_s", run.runs[i].wall_s},
       {"seed", t.seed},
-      {"outcome", outcome(r)}};
+      {"outcome", outcome}};
   if (r.physics_failure) record["physics_failure"] = physics_failure_json(*r.physics_failure);
+  if (outcome == "beyond_hand_strength") record["beyond_hand_strength"] = {{"reason", t.grip.strength_reason}};
+  if (!r.breakaway.empty()) {
+    json probes = json::array();
+    for (const BreakawayProbe& b : r.breakaway)
+      probes.push_back({{"direction_palm", vec3(b.direction_P)}, {"breakaway_weights", b.breakaway_weights},
+                        {"gave_way", b.gave_way}, {"predicted_scale", number_or_null(breakaway_prediction(t, b))}});
+    record["observed"]["breakaway"] = probes;
+  }
   return record;
 }
 
@@ -147,6 +251,32 @@ json summary_json(const ValidateRun& run, double wall_s) {
       entry["trial"] = i;
       failures.push_back(entry);
     }
+  json agreement_by_type = json::object();
+  for (const auto& [type, a] : stats.agreement_by_type) agreement_by_type[std::string(to_string(type))] = agreement_set_json(a);
+  json by_phase = json::object();
+  for (const auto& [phase, a] : stats.force_limited_by_phase) by_phase[phase] = agreement_json(a);
+  // Execution fidelity over the trials that gripped, and the breakaway loads against their predictions.
+  int gripped = 0, within = 0;
+  std::vector<double> unplanned_shares, breakaway_ratios;
+  for (std::size_t i = 0; i < run.execution.size(); ++i) {
+    const ExecutionReport& e = run.execution[i];
+    if (!e.measured) continue;
+    ++gripped;
+    within += e.contacts_within_tolerance;
+    unplanned_shares.push_back(e.unplanned_force_share);
+    for (const BreakawayProbe& b : run.runs[i].result.breakaway) {
+      const double predicted = breakaway_prediction(plan.trials[i], b);
+      if (b.gave_way && predicted > 0.0 && std::isfinite(predicted)) breakaway_ratios.push_back(b.breakaway_weights / predicted);
+    }
+  }
+  json execution = {
+      {"trials", gripped},
+      {"contacts_within_tolerance", within},
+      {"contacts_within_tolerance_rate", gripped ? json(double(within) / gripped) : json(nullptr)},
+      {"tolerance_m", kReachedDistance_m},
+      {"median_unplanned_force_share", number_or_null(median(unplanned_shares))},
+      {"breakaway_probes", breakaway_ratios.size()},
+      {"median_breakaway_to_predicted", number_or_null(median(breakaway_ratios))}};
   json j_success = bins_json(stats.by_J);
   j_success.push_back({{"J_unbounded", true}, {"trials", stats.J_unbounded.trials}, {"held", stats.J_unbounded.held},
                        {"success_rate", optional_rate(stats.J_unbounded.success_rate())}});
@@ -172,7 +302,14 @@ json summary_json(const ValidateRun& run, double wall_s) {
                    {"probes", plan.planner_probes}, {"samples", plan.planner_samples},
                    {"extra_samples_for_rejected", plan.extra_samples}}},
       {"confusion", confusion_json(stats.confusion)},
-      {"agreement_rate", optional_rate(stats.agreement_rate())},
+      {"beyond_hand_strength", stats.beyond_hand_strength},
+      // agreement_rate: the force-limited prediction on the planned contacts (as each record's `agrees`).
+      {"agreement_rate", optional_rate(stats.agreement.force_limited.rate())},
+      {"agreement_rate_force_closure", optional_rate(stats.agreement_rate())},
+      {"agreement", agreement_set_json(stats.agreement)},
+      {"agreement_by_type", agreement_by_type},
+      {"force_limited_agreement_by_phase", by_phase},
+      {"execution", execution},
       {"confusion_by_type", by_type},
       {"success_rate_by_J", j_success},
       {"success_rate_by_epsilon", bins_json(stats.by_epsilon)},
@@ -183,7 +320,8 @@ json summary_json(const ValidateRun& run, double wall_s) {
         {"real_time_factor_per_trial", wall_total > 0 ? json(sim_total / wall_total) : json(nullptr)},
         {"jobs", run.jobs}}},
       {"physics", physics_json(sc.physics)},
-      {"test", trial_settings_json(run.test, run.pre_grasp_distance_m)}};
+      {"test", trial_settings_json(run.test, run.pre_grasp_distance_m)},
+      {"grip", grip_policy_json(run.grip)}};
 }
 
 }  // namespace graspsim::pipeline

@@ -59,6 +59,7 @@ ValidatePlan plan_validate_trials(const ObjectModel& object, const RobotDescript
     job.candidate = cand;
     job.quality = q;
     job.start = make_trial_start(desc, pose, X_WO, floating, q_home, gopt.pre_grasp_opening_rad);
+    job.pose = pose;
     out.trials.push_back(std::move(job));
     return true;
   };

@@ -19,6 +19,7 @@
 
 #include "objects/grasp.hpp"
 #include "objects/object_model.hpp"
+#include "pipeline/grip_plan.hpp"
 #include "pipeline/trial_start.hpp"
 #include "planner/planning.hpp"
 #include "robots/grasp_pose.hpp"
@@ -46,6 +47,8 @@ struct TrialJob {
   Quality quality;
   TrialStart start;
   unsigned long long seed = 0;
+  GraspPose pose;       // the solved pose the start was made from
+  GripPrediction grip;  // the commanded grip and its prediction (plan_grips, once the world is built)
 };
 
 // A candidate the grasp pose solver found infeasible.

@@ -1,0 +1,99 @@
+// Prediction against physics end to end: every record carries the force-limited prediction and the three
+// comparisons; the force-controlled grip delivers its targets; the summary counts agreement three ways.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/command.hpp"
+
+namespace {
+
+using graspsim::test::read_file;
+using nlohmann::json;
+
+std::vector<json> validate_records(const std::string& scenario, const std::filesystem::path& dir, json& summary) {
+  std::filesystem::remove_all(dir);
+  const auto r = graspsim::test::run_graspsim("validate " + scenario + " --jobs 2 --out " + dir.string(), dir.parent_path());
+  EXPECT_EQ(r.status, 0) << r.err;
+  std::vector<json> records;
+  std::istringstream lines(read_file(dir / "results.jsonl"));
+  for (std::string line; std::getline(lines, line);) records.push_back(json::parse(line));
+  summary = json::parse(read_file(dir / "summary.json"));
+  return records;
+}
+
+std::filesystem::path scratch(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("graspsim_fidelity_" + std::to_string(::getpid())) / name;
+}
+
+// On the ball, the hand's fingertips meet the sphere at points: each finger's measured normal force (lifted,
+// before the tests) is within 10% of its target, and the predicted scale of a force-closure grasp is >= 2 (the
+// targets' safety factor at 0.8 mu, more at mu).
+TEST(ValidateFidelity, ForceControlledGripDeliversItsTargetsOnTheBall) {
+  json summary;
+  const auto records = validate_records(std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/regression/ball_floating.yaml",
+                                        scratch("ball"), summary);
+  int checked = 0;
+  for (const json& r : records) {
+    if (r["outcome"] != "held" && r["outcome"] != "dropped") continue;
+    if (r["observed"]["phases"][1]["held"] != true) continue;  // lost in the lift: no lifted grip to measure
+    // Targets per contact; the ball's contacts are all fingers, in finger order thumb, F1, F2 of the plan.
+    double target_total = 0.0, measured_total = 0.0;
+    for (const json& f : r["predicted"]["grip_normal_force_n"]) target_total += f.get<double>();
+    for (const json& f : r["observed"]["grip_finger_normal_force_n"]) {
+      measured_total += f.get<double>();
+      EXPECT_GT(f.get<double>(), 0.0);
+    }
+    EXPECT_NEAR(measured_total, target_total, 0.1 * target_total) << r.dump();
+    for (const json& f : r["observed"]["grip_finger_normal_force_n"])
+      EXPECT_NEAR(f.get<double>(), target_total / 3.0, 0.1 * target_total / 3.0) << r.dump();
+    if (r["predicted"]["force_closure"] == true) {
+      EXPECT_GE(r["predicted"]["min_resisted_scale"].get<double>(), 2.0);
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
+}
+
+// Every record says what the prediction was and how each comparison came out; a held force-closure grasp
+// agrees three ways; the summary adds the comparisons up.
+TEST(ValidateFidelity, RecordsAndSummaryCarryTheThreeComparisons) {
+  json summary;
+  const auto records = validate_records(std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/regression/ball_floating.yaml",
+                                        scratch("keys"), summary);
+  ASSERT_FALSE(records.empty());
+  int compared = 0, agreed = 0;
+  for (const json& r : records) {
+    for (const char* key : {"agrees", "agrees_force_closure", "agrees_execution", "outcome"}) EXPECT_TRUE(r.contains(key)) << key;
+    const json& p = r["predicted"];
+    for (const char* key : {"min_resisted_scale", "resisted_scale", "grip_normal_force_n", "strength_ratio"})
+      EXPECT_TRUE(p.contains(key)) << key;
+    EXPECT_EQ(p["resisted_scale"].size(), p["force_closure"] == true ? 12u : 13u);  // + weak_direction
+    for (const char* key : {"ended_phase", "held_after_torque", "execution", "shake_peak_accel_mps2"})
+      EXPECT_TRUE(r["observed"].contains(key)) << key;
+    if (r["agrees"].is_boolean()) {
+      ++compared;
+      agreed += r["agrees"].get<bool>();
+      const bool held = r["outcome"] == "held";
+      EXPECT_EQ(r["agrees"].get<bool>(), (p["min_resisted_scale"].get<double>() >= 1.0) == held);
+      EXPECT_EQ(r["agrees_force_closure"].get<bool>(), p["force_closure"].get<bool>() == held);
+    }
+  }
+  EXPECT_EQ(summary["agreement"]["force_limited"]["compared"], compared);
+  EXPECT_EQ(summary["agreement"]["force_limited"]["agreed"], agreed);
+  for (const char* key : {"force_closure", "force_limited", "force_limited_outside_marginal", "force_limited_marginal",
+                          "execution"})
+    EXPECT_TRUE(summary["agreement"].contains(key)) << key;
+  EXPECT_TRUE(summary.contains("agreement_by_type"));
+  EXPECT_TRUE(summary.contains("force_limited_agreement_by_phase"));
+  EXPECT_TRUE(summary["execution"].contains("contacts_within_tolerance_rate"));
+}
+
+}  // namespace

@@ -1,0 +1,79 @@
+#include "pipeline/execution.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "planner/force_limited.hpp"
+
+namespace graspsim::pipeline {
+
+ExecutionReport execution_report(const TrialJob& job, const TrialResult& result, const RobotDescription& robot,
+                                 const WorldModel& world, int cone_edges) {
+  ExecutionReport out;
+  if (result.phases.empty() || result.phases.front().name != "close" || !result.phases.front().ran) return out;
+  out.measured = true;
+  const std::vector<Contact>& planned = job.candidate.contacts;
+  // The link each planned contact was meant for.
+  std::vector<int> planned_link(planned.size(), -1);
+  std::vector<int> planned_finger(planned.size(), -1);
+  for (std::size_t i = 0; i < planned.size(); ++i) {
+    const HandPart part = i < job.pose.residuals.size() ? job.pose.residuals[i].part : planned[i].part;
+    if (part == HandPart::palm) {
+      planned_link[i] = robot.palm.link;
+      continue;
+    }
+    const int f = robot.finger_of(part);
+    if (f < 0) continue;
+    planned_finger[i] = f;
+    planned_link[i] = robot.fingers[static_cast<std::size_t>(f)].tip_link;
+  }
+  for (std::size_t i = 0; i < planned.size(); ++i) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const MadeContact& c : result.contacts_made) {
+      const bool same = planned_finger[i] >= 0 ? c.finger == planned_finger[i] : c.link == planned_link[i];
+      if (same) nearest = std::min(nearest, (c.p_O - planned[i].position).norm());
+    }
+    out.planned_distance_m.push_back(nearest);
+    out.max_planned_distance_m = std::max(out.max_planned_distance_m, nearest);
+  }
+  out.contacts_within_tolerance = out.max_planned_distance_m <= kReachedDistance_m;
+
+  std::set<std::string> unplanned;
+  double unplanned_force = 0.0;
+  std::vector<Contact> made;
+  std::vector<double> limits;
+  const double mu = world.object_friction * world.finger_friction;
+  for (const MadeContact& c : result.contacts_made) {
+    out.contact_links.push_back(world.robot->links[static_cast<std::size_t>(c.link)].name);
+    out.total_normal_force_n += c.normal_force_n;
+    if (std::find(planned_link.begin(), planned_link.end(), c.link) == planned_link.end()) {
+      unplanned.insert(world.robot->links[static_cast<std::size_t>(c.link)].name);
+      unplanned_force += c.normal_force_n;
+    }
+  }
+  // The scale: on the grip the tests load (lifted), or the one on the table when the lift already lost it.
+  for (const MadeContact& c : result.contacts_lifted.empty() ? result.contacts_made : result.contacts_lifted) {
+    if (!(c.normal_force_n > 0.0)) continue;
+    Contact k;
+    k.position = c.p_O;
+    k.normal = c.normal_O;
+    k.friction = mu;
+    made.push_back(k);
+    limits.push_back(c.normal_force_n);
+  }
+  out.unplanned_links.assign(unplanned.begin(), unplanned.end());
+  out.unplanned_force_share = out.total_normal_force_n > 0.0 ? unplanned_force / out.total_normal_force_n : 0.0;
+  std::vector<Wrench> loads;
+  for (const TestLoad& l : job.grip.loads) loads.push_back(l.w_O);
+  if (made.empty()) {
+    out.resisted_scale.assign(loads.size(), 0.0);
+  } else {
+    out.resisted_scale = resisted_scales(made, limits, loads, cone_edges, world.X_OC.translation());
+  }
+  out.min_resisted_scale = loads.empty() ? 0.0 : min_resisted_scale(out.resisted_scale);
+  return out;
+}
+
+}  // namespace graspsim::pipeline

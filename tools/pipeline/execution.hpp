@@ -1,0 +1,38 @@
+#pragma once
+// Execution fidelity: how the grasp physics made compares with the grasp that was planned (sim/trial.hpp
+// MadeContact). From the contacts at the end of the grip, on the table: each planned contact's distance from the
+// nearest contact its finger made, the links that touched without being planned and their share of the normal
+// force. From the contacts at the end of the hold (the grip the tests load; the grip's when the lift lost the
+// object): the force-limited scale of the test loads with their measured normal forces (friction: the
+// simulator's product of object and finger friction). Pure; object frame O, metres, newtons.
+#include <span>
+#include <string>
+#include <vector>
+
+#include "pipeline/validate_plan.hpp"
+#include "robots/hand_description.hpp"
+#include "sim/trial.hpp"
+#include "sim/world_model.hpp"
+
+namespace graspsim::pipeline {
+
+// A planned contact is reached when its finger made a contact within this distance of it.
+inline constexpr double kReachedDistance_m = 0.005;
+
+struct ExecutionReport {
+  bool measured = false;                       // false: the trial made no contact record (not run, or failed)
+  std::vector<double> planned_distance_m;      // per planned contact; +inf when its finger touched nothing
+  double max_planned_distance_m = 0.0;
+  bool contacts_within_tolerance = false;      // every planned contact reached within kReachedDistance_m
+  std::vector<std::string> contact_links;      // per TrialResult::contacts_made entry: its link's name
+  std::vector<std::string> unplanned_links;    // links that touched without being planned, sorted
+  double unplanned_force_share = 0.0;          // their share of the total normal force (0 without force)
+  double total_normal_force_n = 0.0;
+  std::vector<double> resisted_scale;          // per TrialJob::grip.loads entry
+  double min_resisted_scale = 0.0;
+};
+
+ExecutionReport execution_report(const TrialJob& job, const TrialResult& result, const RobotDescription& robot,
+                                 const WorldModel& world, int cone_edges = 8);
+
+}  // namespace graspsim::pipeline

@@ -1,0 +1,188 @@
+#include "pipeline/grip_plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "planner/force_limited.hpp"
+#include "robots/kinematics.hpp"
+
+namespace graspsim::pipeline {
+namespace {
+
+const char* kAxis[3] = {"x", "y", "z"};
+
+std::vector<Contact> with_friction_factor(std::span<const Contact> contacts, double factor) {
+  std::vector<Contact> out(contacts.begin(), contacts.end());
+  for (Contact& c : out) c.friction *= factor;
+  return out;
+}
+
+// Normal force limits: the finger targets, the palm's a passive support's.
+std::vector<double> limits_of(std::span<const Contact> contacts, std::span<const double> finger_targets) {
+  double largest = 0.0;
+  for (std::size_t i = 0; i < contacts.size(); ++i)
+    if (contacts[i].part != HandPart::palm) largest = std::max(largest, finger_targets[i]);
+  std::vector<double> limits(finger_targets.begin(), finger_targets.end());
+  for (std::size_t i = 0; i < contacts.size(); ++i)
+    if (contacts[i].part == HandPart::palm) limits[i] = kPassiveSupportFactor * largest;
+  return limits;
+}
+
+}  // namespace
+
+std::vector<TestLoad> default_test_loads(const Eigen::Isometry3d& X_OP, double mass_kg, double gravity_mps2,
+                                         double lever_m) {
+  const double weight = mass_kg * gravity_mps2;
+  std::vector<TestLoad> loads;
+  for (const char* kind : {"gravity", "torque"})
+    for (int axis = 0; axis < 3; ++axis)
+      for (double sign : {1.0, -1.0}) {
+        TestLoad load;
+        load.name = std::string(kind) + (sign > 0 ? "_+" : "_-") + kAxis[axis] + "_palm";
+        const Eigen::Vector3d e_O = sign * X_OP.linear().col(axis);
+        if (std::string(kind) == "gravity") load.w_O.head<3>() = weight * e_O;
+        else load.w_O.tail<3>() = weight * lever_m * e_O;
+        loads.push_back(load);
+      }
+  return loads;
+}
+
+double torque_lever(std::span<const Contact> contacts, const Eigen::Vector3d& p_OC, const GripPolicy& policy) {
+  if (contacts.empty()) return 0.0;
+  double sum = 0.0;
+  for (const Contact& c : contacts) sum += (c.position - p_OC).norm();
+  return policy.torque_lever_fraction * sum / static_cast<double>(contacts.size());
+}
+
+std::optional<Wrench> weak_direction_load(std::span<const Contact> contacts, const Eigen::Vector3d& p_OC,
+                                          double weight_n, double lever_m, int cone_edges) {
+  if (!(lever_m > 0.0)) return std::nullopt;
+  // Torques divided by the lever make force and torque commensurate; a positive span is unchanged by that.
+  const Eigen::Matrix<double, 6, Eigen::Dynamic> W = primitive_wrenches(contacts, WrenchSettings{cone_edges, p_OC, lever_m});
+  const std::optional<Wrench> u = weak_direction(W);
+  if (!u) return std::nullopt;
+  const double size = std::max(u->head<3>().norm(), u->tail<3>().norm());
+  if (!(size > 0.0)) return std::nullopt;
+  Wrench load;
+  load.head<3>() = weight_n / size * u->head<3>();
+  load.tail<3>() = weight_n * lever_m / size * u->tail<3>();
+  return load;
+}
+
+GripPrediction predict_grip(std::span<const Contact> contacts, const GraspPose& pose, const RobotDescription& robot,
+                            const Eigen::Isometry3d& X_WO, const Eigen::Vector3d& p_OC, double mass_kg,
+                            double gravity_mps2, std::span<const double> joint_effort, const GripPolicy& policy) {
+  if (contacts.empty()) throw std::invalid_argument("predict_grip: no contacts");
+  if (pose.residuals.size() != contacts.size())
+    throw std::invalid_argument("predict_grip: the grasp pose has no residual per contact");
+  const std::size_t n = contacts.size();
+  const double weight = mass_kg * gravity_mps2;
+  const Eigen::Isometry3d X_OP = X_WO.inverse() * pose.X_WP;
+  const double lever = torque_lever(contacts, p_OC, policy);
+  GripPrediction out;
+  out.loads = default_test_loads(X_OP, mass_kg, gravity_mps2, lever);
+  const std::optional<Wrench> weak = weak_direction_load(contacts, p_OC, weight, lever, policy.cone_edges);
+
+  // The squeeze's shape: forces that cancel, every finger pressing at least 1 (relative units).
+  std::vector<double> minimum(n, 1.0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (contacts[i].part == HandPart::palm) minimum[i] = 0.0;
+  const std::vector<Contact> reduced = with_friction_factor(contacts, policy.friction_factor);
+  std::vector<double> shape(minimum);
+  if (std::any_of(minimum.begin(), minimum.end(), [](double m) { return m > 0.0; })) {
+    if (const auto squeeze = internal_squeeze(reduced, minimum, policy.cone_edges, p_OC)) {
+      shape = squeeze->normal_forces;
+      out.squeeze_cancels = true;
+    }
+  }
+  // Scaled so that the weakest resisted load is resisted at safety_factor (friction reduced).
+  std::vector<Wrench> wrenches;
+  for (const TestLoad& l : out.loads) wrenches.push_back(l.w_O);
+  const std::vector<double> reduced_scales =
+      resisted_scales(reduced, limits_of(contacts, shape), wrenches, policy.cone_edges, p_OC);
+  double weakest = std::numeric_limits<double>::infinity();
+  for (double s : reduced_scales)
+    if (s > 0.0) weakest = std::min(weakest, s);
+  const double scale = std::isfinite(weakest) ? policy.safety_factor / weakest : weight;
+  out.contact_normal_force_n.resize(n);
+  for (std::size_t i = 0; i < n; ++i) out.contact_normal_force_n[i] = scale * shape[i];
+
+  // The prediction: the real friction, the targets as limits, and the weak direction where there is one.
+  if (weak) {
+    out.loads.push_back({"weak_direction", *weak});
+    wrenches.push_back(*weak);
+  }
+  out.resisted_scale = resisted_scales(contacts, limits_of(contacts, out.contact_normal_force_n), wrenches,
+                                       policy.cone_edges, p_OC);
+  out.min_resisted_scale = min_resisted_scale(out.resisted_scale);
+
+  // Per finger, and the joint torques J^T f at the grasp configuration (the pad points, the contact normals).
+  // Forward kinematics from the root puts the palm where q puts it, which for a floating hand (arm not solved)
+  // is not pose.X_WP: the pads and normals go into that frame through the palm (X_KW, K the kinematics frame).
+  const std::vector<Eigen::Isometry3d> X_KL = forward_kinematics(robot.model, pose.q);
+  const Eigen::Isometry3d X_KW = X_KL[robot.palm.link] * pose.X_WP.inverse();
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(robot.model.nq);
+  out.finger_normal_force_n.assign(robot.fingers.size(), 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int f = robot.finger_of(pose.residuals[i].part);
+    if (f < 0 || contacts[i].part == HandPart::palm) continue;
+    const FingerDescription& finger = robot.fingers[static_cast<std::size_t>(f)];
+    out.finger_normal_force_n[static_cast<std::size_t>(f)] += out.contact_normal_force_n[i];
+    const Eigen::Vector3d p_L = X_KL[finger.tip_link].inverse() * (X_KW * pose.residuals[i].p_W_pad);
+    const Eigen::MatrixXd J = geometric_jacobian(robot.model, X_KL, finger.tip_link, p_L);
+    const Eigen::Vector3d f_K = out.contact_normal_force_n[i] * (X_KW.linear() * X_WO.linear() * contacts[i].normal);
+    tau += J.topRows<3>().transpose() * f_K;
+  }
+  std::string weakest_joint;
+  double weakest_effort = 0.0, weakest_torque = 0.0;
+  for (const FingerDescription& finger : robot.fingers)
+    for (std::size_t k = 0; k < finger.joints.size(); ++k) {
+      if (finger.closing_sign[k] == 0) continue;
+      const Joint& joint = robot.model.joints[static_cast<std::size_t>(finger.joints[k])];
+      if (joint.mimic) continue;
+      const double effort = joint_effort[static_cast<std::size_t>(finger.joints[k])];
+      const double ratio = effort > 0.0 ? std::abs(tau[joint.q_index]) / effort : 0.0;
+      if (ratio > out.strength_ratio) {
+        out.strength_ratio = ratio;
+        weakest_joint = joint.name;
+        weakest_effort = effort;
+        weakest_torque = std::abs(tau[joint.q_index]);
+      }
+    }
+  const double largest = *std::max_element(out.finger_normal_force_n.begin(), out.finger_normal_force_n.end());
+  const double excess = std::max(out.strength_ratio, largest / policy.max_normal_force_n);
+  if (excess > 1.0) {
+    // The hand cannot give the safety margin: it grips as hard as it can (the targets scaled down to its limits)
+    // and the prediction is made for that grip. Only a grasp predicted to hold that cannot be held at all with
+    // that grip is beyond the hand's strength.
+    const double down = 1.0 / excess;
+    for (double& f : out.contact_normal_force_n) f *= down;
+    for (double& f : out.finger_normal_force_n) f *= down;
+    for (double& s : out.resisted_scale) s *= down;
+    out.min_resisted_scale *= down;
+    out.scaled_to_strength = true;
+    std::ostringstream why;
+    why.precision(3);
+    if (out.strength_ratio >= largest / policy.max_normal_force_n)
+      why << "joint " << weakest_joint << " would need " << weakest_torque << " of its " << weakest_effort
+          << " effort limit for the safety margin";
+    else
+      why << "a finger would need " << largest << " N for the safety margin, above the " << policy.max_normal_force_n
+          << " N bound";
+    out.strength_reason = why.str();
+    const bool force_closure = !weak;
+    if (force_closure && out.min_resisted_scale < 1.0) {
+      out.beyond_hand_strength = true;
+      std::ostringstream s;
+      s.precision(3);
+      s << "; at the hand's limits the weakest load is resisted at " << out.min_resisted_scale << " x";
+      out.strength_reason += s.str();
+    }
+  }
+  return out;
+}
+
+}  // namespace graspsim::pipeline

@@ -1,0 +1,87 @@
+#pragma once
+// The grip a trial commands and what the force-limited analysis predicts of it: the physics tests' loads as
+// wrenches, finger normal forces chosen from the planned contacts, the resisted scale of every load with those
+// forces, the weak direction of a grasp that is not force closure, and whether the hand is strong enough.
+//
+// The targets: forces that cancel on the object (planner/force_limited.hpp internal_squeeze, every finger
+// pressing, the palm a passive support) and, with friction taken as friction_factor x mu, resist every test load
+// at safety_factor x its size; so they scale with the object's weight. The prediction is then the resisted
+// scale at the real mu with exactly those normal forces as limits (the palm's limit: what a rigid support gives,
+// taken as kPassiveSupportFactor x the largest finger force). s >= 1 predicts a held grasp. Targets beyond the
+// hand's strength are scaled down to it (GripPrediction::scaled_to_strength).
+//
+// Test loads (object frame O, newtons and newton-metres about the centre of mass, physical units):
+//   gravity_+x_palm ... gravity_-z_palm: the weight m g along each palm axis (the gravity phase);
+//   torque_+x_palm ... torque_-z_palm:   m g x lever about each palm axis (the torque probes);
+//   weak_direction: for a grasp that is not force closure, the unresisted wrench u scaled so that its force is
+//   at most m g and its torque at most m g x lever, the larger of the two reaching it (the weak-direction probe).
+// lever = torque_lever_fraction x the mean distance of the planned contacts from the centre of mass.
+// Pure functions; deterministic.
+#include <Eigen/Geometry>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "objects/grasp.hpp"
+#include "planner/contact.hpp"
+#include "robots/grasp_pose.hpp"
+#include "robots/hand_description.hpp"
+
+namespace graspsim::pipeline {
+
+struct GripPolicy {
+  bool force_control = true;         // false: the simulator's spring grip (TrialSettings::balanced_grip)
+  double safety_factor = 2.0;        // the targets resist every test load at this multiple...
+  double friction_factor = 0.8;      // ...with friction taken as this fraction of mu
+  double torque_lever_fraction = 0.25;  // of the contacts' mean distance from the centre of mass
+  double max_normal_force_n = 60.0;  // a sane bound per finger: targets above it are beyond the hand's strength
+  int cone_edges = 8;
+};
+
+// The palm, a passive rigid support, may press up to this multiple of the largest finger target.
+inline constexpr double kPassiveSupportFactor = 5.0;
+
+struct TestLoad {
+  std::string name;
+  Wrench w_O = Wrench::Zero();  // object frame, about the centre of mass [N, N m]
+};
+
+// The twelve gravity and torque loads for the palm at X_OP, mass m [kg], gravity g [m/s^2], lever [m].
+std::vector<TestLoad> default_test_loads(const Eigen::Isometry3d& X_OP, double mass_kg, double gravity_mps2,
+                                         double lever_m);
+
+// lever_m for the policy: torque_lever_fraction x the mean distance of the contacts from p_OC.
+double torque_lever(std::span<const Contact> contacts, const Eigen::Vector3d& p_OC, const GripPolicy& policy);
+
+// The weak-direction load of a contact set that is not force closure (see the contract above); nullopt for
+// force closure.
+std::optional<Wrench> weak_direction_load(std::span<const Contact> contacts, const Eigen::Vector3d& p_OC,
+                                          double weight_n, double lever_m, int cone_edges);
+
+struct GripPrediction {
+  std::vector<double> contact_normal_force_n;  // per planned contact: the target (palm: its balancing share)
+  std::vector<double> finger_normal_force_n;   // per robot finger (RobotDescription::fingers): its target
+  std::vector<TestLoad> loads;                 // the default loads, then weak_direction when there is one
+  std::vector<double> resisted_scale;          // per load: at mu with the targets as limits
+  double min_resisted_scale = 0.0;
+  bool squeeze_cancels = false;  // the targets cancel on the object (false: no internal squeeze exists; every
+                                 // finger gets the same force)
+  double strength_ratio = 0.0;   // largest |J^T f| / effort limit over the closing joints at the grasp, for the
+                                 // targets with the safety margin
+  // Targets the hand cannot give (strength_ratio > 1, or a finger above max_normal_force_n) are scaled down to
+  // its limits, and the prediction above is made for them. A force-closure grasp whose scaled grip then resists
+  // some load at s < 1 is beyond the hand's strength: not simulated, and not compared.
+  bool scaled_to_strength = false;
+  bool beyond_hand_strength = false;
+  std::string strength_reason;   // which joint or bound, when scaled or beyond
+};
+
+// contacts: the planned contacts (object frame); pose: their solved grasp pose (its residuals say which finger
+// reaches which contact); X_WO: the object pose the pose was solved for; p_OC: centre of mass in O; joint_effort:
+// per RobotModel joint, the simulator's effort limits. mu_scale: the planner's friction is in the contacts.
+GripPrediction predict_grip(std::span<const Contact> contacts, const GraspPose& pose, const RobotDescription& robot,
+                            const Eigen::Isometry3d& X_WO, const Eigen::Vector3d& p_OC, double mass_kg,
+                            double gravity_mps2, std::span<const double> joint_effort, const GripPolicy& policy);
+
+}  // namespace graspsim::pipeline
