@@ -168,7 +168,7 @@ TEST(Scenario, UnknownKeysNameFileLineAndKey) {
   EXPECT_PRED2(starts_with, error_of("object: box.yaml\nplacement: {table_height: 1}\n"),
                file + ":2: unknown key 'table_height' in placement (allowed: object_xy table_top_z)");
   EXPECT_PRED2(starts_with, error_of("object: box.yaml\ntest:\n  shake: {amplitude: 1}\n"),
-               file + ":3: unknown key 'amplitude' in test.shake (allowed: translation");
+               file + ":3: unknown key 'amplitude' in test.shake (allowed: peak_accel");
   EXPECT_PRED2(starts_with, error_of("object: box.yaml\ntest:\n  drop: {height: 1}\n"),
                file + ":3: unknown key 'height' in test.drop (allowed: distance rotation_deg min_hand_links)");
 }

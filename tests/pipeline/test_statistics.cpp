@@ -119,6 +119,48 @@ TEST(Statistics, BinsCountForceClosureOnly) {
   EXPECT_EQ(s.agreement_rate(), 0.0);
 }
 
+// Three comparisons of the same trials: plain force closure, the force-limited scale on the planned contacts
+// (its marginal band 0.8 <= s <= 1.25 counted apart) and on the contacts made; each test phase against its own
+// loads' scale; trials beyond the hand's strength in none of them.
+TEST(Statistics, AgreementThreeWaysWithTheMarginalBandApartAndPerPhase) {
+  auto record = [](bool force_closure, double predicted, std::optional<double> executed, bool held) {
+    TrialRecord r;
+    r.force_closure = force_closure;
+    r.predicted_scale = predicted;
+    r.execution_scale = executed;
+    r.held = held;
+    r.phases.push_back({"gravity", predicted, held});
+    return r;
+  };
+  std::vector<TrialRecord> records = {
+      record(true, 2.5, 2.0, true),    // all three agree
+      record(true, 2.5, 0.6, false),   // the plan said held; the execution explains the drop
+      record(true, 1.1, 1.2, true),    // marginal, agrees
+      record(false, 0.0, 0.0, false),  // not force closure, dropped: all agree
+      record(false, 0.0, std::nullopt, true),  // held against every prediction; no execution measured
+  };
+  TrialRecord beyond = record(true, 0.5, std::nullopt, false);
+  beyond.beyond_hand_strength = true;
+  records.push_back(beyond);
+  const ValidateStatistics s = validate_statistics(records);
+  EXPECT_EQ(s.beyond_hand_strength, 1);
+  EXPECT_EQ(s.compared(), 5);
+  const AgreementSet& a = s.agreement;
+  EXPECT_EQ(a.force_closure.compared, 5);
+  EXPECT_EQ(a.force_closure.agreed, 3);
+  EXPECT_EQ(a.force_limited.agreed, 3);
+  EXPECT_EQ(a.force_limited_marginal.compared, 1);
+  EXPECT_EQ(a.force_limited_marginal.agreed, 1);
+  EXPECT_EQ(a.force_limited_outside_marginal.compared, 4);
+  EXPECT_EQ(a.force_limited_outside_marginal.agreed, 2);
+  EXPECT_EQ(a.execution.compared, 4);
+  EXPECT_EQ(a.execution.agreed, 4);
+  EXPECT_EQ(a.execution.rate(), 1.0);
+  ASSERT_EQ(s.force_limited_by_phase.count("gravity"), 1u);
+  EXPECT_EQ(s.force_limited_by_phase.at("gravity").compared, 5);
+  EXPECT_EQ(s.force_limited_by_phase.at("gravity").agreed, 3);
+}
+
 TEST(Statistics, SuccessRateOfABin) {
   SuccessBin b;
   b.trials = 4;

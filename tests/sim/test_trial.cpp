@@ -58,15 +58,19 @@ void print(const char* name, const TrialResult& r) {
               << " F " << p.contact_force_n << " slip " << p.slip_m << " rot " << p.rotation_deg << "\n";
 }
 
-TEST(Trial, ForceClosurePinchOnABoxIsHeldThroughLiftGravityAndShake) {
+TEST(Trial, ForceClosurePinchOnABoxIsHeldThroughEveryPhase) {
   auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
-  const TrialGrasp g = testing::top_grasp(*robot, 0.10);
+  TrialGrasp g = testing::top_grasp(*robot, 0.10);
+  g.torque_lever_m = 0.01;  // torque probes of 0.03 N m about the palm axes
   const FloatingWorld w = floating_world(robot, box_object({0.025, 0.04, 0.05}), 0.5, g);
   const TrialResult r = run_trial(w.model, w.start, g, TrialSettings{});
   print("pinch", r);
   EXPECT_TRUE(r.held_after_lift);
   EXPECT_TRUE(r.held_after_gravity);
+  EXPECT_TRUE(r.held_after_torque);
   EXPECT_TRUE(r.held_after_shake);
+  EXPECT_TRUE(r.ended_phase.empty());
+  for (const PhaseObservation& p : r.phases) EXPECT_EQ(p.ran, p.name != "weak_direction") << p.name;
   EXPECT_GT(r.object_lift_m, 0.13);
   EXPECT_LT(r.slip_m, 0.01);
 }

@@ -23,6 +23,7 @@ int run_validate(const ValidateArgs& a) {
   pipeline::check_output_folder(a.out, "--out");  // before minutes of simulation, not after
   const pipeline::ValidateRun run = pipeline::run_validate(a.request);
   pipeline::write_validate_outputs(run, a.out);
+  std::cout << pipeline::validate_summary_text(run);
   // The outputs are written either way; the line makes sure nobody reads a failed simulation as a result.
   if (const std::string failures = pipeline::physics_failure_summary(run); !failures.empty())
     std::cerr << "graspsim: warning: " << failures << "\n";

@@ -5,6 +5,7 @@
 #include <limits>
 #include <filesystem>
 #include <map>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -138,6 +139,35 @@ std::string physics_failure_summary(const ValidateRun& run) {
     reasons += (reasons.empty() ? "" : ", ") + reason + " " + std::to_string(count);
   return std::to_string(n) + " of " + std::to_string(run.runs.size()) + " trials ended in a physics failure (" +
          reasons + "); they are left out of the statistics (physics_failure in results.jsonl)";
+}
+
+namespace {
+
+std::string fraction(const Agreement& a) {
+  std::ostringstream o;
+  o << a.agreed << "/" << a.compared;
+  if (a.compared) o << " (" << std::lround(100.0 * a.agreed / a.compared) << "%)";
+  return o.str();
+}
+
+std::string agreement_line(const AgreementSet& a) {
+  return "force closure " + fraction(a.force_closure) + ", force-limited " + fraction(a.force_limited) +
+         " [outside the marginal band " + fraction(a.force_limited_outside_marginal) + ", within " +
+         fraction(a.force_limited_marginal) + "], on the contacts made " + fraction(a.execution);
+}
+
+}  // namespace
+
+std::string validate_summary_text(const ValidateRun& run) {
+  const ValidateStatistics& s = run.statistics;
+  std::ostringstream o;
+  o << run.scenario.name << " (" << run.object_name << ", " << run.robot_name << ", "
+    << (run.floating_hand ? "floating hand" : "arm") << "): " << s.trials << " trials, " << s.compared()
+    << " compared, " << s.beyond_hand_strength << " beyond the hand's strength, " << s.physics_failures
+    << " physics failures\n";
+  o << "  agreement: " << agreement_line(s.agreement) << "\n";
+  for (const auto& [type, a] : s.agreement_by_type) o << "  " << to_string(type) << ": " << agreement_line(a) << "\n";
+  return o.str();
 }
 
 void write_validate_outputs(const ValidateRun& run, const std::string& dir) {

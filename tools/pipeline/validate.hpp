@@ -64,6 +64,11 @@ const char* trial_outcome(const TrialJob& job, const TrialRun& run);
 // object_speed 1): ..."), empty when there were none.
 std::string physics_failure_summary(const ValidateRun& run);
 
+// The run in a few lines for standard output: trials compared, and the agreement of prediction with outcome three
+// ways (plain force closure; force-limited on the planned contacts, the marginal band apart; on the contacts
+// made), overall and per grasp type.
+std::string validate_summary_text(const ValidateRun& run);
+
 // Writes DIR/results.jsonl and DIR/summary.json (creating DIR), each atomically.
 void write_validate_outputs(const ValidateRun& run, const std::string& dir);
 
