@@ -49,6 +49,7 @@ add_subdirectory(objects)
 add_subdirectory(planner)
 add_subdirectory(robots)
 add_subdirectory(sim)
+add_subdirectory(sim/render)
 add_subdirectory(tools)
 
 if(GRASPSIM_BUILD_TESTS OR GRASPSIM_BUILD_BENCHMARKS)
