@@ -6,6 +6,7 @@ find_package(TinyGLTF REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_library(graspsim_render
   image.cpp
+  shading_mesh.cpp
   render_scene.cpp
   grasp_scene.cpp
   renderer.cpp

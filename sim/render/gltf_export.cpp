@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "objects/error.hpp"
+#include "sim/render/shading_mesh.hpp"
 
 namespace graspsim {
 namespace {
@@ -41,28 +42,17 @@ int add_accessor(tinygltf::Model& model, int view, int component, int type, std:
   return static_cast<int>(model.accessors.size()) - 1;
 }
 
-int add_mesh(tinygltf::Model& model, const TriangleMesh& mesh, int material, const std::string& name) {
-  std::vector<float> positions, normals(3 * mesh.vertices.size(), 0.0f);
-  std::vector<Eigen::Vector3d> n(mesh.vertices.size(), Eigen::Vector3d::Zero());
-  for (const Eigen::Vector3i& t : mesh.triangles) {
-    const Eigen::Vector3d face = (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
-    for (int k = 0; k < 3; ++k) n[static_cast<std::size_t>(t[k])] += face;
-  }
+int add_mesh(tinygltf::Model& model, const TriangleMesh& triangles, int material, const std::string& name) {
+  const ShadingMesh mesh = shading_mesh(triangles);
+  const std::vector<float>& positions = mesh.positions;
+  const std::vector<float>& normals = mesh.normals;
+  const std::vector<std::uint32_t>& indices = mesh.indices;
   std::vector<double> min(3, INFINITY), max(3, -INFINITY);
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-    const Eigen::Vector3d unit = n[i].norm() > 0 ? n[i].normalized() : Eigen::Vector3d::UnitZ();
-    for (int k = 0; k < 3; ++k) {
-      const float v = static_cast<float>(mesh.vertices[i][k]);
-      positions.push_back(v);
-      normals[3 * i + static_cast<std::size_t>(k)] = static_cast<float>(unit[k]);
-      min[static_cast<std::size_t>(k)] = std::min<double>(min[static_cast<std::size_t>(k)], v);
-      max[static_cast<std::size_t>(k)] = std::max<double>(max[static_cast<std::size_t>(k)], v);
-    }
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    min[i % 3] = std::min<double>(min[i % 3], positions[i]);
+    max[i % 3] = std::max<double>(max[i % 3], positions[i]);
   }
-  std::vector<std::uint32_t> indices;
-  for (const Eigen::Vector3i& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) indices.push_back(static_cast<std::uint32_t>(t[k]));
-  const std::size_t count = mesh.vertices.size();
+  const std::size_t count = positions.size() / 3;
   const int p = add_accessor(model, add_view(model, positions.data(), positions.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER),
                              TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, count, min, max);
   const int q = add_accessor(model, add_view(model, normals.data(), normals.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER),

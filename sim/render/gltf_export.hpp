@@ -5,7 +5,7 @@
 // Layout: one root node "graspsim" turning graspsim's z-up world into glTF's y-up (a -90 degree rotation about x),
 // with one child node per RenderItem, named as the item ("robot/<link>", "object", "cone/planned/0", ...) and
 // placed by its X_WM (translation and rotation). Items sharing a mesh and a colour share one glTF mesh. A mesh
-// is float positions, float vertex normals (area-weighted) and 32-bit indices; its material is the item's colour
+// is float positions, float normals (sim/render/shading_mesh.hpp) and 32-bit indices; its material is the item's colour
 // (metallic 0, roughness 0.6, double-sided; alpha < 1 blends). Units: metres, as glTF's.
 #include <string>
 

@@ -185,6 +185,9 @@ RenderScene compose(const GraspScene& scene, const RobotAppearance* robot, std::
   if (robot && !scene.X_WL.empty()) {
     for (const RobotAppearance::Part& part : robot->parts) {
       if (part.link < 0 || static_cast<std::size_t>(part.link) >= scene.X_WL.size()) continue;
+      if (!scene.drawn_links.empty() &&
+          std::find(scene.drawn_links.begin(), scene.drawn_links.end(), part.link) == scene.drawn_links.end())
+        continue;
       const bool touching = std::find(scene.touching_links.begin(), scene.touching_links.end(), part.link) != scene.touching_links.end();
       const bool framed = options.frame_robot && (options.framed_links.empty() ||
                           std::find(options.framed_links.begin(), options.framed_links.end(), part.link) != options.framed_links.end());

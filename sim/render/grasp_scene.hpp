@@ -43,6 +43,7 @@ struct PrintMark {
 
 struct GraspScene {
   std::vector<Eigen::Isometry3d> X_WL;                  // robot link poses, indexed like RobotModel::links; empty: no robot
+  std::vector<int> drawn_links;                         // the links drawn; empty: every link
   std::optional<Eigen::Isometry3d> X_WO;                // object pose; nullopt: no object
   std::optional<TablePlacement> table;                  // the table, drawn as its box
   std::optional<Primitive> virtual_primitive;           // wireframe, pose in O (drawn only with X_WO)

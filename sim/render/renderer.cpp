@@ -1,5 +1,7 @@
 #include "sim/render/renderer.hpp"
 
+#include "sim/render/shading_mesh.hpp"
+
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>
 #include <GL/gl.h>
@@ -31,8 +33,8 @@ void main() {
 }
 )";
 
-// Smooth normals unless they stray far from the triangle's own (a sharp edge whose vertices were welded); both
-// faces lit; a key light over the camera's shoulder, a weaker fill light and Blinn-Phong highlights.
+// Normals from shading_mesh (smooth across bends, sharp across creases; the triangle's own where there is none);
+// both faces lit; a key light over the camera's shoulder, a weaker fill light and Blinn-Phong highlights.
 constexpr const char* kFragmentShader = R"(#version 330 core
 in vec3 p_W;
 in vec3 n_W;
@@ -47,7 +49,6 @@ void main() {
   if (dot(face, to_eye) < 0.0) face = -face;
   vec3 n = length(n_W) > 1e-6 ? normalize(n_W) : face;
   if (dot(n, to_eye) < 0.0) n = -n;
-  if (dot(n, face) < 0.8) n = face;
   float key = max(dot(n, key_W), 0.0);
   float fill = max(dot(n, fill_W), 0.0);
   float specular = pow(max(dot(n, normalize(key_W + to_eye)), 0.0), 32.0);
@@ -136,28 +137,19 @@ class ThreadContext {
     fb_width_ = width, fb_height_ = height, fb_samples_ = samples;
   }
 
-  // The mesh's vertex array, uploaded on first use (positions and area-weighted vertex normals, as floats).
+  // The mesh's vertex array, uploaded on first use (positions and crease-aware normals, as floats).
   const GpuMesh& upload(const std::shared_ptr<const TriangleMesh>& mesh) {
     auto it = meshes_.find(mesh.get());
     if (it != meshes_.end() && it->second.source.lock() == mesh) return it->second;
     if (it != meshes_.end()) release(it);
-    const TriangleMesh& m = *mesh;
-    std::vector<Eigen::Vector3d> normals(m.vertices.size(), Eigen::Vector3d::Zero());
-    for (const Eigen::Vector3i& t : m.triangles) {
-      const Eigen::Vector3d n = (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]);
-      for (int k = 0; k < 3; ++k) normals[static_cast<std::size_t>(t[k])] += n;
-    }
+    const ShadingMesh m = shading_mesh(*mesh);
     std::vector<float> vertices;
-    vertices.reserve(6 * m.vertices.size());
-    for (std::size_t i = 0; i < m.vertices.size(); ++i) {
-      const Eigen::Vector3d n = normals[i].norm() > 0 ? normals[i].normalized() : Eigen::Vector3d::Zero();
-      for (int k = 0; k < 3; ++k) vertices.push_back(static_cast<float>(m.vertices[i][k]));
-      for (int k = 0; k < 3; ++k) vertices.push_back(static_cast<float>(n[k]));
+    vertices.reserve(2 * m.positions.size());
+    for (std::size_t i = 0; i < m.positions.size(); i += 3) {
+      vertices.insert(vertices.end(), m.positions.begin() + static_cast<std::ptrdiff_t>(i), m.positions.begin() + static_cast<std::ptrdiff_t>(i + 3));
+      vertices.insert(vertices.end(), m.normals.begin() + static_cast<std::ptrdiff_t>(i), m.normals.begin() + static_cast<std::ptrdiff_t>(i + 3));
     }
-    std::vector<GLuint> indices;
-    indices.reserve(3 * m.triangles.size());
-    for (const Eigen::Vector3i& t : m.triangles)
-      for (int k = 0; k < 3; ++k) indices.push_back(static_cast<GLuint>(t[k]));
+    const std::vector<std::uint32_t>& indices = m.indices;
     GpuMesh gpu;
     gpu.source = mesh;
     gpu.index_count = static_cast<GLsizei>(indices.size());
@@ -168,7 +160,7 @@ class ThreadContext {
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(), GL_STATIC_DRAW);
     glGenBuffers(1, &gpu.index_buffer);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.index_buffer);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(GLuint)), indices.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(), GL_STATIC_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
     glEnableVertexAttribArray(1);

@@ -5,3 +5,4 @@ graspsim_add_test(test_render_scene SOURCES test_render_scene.cpp LIBS graspsim_
 graspsim_add_test(test_renderer SOURCES test_renderer.cpp LIBS graspsim_render)
 graspsim_add_test(test_grasp_scene SOURCES test_grasp_scene.cpp LIBS graspsim_render)
 graspsim_add_test(test_gltf_export SOURCES test_gltf_export.cpp LIBS graspsim_render TinyGLTF::TinyGLTF)
+graspsim_add_test(test_shading_mesh SOURCES test_shading_mesh.cpp LIBS graspsim_render)

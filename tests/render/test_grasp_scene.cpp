@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/shipped_robot.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -95,39 +97,29 @@ TEST(Compose, OutcomeSetsTheFrameColour) {
   EXPECT_NE(outcome_colour(SnapshotOutcome::held), outcome_colour(SnapshotOutcome::beyond_hand_strength));
 }
 
-class ShippedRobot : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    robot_ = new RobotDescription(load_robot_description(std::string(GRASPSIM_SOURCE_DIR) +
-                                                         "/robots/graspsim_arm_hand/graspsim_arm_hand.yaml"));
-  }
-  static void TearDownTestSuite() { delete robot_; }
-  static RobotDescription* robot_;
-};
-RobotDescription* ShippedRobot::robot_ = nullptr;
 
-TEST_F(ShippedRobot, EveryVisualIsPlacedAtItsLinkPoseTimesItsOrigin) {
-  const RobotModel& model = robot_->model;
+TEST(ShippedRobot, EveryVisualIsPlacedAtItsLinkPoseTimesItsOrigin) {
+  const RobotModel& model = test::shipped_robot().model;
   const RobotAppearance appearance = robot_appearance(model);
   ASSERT_FALSE(appearance.parts.empty());
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq);
-  q[robot_->arm_q_indices()[1]] = 0.7;
+  q[test::shipped_robot().arm_q_indices()[1]] = 0.7;
   GraspScene scene;
   scene.X_WL = forward_kinematics(model, q);
-  scene.touching_links = {robot_->fingers[0].tip_link};
+  scene.touching_links = {test::shipped_robot().fingers[0].tip_link};
   const RenderScene out = compose(scene, &appearance, nullptr);
   ASSERT_EQ(out.items.size(), appearance.parts.size());
   for (std::size_t i = 0; i < out.items.size(); ++i) {
     const RobotAppearance::Part& part = appearance.parts[i];
     EXPECT_EQ(out.items[i].name, "robot/" + model.links[static_cast<std::size_t>(part.link)].name);
     EXPECT_TRUE(out.items[i].X_WM.isApprox(scene.X_WL[static_cast<std::size_t>(part.link)] * part.X_LG));
-    const bool tinted = part.link == robot_->fingers[0].tip_link;
+    const bool tinted = part.link == test::shipped_robot().fingers[0].tip_link;
     EXPECT_EQ(out.items[i].rgba != part.rgba, tinted) << out.items[i].name;
   }
 }
 
-TEST_F(ShippedRobot, CollisionShapesAreTheOtherGeometrySetAndFramingCanBeLimitedToLinks) {
-  const RobotModel& model = robot_->model;
+TEST(ShippedRobot, CollisionShapesAreTheOtherGeometrySetAndFramingCanBeLimitedToLinks) {
+  const RobotModel& model = test::shipped_robot().model;
   const RobotAppearance visual = robot_appearance(model), collision = robot_appearance(model, RobotGeometry::collision);
   std::size_t collisions = 0;
   for (const Link& link : model.links) collisions += link.collisions.size();
@@ -136,9 +128,9 @@ TEST_F(ShippedRobot, CollisionShapesAreTheOtherGeometrySetAndFramingCanBeLimited
   GraspScene scene;
   scene.X_WL = forward_kinematics(model, Eigen::VectorXd::Zero(model.nq));
   ComposeOptions options;
-  options.framed_links = {robot_->palm.link};
+  options.framed_links = {test::shipped_robot().palm.link};
   for (const RenderItem& item : compose(scene, &visual, nullptr, options).items)
-    EXPECT_EQ(item.frame, item.name == "robot/" + model.links[static_cast<std::size_t>(robot_->palm.link)].name);
+    EXPECT_EQ(item.frame, item.name == "robot/" + model.links[static_cast<std::size_t>(test::shipped_robot().palm.link)].name);
 }
 
 }  // namespace

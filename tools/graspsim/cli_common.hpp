@@ -16,6 +16,7 @@ void add_quality_command(CLI::App& app, CommandRunner& runner);
 void add_plan_command(CLI::App& app, CommandRunner& runner);
 void add_robot_command(CLI::App& app, CommandRunner& runner);
 void add_validate_command(CLI::App& app, CommandRunner& runner);
+void add_render_command(CLI::App& app, CommandRunner& runner);
 
 using pipeline::read_text;
 using pipeline::write_json;

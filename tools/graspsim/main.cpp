@@ -120,6 +120,7 @@ int main(int argc, char** argv) {
   graspsim::cli::add_plan_command(app, runner);
   graspsim::cli::add_robot_command(app, runner);
   graspsim::cli::add_validate_command(app, runner);
+  graspsim::cli::add_render_command(app, runner);
 
   // --version alone needs no command (CLI11 would ask for one).
   if (argc == 2 && std::string_view(argv[1]) == "--version") {

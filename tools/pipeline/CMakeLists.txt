@@ -15,11 +15,13 @@ add_library(graspsim_pipeline
   ik_self_test.cpp
   quality_cases.cpp
   force_limited_cases.cpp
+  grasp_pictures.cpp
+  render_plans.cpp
 )
 add_library(graspsim::pipeline ALIAS graspsim_pipeline)
 target_include_directories(graspsim_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/tools ${GRASPSIM_INCLUDE_ROOT})
 target_link_libraries(graspsim_pipeline
-  PUBLIC graspsim_objects graspsim_planner graspsim_robots graspsim_sim nlohmann_json::nlohmann_json Eigen3::Eigen
+  PUBLIC graspsim_objects graspsim_planner graspsim_robots graspsim_sim graspsim_render nlohmann_json::nlohmann_json Eigen3::Eigen
   PRIVATE graspsim_warnings yaml-cpp Threads::Threads)
 
 # The shipped robot, copied where default_robot.hpp's rule finds it from an executable in <build>/tools/:

@@ -81,7 +81,7 @@ PlanRun run_plan(const PlanRequest& a) {
 
   // With a robot: keep the first K grasps its grasp pose solver finds feasible, list the others with the reason.
   if (run.robot) {
-    TablePlacement placement;
+    const TablePlacement& placement = a.placement;
     const Eigen::Isometry3d X_WO = place_object_on_table(run.object, placement);
     GraspPoseOptions pose_options;
     pose_options.floor_z_W = placement.table_top_z;

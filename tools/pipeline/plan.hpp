@@ -3,8 +3,8 @@
 // when the robot's grasp pose solver finds them feasible (the first K, in rank order; the others listed with the
 // reason). The command line prints the result.
 //
-// With a robot the object stands on the default table (TablePlacement{}), the planner is asked for 3 K grasps
-// (spares for those out of reach) and uses the hand geometry measured on the robot.
+// With a robot the object stands on the table of PlanRequest::placement (default TablePlacement{}), the planner is
+// asked for 3 K grasps (spares for those out of reach) and uses the hand geometry measured on the robot.
 // Frames: contacts in the object frame O; grasp poses in the world W (the robot's root link frame). Units: m, rad.
 // Deterministic: one generator seeded with `seed` plans; the grasp pose solver's arm IK uses the same seed.
 #include <cstdint>
@@ -35,6 +35,7 @@ struct PlanRequest {
   std::string robot;            // robot description; empty: no robot filter
   std::vector<std::string> package_paths;
   bool floating_hand = false;   // with a robot: the hand alone (no arm IK)
+  TablePlacement placement;     // with a robot: where the object stands (a scenario's placement)
 };
 
 // A planned grasp the robot cannot make.

@@ -6,7 +6,7 @@ packages=(
   libeigen3-dev libassimp-dev libembree-dev libtbb-dev libqhull-dev libglpk-dev
   liburdfdom-dev libtinyxml-dev
   libbullet-dev libbullet-extras-dev
-  libosmesa6-dev libpng-dev
+  libosmesa6-dev libpng-dev libtinygltf-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-scipy
