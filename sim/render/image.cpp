@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 
@@ -24,26 +26,50 @@ void check_image_size(int width, int height, const std::string& what) {
                            std::to_string(kMaxImageSide) + " pixels");
 }
 
+namespace {
+
+// libpng reports errors by longjmp: this function keeps only plain values on its stack. Fast settings (zlib level
+// 1, the "sub" filter): renders are mostly flat colour, which compresses well either way, and a snapshot's budget
+// is tens of milliseconds. Returns an empty string or why it failed.
+const char* encode_png(std::FILE* file, const Image& image, std::vector<png_bytep>& rows) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  if (!png) return "out of memory";
+  png_infop info = png_create_info_struct(png);
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return "libpng failed (disk full?)";
+  }
+  png_init_io(png, file);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
+               PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, 1);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  png_write_info(png, info);
+  png_write_image(png, rows.data());
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return "";
+}
+
+}  // namespace
+
 void write_png(const std::string& path, const Image& image) {
   check_image_size(image.width, image.height);
   if (image.rgba.size() != 4 * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height))
     throw std::invalid_argument("write_png: buffer size does not match the image size");
-  png_image png{};
-  png.version = PNG_IMAGE_VERSION;
-  png.width = static_cast<png_uint_32>(image.width);
-  png.height = static_cast<png_uint_32>(image.height);
-  png.format = PNG_FORMAT_RGBA;
+  std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
+  for (int y = 0; y < image.height; ++y)
+    rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.rgba.data()) + 4 * static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width);
   const std::string temporary = path + ".tmp";
-  if (!png_image_write_to_file(&png, temporary.c_str(), 0, image.rgba.data(), 0, nullptr)) {
-    const std::string why = png.message;
-    std::remove(temporary.c_str());
-    throw InputError(path, "cannot write the PNG: " + why);
-  }
+  std::FILE* file = std::fopen(temporary.c_str(), "wb");
+  if (!file) throw InputError(path, "cannot write the PNG: " + std::string(std::strerror(errno)));
+  std::string why = encode_png(file, image, rows);
+  if (std::fclose(file) != 0 && why.empty()) why = std::strerror(errno);
   std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
+  if (why.empty()) std::filesystem::rename(temporary, path, ec);
+  if (!why.empty() || ec) {
     std::remove(temporary.c_str());
-    throw InputError(path, "cannot write the PNG: " + ec.message());
+    throw InputError(path, "cannot write the PNG: " + (why.empty() ? ec.message() : why));
   }
 }
 

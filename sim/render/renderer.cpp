@@ -61,7 +61,12 @@ struct GpuMesh {
   std::weak_ptr<const TriangleMesh> source;
   GLuint vao = 0, vertex_buffer = 0, index_buffer = 0;
   GLsizei index_count = 0;
+  bool closed = false;  // back faces hidden from outside: culled when drawn opaque
 };
+
+// Meshes larger than this are drawn from a simplified copy (shading_mesh.hpp): a 640 x 480 picture has no room
+// for more, and llvmpipe's cost grows with every triangle set up.
+constexpr std::size_t kMaxDrawnTriangles = 20000;
 
 GLuint compile(GLenum kind, const char* text) {
   const GLuint shader = glCreateShader(kind);
@@ -142,7 +147,8 @@ class ThreadContext {
     auto it = meshes_.find(mesh.get());
     if (it != meshes_.end() && it->second.source.lock() == mesh) return it->second;
     if (it != meshes_.end()) release(it);
-    const ShadingMesh m = shading_mesh(*mesh);
+    const TriangleMesh drawn = simplified_for_drawing(*mesh, kMaxDrawnTriangles);
+    const ShadingMesh m = shading_mesh(drawn);
     std::vector<float> vertices;
     vertices.reserve(2 * m.positions.size());
     for (std::size_t i = 0; i < m.positions.size(); i += 3) {
@@ -153,6 +159,7 @@ class ThreadContext {
     GpuMesh gpu;
     gpu.source = mesh;
     gpu.index_count = static_cast<GLsizei>(indices.size());
+    gpu.closed = is_closed_and_oriented(drawn);
     glGenVertexArrays(1, &gpu.vao);
     glBindVertexArray(gpu.vao);
     glGenBuffers(1, &gpu.vertex_buffer);
@@ -253,6 +260,8 @@ Image render(const RenderScene& scene, const Camera& camera, const RenderOptions
     const Eigen::Vector4f colour = item.rgba.cast<float>();
     glUniformMatrix4fv(gl.uniform("model"), 1, GL_FALSE, model.data());
     glUniform4fv(gl.uniform("colour"), 1, colour.data());
+    if (mesh.closed && item.rgba[3] >= 1.0) glEnable(GL_CULL_FACE);
+    else glDisable(GL_CULL_FACE);
     glBindVertexArray(mesh.vao);
     glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
   };

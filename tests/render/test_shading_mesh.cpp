@@ -37,5 +37,27 @@ TEST(ShadingMesh, SphereNormalsAreSmoothAndPointOutward) {
   }
 }
 
+TEST(SimplifiedForDrawing, BigMeshFitsTheBudgetAndKeepsItsShape) {
+  const TriangleMesh sphere = primitive_mesh(Primitive::sphere(0.05), 400);
+  ASSERT_GT(sphere.triangles.size(), 100000u);
+  const TriangleMesh drawn = simplified_for_drawing(sphere, 20000);
+  EXPECT_LE(drawn.triangles.size(), 20000u);
+  EXPECT_GT(drawn.triangles.size(), 2000u);
+  for (const Eigen::Vector3d& v : drawn.vertices) EXPECT_NEAR(v.norm(), 0.05, 0.05 * 0.02);
+  const TriangleMesh small = primitive_mesh(Primitive::sphere(0.05), 16);
+  EXPECT_EQ(simplified_for_drawing(small, 20000).triangles, small.triangles);
+}
+
+TEST(ClosedAndOriented, HoldsForPrimitivesAndFailsForAnOpenOrFlippedSurface) {
+  TriangleMesh box = primitive_mesh(Primitive::box(Eigen::Vector3d(1, 2, 3)));
+  EXPECT_TRUE(is_closed_and_oriented(box));
+  EXPECT_TRUE(is_closed_and_oriented(primitive_mesh(Primitive::cone(1, 2), 12)));
+  TriangleMesh open = box;
+  open.triangles.pop_back();
+  EXPECT_FALSE(is_closed_and_oriented(open));
+  std::swap(box.triangles[0][1], box.triangles[0][2]);
+  EXPECT_FALSE(is_closed_and_oriented(box));
+}
+
 }  // namespace
 }  // namespace graspsim

@@ -1,0 +1,1 @@
+graspsim_add_benchmark(bench_render SOURCES bench_render.cpp LIBS graspsim::render)
