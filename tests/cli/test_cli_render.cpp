@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -108,6 +109,51 @@ TEST(CliRender, MissingObjectIsStatus2NamingTheFile) {
   const auto r = render("no_such_object.yaml --out " + scratch("missing").string());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("no_such_object.yaml"), std::string::npos) << r.err;
+}
+
+}  // namespace
+
+namespace {
+
+std::string without_wall_times(const std::string& text) {
+  std::string out;
+  std::size_t at = 0;
+  for (std::size_t hit; (hit = text.find("\"wall_time_s\":", at)) != std::string::npos;) {
+    out.append(text, at, hit - at);
+    at = text.find_first_of(",}", hit);
+  }
+  return out.append(text, at, std::string::npos);
+}
+
+TEST(CliValidateSnapshots, KeyFramesAreDrawnAndTheResultsDoNotChange) {
+  const std::string scenario = std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/regression/box_floating.yaml";
+  const auto with = scratch("snapshots"), without = scratch("no_snapshots");
+  std::filesystem::remove_all(with);
+  std::filesystem::remove_all(without);
+  auto validate = [](const std::string& args) { return graspsim::test::run_graspsim("validate " + args, scratch("streams")); };
+  ASSERT_EQ(validate(scenario + " --jobs 2 --snapshots --out " + with.string()).status, 0);
+  ASSERT_EQ(validate(scenario + " --jobs 1 --out " + without.string()).status, 0);
+  const std::string results = read_file(with / "results.jsonl");
+  ASSERT_FALSE(results.empty());
+  EXPECT_EQ(without_wall_times(results), without_wall_times(read_file(without / "results.jsonl")));
+  EXPECT_FALSE(std::filesystem::exists(without / "trials"));
+  const auto trials = std::count(results.begin(), results.end(), '\n');
+  for (int i = 0; i < trials; ++i) {
+    const auto folder = with / "trials" / std::to_string(i);
+    EXPECT_EQ(png_size(folder / "1_pre_grasp.png"), (std::pair{480, 360})) << folder;
+    EXPECT_EQ(png_size(folder / "2_closed.png"), (std::pair{480, 360})) << folder;
+    EXPECT_EQ(read_file(folder / "end.glb").compare(0, 4, "glTF"), 0) << folder;
+    // A held trial ends with its end frame, a dropped one with its drop frame.
+    int drops = 0, ends = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+      const std::string name = entry.path().filename().string();
+      drops += name.find("_drop.png") != std::string::npos;
+      ends += name.find("_end.png") != std::string::npos;
+    }
+    EXPECT_EQ(drops + ends, 1) << folder;
+  }
+  std::filesystem::remove_all(with);
+  std::filesystem::remove_all(without);
 }
 
 }  // namespace

@@ -16,12 +16,15 @@ namespace {
 struct ValidateArgs {
   pipeline::ValidateRequest request;
   std::string out;
+  bool snapshots = false;
 };
 
 int run_validate(const ValidateArgs& a) {
   if (a.out.empty()) throw InputError("", "validate needs --out DIR");
   pipeline::check_output_folder(a.out, "--out");  // before minutes of simulation, not after
-  const pipeline::ValidateRun run = pipeline::run_validate(a.request);
+  pipeline::ValidateRequest request = a.request;
+  if (a.snapshots) request.snapshot_dir = a.out;
+  const pipeline::ValidateRun run = pipeline::run_validate(request);
   pipeline::write_validate_outputs(run, a.out);
   // The outputs are written either way; the line makes sure nobody reads a failed simulation as a result.
   if (const std::string failures = pipeline::physics_failure_summary(run); !failures.empty())
@@ -50,6 +53,8 @@ void add_validate_command(CLI::App& app, CommandRunner& runner) {
   cmd->add_option("--rejected-fraction", r.rejected_fraction,
                   "share of trials from samples the planner rejected as not force closure (default 1/3)");
   cmd->add_option("--out", args->out, "output folder for results.jsonl and summary.json")->required();
+  cmd->add_flag("--snapshots", args->snapshots,
+                "also draw every trial's key frames into DIR/trials/<trial>/ (PNG, and end.glb); results unchanged");
   cmd->callback([args, &runner] { runner = [args] { return run_validate(*args); }; });
 }
 

@@ -17,6 +17,7 @@ add_library(graspsim_pipeline
   force_limited_cases.cpp
   grasp_pictures.cpp
   render_plans.cpp
+  trial_snapshots.cpp
 )
 add_library(graspsim::pipeline ALIAS graspsim_pipeline)
 target_include_directories(graspsim_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/tools ${GRASPSIM_INCLUDE_ROOT})

@@ -60,7 +60,7 @@ void trace_if_asked(std::size_t i, const TrialGrasp& grasp, TrialSettings& trial
 }  // namespace
 
 std::vector<TrialRun> run_trials(const TrialWorld& world, std::span<const TrialJob> trials, const TrialSettings& ts,
-                                 int jobs) {
+                                 int jobs, const TrialInstrument& instrument) {
   std::vector<TrialRun> runs(trials.size());
   std::vector<std::string> errors(trials.size());
   for_each_index(trials.size(), worker_count(jobs, trials.size()), [&](std::size_t i) {
@@ -68,6 +68,7 @@ std::vector<TrialRun> run_trials(const TrialWorld& world, std::span<const TrialJ
     try {
       TrialSettings trial_settings = ts;
       trace_if_asked(i, trials[i].start.grasp, trial_settings);
+      if (instrument) instrument(i, trial_settings);
       runs[i].result = run_trial(world.model, trials[i].start.world, trials[i].start.grasp, trial_settings);
     } catch (const std::exception& e) {
       errors[i] = e.what();

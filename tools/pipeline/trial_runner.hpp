@@ -7,6 +7,7 @@
 //
 // Frames: W world (the robot's root link frame, z up), O object. Units: m, s.
 #include <Eigen/Geometry>
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -43,7 +44,10 @@ struct TrialRun {
 // (>= 1). Returns one TrialRun per trial, in trial order. A trial that throws makes the whole call throw
 // std::runtime_error("trial I: what") after every thread has finished.
 // GRASPSIM_TRACE=<trial index> prints a line every 100 steps of that trial on stderr (diagnostics only).
+// `instrument`, when set, is called with each trial's index and its own copy of the settings before it runs (to
+// attach an on_step observer, e.g. a TrialRecorder; pipeline/trial_snapshots.hpp).
+using TrialInstrument = std::function<void(std::size_t trial, TrialSettings& settings)>;
 std::vector<TrialRun> run_trials(const TrialWorld& world, std::span<const TrialJob> trials, const TrialSettings& settings,
-                                 int jobs);
+                                 int jobs, const TrialInstrument& instrument = {});
 
 }  // namespace graspsim::pipeline

@@ -11,6 +11,7 @@
 #include "pipeline/default_robot.hpp"
 #include "pipeline/json_io.hpp"
 #include "pipeline/plan.hpp"
+#include "pipeline/trial_snapshots.hpp"
 #include "pipeline/validate_json.hpp"
 #include "robots/grasp_pose.hpp"
 #include "robots/hand_description.hpp"
@@ -62,9 +63,12 @@ ValidateRun run_validate(const ValidateRequest& a) {
 
   const TrialWorld world =
       make_trial_world(desc, object, X_WO, placement, sc.physics, run.friction, run.floating_hand);
+  std::vector<TrialRecorder> recorders(a.snapshot_dir.empty() ? 0 : run.plan.trials.size());
+  const TrialInstrument record = [&recorders](std::size_t i, TrialSettings& s) { attach_recorder(recorders[i], s); };
   const auto sim_start = std::chrono::steady_clock::now();
-  run.runs = run_trials(world, run.plan.trials, run.test, run.jobs);
+  run.runs = run_trials(world, run.plan.trials, run.test, run.jobs, recorders.empty() ? TrialInstrument{} : record);
   run.trials_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sim_start).count();
+  if (!recorders.empty()) run.snapshots = draw_trial_snapshots(a.snapshot_dir, run.plan.trials, run.runs, recorders, desc, object, placement);
   const std::vector<TrialRecord> records = trial_records(run.plan, run.runs);
   run.statistics = validate_statistics(records);
   return run;

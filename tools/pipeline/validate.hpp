@@ -27,6 +27,9 @@ struct ValidateRequest {
   int jobs = 0;       // parallel worlds; <= 0: every core
   bool floating_hand = false;
   std::optional<double> rejected_fraction;
+  // Non-empty: every trial's key frames are recorded and drawn into <snapshot_dir>/trials/<trial>/ after the
+  // trials (pipeline/trial_snapshots.hpp); the results do not change.
+  std::string snapshot_dir;
 };
 
 struct ValidateRun {
@@ -42,6 +45,7 @@ struct ValidateRun {
   ValidateStatistics statistics;
   double trials_wall_s = 0.0;  // wall-clock time of running the trials
   std::chrono::steady_clock::time_point started;  // when the run began (summary's timing.wall_s)
+  std::vector<std::vector<std::string>> snapshots;  // with snapshot_dir: per trial, its files relative to that folder
 };
 
 // Loads, plans, solves and runs. Throws InputError on bad input (before any trial runs).
