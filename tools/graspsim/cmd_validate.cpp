@@ -9,6 +9,7 @@
 #include "cli_common.hpp"
 #include "objects/error.hpp"
 #include "pipeline/validate.hpp"
+#include "pipeline/validate_report.hpp"
 
 namespace graspsim::cli {
 namespace {
@@ -17,15 +18,17 @@ struct ValidateArgs {
   pipeline::ValidateRequest request;
   std::string out;
   bool snapshots = false;
+  bool report = false;
 };
 
 int run_validate(const ValidateArgs& a) {
   if (a.out.empty()) throw InputError("", "validate needs --out DIR");
   pipeline::check_output_folder(a.out, "--out");  // before minutes of simulation, not after
   pipeline::ValidateRequest request = a.request;
-  if (a.snapshots) request.snapshot_dir = a.out;
+  if (a.snapshots || a.report) request.snapshot_dir = a.out;
   const pipeline::ValidateRun run = pipeline::run_validate(request);
   pipeline::write_validate_outputs(run, a.out);
+  if (a.report) pipeline::write_validate_report(run, a.out);
   // The outputs are written either way; the line makes sure nobody reads a failed simulation as a result.
   if (const std::string failures = pipeline::physics_failure_summary(run); !failures.empty())
     std::cerr << "graspsim: warning: " << failures << "\n";
@@ -55,6 +58,8 @@ void add_validate_command(CLI::App& app, CommandRunner& runner) {
   cmd->add_option("--out", args->out, "output folder for results.jsonl and summary.json")->required();
   cmd->add_flag("--snapshots", args->snapshots,
                 "also draw every trial's key frames into DIR/trials/<trial>/ (PNG, and end.glb); results unchanged");
+  cmd->add_flag("--report", args->report,
+                "also write DIR/index.html, a self-contained report with plots, thumbnails and 3-D views (implies --snapshots)");
   cmd->callback([args, &runner] { runner = [args] { return run_validate(*args); }; });
 }
 

@@ -18,6 +18,7 @@ add_library(graspsim_pipeline
   grasp_pictures.cpp
   render_plans.cpp
   trial_snapshots.cpp
+  validate_report.cpp
 )
 add_library(graspsim::pipeline ALIAS graspsim_pipeline)
 target_include_directories(graspsim_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/tools ${GRASPSIM_INCLUDE_ROOT})

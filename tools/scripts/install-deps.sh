@@ -7,6 +7,7 @@ packages=(
   liburdfdom-dev libtinyxml-dev
   libbullet-dev libbullet-extras-dev
   libosmesa6-dev libpng-dev libtinygltf-dev
+  libjs-chart.js libjs-three chromium
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-scipy
