@@ -13,7 +13,12 @@ function(graspsim_add_test name)
     GRASPSIM_TESTDATA_DIR="${GRASPSIM_TESTDATA_DIR}"
     GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GRASPSIM_BINARY="$<TARGET_FILE:graspsim>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  set(environment "")
+  if(GRASPSIM_SANITIZE)
+    # Mesa's OSMesa keeps process-wide state it never frees (lsan_suppressions.txt).
+    set(environment "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan_suppressions.txt")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "${environment}")
 endfunction()
 
 function(graspsim_add_benchmark name)

@@ -157,3 +157,20 @@ TEST(CliValidateSnapshots, KeyFramesAreDrawnAndTheResultsDoNotChange) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliRender, ObjectNoGraspFitsIsStatus1AndTheIndexSaysSo) {
+  const auto dir = scratch("too_big");
+  std::filesystem::remove_all(dir);
+  const auto object = scratch("too_big.yaml");
+  std::filesystem::create_directories(object.parent_path());
+  std::ofstream(object) << "primitive: {type: box, half_extents: [0.4, 0.4, 0.4]}\nmass: 1.0\n";
+  const auto r = render(object.string() + " --grasps 1 --width 64 --height 48 --out " + dir.string());
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("no force-closure grasp the robot reaches"), std::string::npos) << r.err;
+  EXPECT_NE(read_file(dir / "index.html").find("No force-closure grasp the robot reaches was found"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir / "grasp_1_plan.png"));
+}
+
+}  // namespace
