@@ -13,12 +13,12 @@ function(graspsim_add_test name)
     GRASPSIM_TESTDATA_DIR="${GRASPSIM_TESTDATA_DIR}"
     GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GRASPSIM_BINARY="$<TARGET_FILE:graspsim>")
-  set(environment "")
+  set(properties "")
   if(GRASPSIM_SANITIZE)
     # Mesa's OSMesa keeps process-wide state it never frees (lsan_suppressions.txt).
-    set(environment "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan_suppressions.txt")
+    list(APPEND properties ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan_suppressions.txt")
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "${environment}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties} LABELS "${ARG_LABELS}")
 endfunction()
 
 function(graspsim_add_benchmark name)
@@ -33,6 +33,12 @@ endfunction()
 if(GRASPSIM_BUILD_TESTS)
   add_test(NAME layering_includes
            COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_includes.cmake)
+  # The check itself, on a fixture tree whose includes point the wrong way (render -> sim and Bullet, sim -> render).
+  add_test(NAME layering_rejects_render_includes
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layering/wrong_includes
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_includes.cmake)
+  set_tests_properties(layering_rejects_render_includes PROPERTIES PASS_REGULAR_EXPRESSION
+    "sim/draws.cpp: #include \"sim/render/renderer.hpp\".*renders_physics.cpp: #include <btBulletDynamicsCommon.h> \\(render must not see Bullet.*renders_physics.cpp: #include \"sim/world.hpp\" \\(render sees objects and robots, never the simulator")
   add_subdirectory(objects)
   add_subdirectory(planner)
   add_subdirectory(robots)
