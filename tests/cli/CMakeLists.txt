@@ -5,8 +5,16 @@ graspsim_add_test(test_cmd_robot SOURCES test_cmd_robot.cpp LIBS nlohmann_json::
 graspsim_add_test(test_cli_validate SOURCES test_validate.cpp LIBS nlohmann_json::nlohmann_json)
 graspsim_add_test(test_cli_validate_ycb SOURCES test_validate_ycb.cpp LIBS nlohmann_json::nlohmann_json)
 graspsim_add_test(test_cli_validate_fidelity SOURCES test_validate_fidelity.cpp LIBS nlohmann_json::nlohmann_json)
-foreach(test test_cli_plan test_cli_quality test_cmd_robot test_cli_validate test_cli_validate_ycb
-        test_cli_validate_fidelity)
+graspsim_add_test(test_cli_render SOURCES test_cli_render.cpp LIBS nlohmann_json::nlohmann_json)
+find_package(TinyGLTF REQUIRED)
+graspsim_add_test(test_cli_validate_report SOURCES test_validate_report.cpp
+                  LIBS graspsim_render nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
+find_program(GRASPSIM_CHROMIUM NAMES chromium chromium-browser)
+if(GRASPSIM_CHROMIUM)
+  target_compile_definitions(test_cli_validate_report PRIVATE GRASPSIM_CHROMIUM="${GRASPSIM_CHROMIUM}")
+endif()
+foreach(test test_cli_plan test_cli_quality test_cmd_robot test_cli_validate test_cli_validate_ycb test_cli_render
+        test_cli_validate_report test_cli_validate_fidelity)
   add_dependencies(${test} graspsim)
 endforeach()
 graspsim_add_test(test_cli_errors SOURCES test_cli_errors.cpp)
