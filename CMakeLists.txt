@@ -38,6 +38,8 @@ find_package(PkgConfig REQUIRED)
 # translation unit that sees a Bullet header must share (float headers + double libraries segfault).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_library(BULLET_HACD_LIBRARY NAMES HACD-float64 REQUIRED)
+# meshoptimizer (libmeshoptimizer-dev): decimates scanned meshes before their convex decomposition.
+find_package(meshoptimizer REQUIRED)
 # GLPK (libglpk-dev) has no CMake or pkg-config file: the planner's force-limited LPs use its C API.
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
 find_library(GLPK_LIBRARY NAMES glpk REQUIRED)

@@ -12,10 +12,13 @@
 
 namespace graspsim {
 
-// How the simulator builds a mesh object's collider: automatic decomposes a closed concave mesh (slow for a
-// scanned mesh: HACD takes 35-110 s for 16k triangles) and takes the convex hull otherwise; convex_hull always
-// takes the hull (fingers cannot reach into concavities, e.g. a can's recessed lid).
-enum class CollisionShape { automatic, convex_hull };
+// How the simulator builds a mesh object's collider (sim/collider.hpp), from the collision mesh when the object
+// has one, else from its mesh: automatic takes the collision mesh's parts as convex pieces when every part is
+// (nearly) convex, decomposes a closed concave mesh and takes the convex hull otherwise; convex_hull always takes
+// the hull (fingers cannot reach into concavities, e.g. a can's recessed lid); decomposition always decomposes;
+// convex_pieces takes each edge-connected part of the collision mesh as one convex piece (a decomposition that
+// ships with the object, e.g. YCB's textured_vhacd.stl, whose pieces are concatenated into one file).
+enum class CollisionShape { automatic, convex_hull, decomposition, convex_pieces };
 
 struct ObjectModel {
   std::string name;
@@ -31,6 +34,10 @@ struct ObjectModel {
   std::optional<double> friction;        // Coulomb mu of the object's surface
   std::optional<double> density_kg_m3;
   CollisionShape collision = CollisionShape::automatic;  // mesh objects only
+  // A separate collision mesh, in the object frame (the object file's `collision`, a URDF's <collision>); null:
+  // the collider is made from `mesh`. The planner and the mass properties always use `mesh`.
+  std::shared_ptr<const TriangleMesh> collision_mesh;
+  std::string visual_mesh_path;  // a mesh for display only (`visual`, a URDF's <visual>); empty: `mesh`
 };
 
 // Loads an object file (YAML) or a mesh file (by extension: .obj .stl .ply .dae .off ...).

@@ -2,6 +2,7 @@
 add_library(graspsim_sim
   physics_settings.cpp
   shapes.cpp
+  collider.cpp
   world_model.cpp
   world.cpp
   world_contacts.cpp
@@ -13,4 +14,4 @@ add_library(graspsim::sim ALIAS graspsim_sim)
 target_include_directories(graspsim_sim PUBLIC ${GRASPSIM_INCLUDE_ROOT})
 target_link_libraries(graspsim_sim
   PUBLIC graspsim_objects graspsim_robots Eigen3::Eigen
-  PRIVATE graspsim_warnings yaml-cpp PkgConfig::BULLET ${BULLET_HACD_LIBRARY} Threads::Threads)
+  PRIVATE graspsim_warnings yaml-cpp PkgConfig::BULLET ${BULLET_HACD_LIBRARY} meshoptimizer::meshoptimizer Threads::Threads)

@@ -4,6 +4,18 @@
 
 namespace graspsim {
 
+// How an object's mesh becomes its collider (sim/collider.hpp).
+struct ColliderSettings {
+  // Vertices of one convex piece: a scanned mesh's hull has thousands (the YCB apple's 4,380), and Bullet's convex
+  // collision cost grows with them; 64 keep a 7 cm object within about 2 mm.
+  int max_hull_vertices = 64;
+  int max_hulls = 16;  // pieces of a decomposition (the pair whose joint hull adds least volume is merged beyond it)
+  // A concave mesh is decimated to this many triangles before it is decomposed: HACD's cost grows faster than
+  // the triangle count (16,384 triangles: 35-127 s; 400: a quarter of a second).
+  int decomposition_triangles = 400;
+  double concavity = 100.0;  // largest concavity a piece may keep, in HACD's units (the mesh scaled to 1000)
+};
+
 struct PhysicsSettings {
   // Fixed step and solver iterations. 2 ms with 20 iterations holds the paper and regression grasps as 1 ms with
   // 10 does (the same trials held, penetration 0.1-0.6 mm instead of 0.1-0.2) at ~60% of the cost per simulated
@@ -22,6 +34,7 @@ struct PhysicsSettings {
   // Spread joints (closing sign 0) are welded at their grasp values for a trial, as a BarrettHand's spread does
   // not back-drive: two links and two motors fewer (8% of a step). Their loads stay far below their effort.
   bool lock_spread_joints = true;
+  ColliderSettings collider;  // the object's collider
 };
 
 }  // namespace graspsim

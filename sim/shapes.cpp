@@ -50,7 +50,8 @@ TriangleMesh convex_hull_mesh(const std::vector<Eigen::Vector3d>& points) {
   return mesh;
 }
 
-std::vector<std::vector<Eigen::Vector3d>> convex_decomposition(const TriangleMesh& mesh, double concavity) {
+std::vector<std::vector<Eigen::Vector3d>> convex_decomposition(const TriangleMesh& mesh, double concavity,
+                                                               int max_vertices) {
   std::vector<HACD::Vec3<HACD::Real>> points(mesh.vertices.size());
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
     points[i] = HACD::Vec3<HACD::Real>(mesh.vertices[i].x(), mesh.vertices[i].y(), mesh.vertices[i].z());
@@ -65,7 +66,7 @@ std::vector<std::vector<Eigen::Vector3d>> convex_decomposition(const TriangleMes
   hacd.SetCompacityWeight(0.1);
   hacd.SetVolumeWeight(0.0);
   hacd.SetNClusters(2);
-  hacd.SetNVerticesPerCH(64);
+  hacd.SetNVerticesPerCH(static_cast<std::size_t>(std::max(4, max_vertices)));
   hacd.SetConcavity(concavity);  // in HACD's normalised units (the mesh is scaled to 1000)
   hacd.SetAddExtraDistPoints(true);
   hacd.SetAddNeighboursDistPoints(true);

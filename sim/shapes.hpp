@@ -1,6 +1,7 @@
 #pragma once
-// Geometry helpers of the simulator that need no Bullet types: support points of prepared shapes, shape
-// simplification. (Mass properties are objects/solid_inertia.hpp.) Convex hulls and decompositions (which use Bullet/HACD) are in shapes.cpp too.
+// Geometry helpers of the simulator that need no Bullet types in their interface: convex hulls and HACD
+// decompositions (Bullet inside), support points of prepared shapes, shape simplification. (Mass properties are
+// objects/solid_inertia.hpp; an object's whole collider, bounded and cached, is sim/collider.hpp.)
 #include <Eigen/Geometry>
 #include <vector>
 
@@ -16,9 +17,12 @@ std::vector<Eigen::Vector3d> convex_hull_vertices(const std::vector<Eigen::Vecto
 // Convex hull as a closed mesh (vertices, outward triangles), for its volume.
 TriangleMesh convex_hull_mesh(const std::vector<Eigen::Vector3d>& points);
 
-// Approximate convex decomposition of a concave mesh (HACD): the vertices of each convex piece.
-// concavity: largest concavity a piece may keep, in HACD's units (the mesh normalised to a size of 1000).
-std::vector<std::vector<Eigen::Vector3d>> convex_decomposition(const TriangleMesh& mesh, double concavity = 20.0);
+// Approximate convex decomposition of a concave mesh (HACD): the vertices of each convex piece, at most
+// max_vertices each. concavity: largest concavity a piece may keep, in HACD's units (the mesh normalised to a
+// size of 1000). HACD's cost grows faster than the triangle count: decimate a scanned mesh first
+// (sim/collider.hpp does).
+std::vector<std::vector<Eigen::Vector3d>> convex_decomposition(const TriangleMesh& mesh, double concavity = 20.0,
+                                                               int max_vertices = 64);
 
 // Lowest value of d . p over the shape's points p expressed in the frame F with pose X_WF: the support in -d.
 double min_along(const SimShape& shape, const Eigen::Isometry3d& X_WF, const Eigen::Vector3d& d_W);

@@ -48,7 +48,8 @@ SimShape shape_from_geometry(const Geometry& g, const std::string& file, const s
 
 }  // namespace
 
-ObjectPhysics object_physics(const ObjectModel& object, double default_density_kg_m3, double fallback_mass_kg) {
+ObjectPhysics object_physics(const ObjectModel& object, double default_density_kg_m3, double fallback_mass_kg,
+                             const ColliderSettings& collider, const std::optional<std::filesystem::path>& cache_dir) {
   ObjectPhysics out;
   double density = object.density_kg_m3.value_or(default_density_kg_m3);
   if (object.primitive) {
@@ -79,8 +80,7 @@ ObjectPhysics object_physics(const ObjectModel& object, double default_density_k
   const TriangleMesh hull = convex_hull_mesh(mesh.vertices);
   const SolidInertia hull_mp = solid_inertia(hull, 1.0);
   if (hull_mp.volume_m3 <= 0.0) throw InputError(object.source, "object mesh is flat or empty");
-  const bool closed = mp.volume_m3 > 0.0;
-  if (!closed) mp = hull_mp;  // open mesh: use its hull for mass properties
+  if (!(mp.volume_m3 > 0.0)) mp = hull_mp;  // open mesh: use its hull for mass properties
   out.volume = mp.volume_m3;
   out.mass = object.mass_kg.value_or(object.density_kg_m3 || object.mass_kg ? density * mp.volume_m3
                                                                             : default_density_kg_m3 * mp.volume_m3);
@@ -93,22 +93,15 @@ ObjectPhysics object_physics(const ObjectModel& object, double default_density_k
   out.X_OC.linear() = R;
   out.X_OC.translation() = mp.com;
   const Eigen::Isometry3d X_CO = out.X_OC.inverse();
-  std::vector<std::vector<Eigen::Vector3d>> pieces;
-  const bool convex = !closed || mp.volume_m3 >= 0.97 * hull_mp.volume_m3 ||
-                      object.collision == CollisionShape::convex_hull;
-  if (convex) {
-    pieces.push_back(hull.vertices);
-  } else {
-    pieces = convex_decomposition(mesh);
-    if (pieces.empty()) pieces.push_back(hull.vertices);
-  }
-  for (auto& piece : pieces) {
+  out.collider = object_collider(object, collider, cache_dir);
+  for (const auto& piece : out.collider.pieces) {
     SimShape s;
     s.kind = SimShape::Kind::convex;
     s.X_FS = Eigen::Isometry3d::Identity();
     for (const Eigen::Vector3d& p : piece) s.points.push_back(X_CO * p);
     out.shapes.push_back(std::move(s));
   }
+  out.collider.pieces.clear();
   out.convex_pieces = static_cast<int>(out.shapes.size());
   return out;
 }
@@ -187,6 +180,7 @@ WorldModel make_world_model(std::shared_ptr<const RobotModel> robot_ptr, const O
   w.object_mass = op.mass;
   w.object_inertia = op.inertia;
   w.object_convex_pieces = op.convex_pieces;
+  w.object_collider = op.collider;
   if (object.primitive) {
     const PrimitiveKind kind = object.primitive->kind;
     w.object_symmetry = kind == PrimitiveKind::sphere ? WorldModel::Symmetry::full
@@ -196,10 +190,12 @@ WorldModel make_world_model(std::shared_ptr<const RobotModel> robot_ptr, const O
   }
   w.X_WO0 = options.X_WO;
   w.object_rest_gap_m = object_lowest_z(w, w.X_WO0) - options.table.table_top_z;
-  if (!(std::abs(w.object_rest_gap_m) <= options.rest_tolerance_m))
+  // A bounded collider lies inside the mesh's hull, by up to its deviation: it may start that much above the table.
+  const double tolerance = options.rest_tolerance_m + op.collider.max_deviation_m;
+  if (!(std::abs(w.object_rest_gap_m) <= tolerance))
     throw std::invalid_argument("make_world_model: object '" + object.name + "' at its pose has its lowest collision point " +
                                 std::to_string(w.object_rest_gap_m * 1000) + " mm from the table top (tolerance " +
-                                std::to_string(options.rest_tolerance_m * 1000) + " mm)");
+                                std::to_string(tolerance * 1000) + " mm)");
   return w;
 }
 

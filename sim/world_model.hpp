@@ -15,6 +15,7 @@
 #include "objects/object_model.hpp"
 #include "objects/scene.hpp"
 #include "robots/robot_model.hpp"
+#include "sim/collider.hpp"
 #include "sim/physics_settings.hpp"
 
 namespace graspsim {
@@ -55,6 +56,7 @@ struct ObjectPhysics {
   Eigen::Vector3d inertia = Eigen::Vector3d::Zero();
   int convex_pieces = 0;
   double volume = 0.0;
+  ObjectCollider collider;  // how the shapes were made (its pieces are moved into `shapes`)
 };
 enum class BaseMode { fixed, floating };
 
@@ -78,7 +80,8 @@ struct WorldModelOptions {
   TablePlacement table;
   double table_friction = 1.0;  // multiplied by the object's mu (Bullet multiplies the two values)
   // make_world_model checks that the object's lowest collision point lies on the table top within this [m]
-  // (the convex hull margin by default): a placement made from other geometry than the collider's is reported.
+  // (the convex hull margin by default) plus the collider's own deviation from the mesh
+  // (ObjectCollider::max_deviation_m): a placement made from other geometry than the collider's is reported.
   double rest_tolerance_m = 0.001;
   PhysicsSettings physics;
   double object_friction = kDefaultFriction;  // the planner's mu
@@ -110,13 +113,15 @@ struct WorldModel {
   double object_mass = 0.0;                                 // [kg]
   Eigen::Vector3d object_inertia = Eigen::Vector3d::Zero(); // principal, about the COM [kg m^2]
   int object_convex_pieces = 0;   // pieces of a concave mesh's decomposition (1 for convex)
+  ObjectCollider object_collider;  // how the object's shapes were made (no pieces: they are object_shapes)
   // Symmetry of the object's shape: rotations it does not show are not counted as the object turning in the hand
   // (a sphere rolling between the fingers is still held). none: meshes and boxes; axial: cylinder, cone.
   enum class Symmetry { none, axial, full };
   Symmetry object_symmetry = Symmetry::none;
   Eigen::Vector3d object_axis_O = Eigen::Vector3d::UnitZ();  // unit, object frame (axial symmetry)
   Eigen::Isometry3d X_WO0 = Eigen::Isometry3d::Identity();  // initial object pose: WorldModelOptions::X_WO
-  // Lowest point of the object's collision shapes at X_WO0 minus the table top [m] (|.| <= rest_tolerance_m).
+  // Lowest point of the object's collision shapes at X_WO0 minus the table top [m] (|.| <= rest_tolerance_m +
+  // the collider's deviation).
   double object_rest_gap_m = 0.0;
   double object_friction = kDefaultFriction, finger_friction = 1.0, spinning_friction = 0.0, rolling_friction = 0.0;
   TablePlacement table;
@@ -148,9 +153,11 @@ struct BodyLayout {
 // Throws std::invalid_argument when a joint is locked and start.q is not of size nq.
 BodyLayout body_layout(const WorldModel& model, const WorldStart& start);
 
-// A closed concave mesh is decomposed (HACD; 35-110 s for a 16k-triangle scan) unless the object asks for its
-// convex hull (ObjectModel::collision); open and nearly convex meshes use their hull.
-ObjectPhysics object_physics(const ObjectModel& object, double default_density_kg_m3, double fallback_mass_kg);
+// Mass properties from the object's primitive or mesh (uniform density), and its collider (sim/collider.hpp:
+// bounded convex pieces, looked up in and stored to `cache_dir` when given).
+ObjectPhysics object_physics(const ObjectModel& object, double default_density_kg_m3, double fallback_mass_kg,
+                             const ColliderSettings& collider = {},
+                             const std::optional<std::filesystem::path>& cache_dir = std::nullopt);
 
 // Lowest height (world z) of the object's collision shapes, the object at X_WO [m].
 double object_lowest_z(const WorldModel& model, const Eigen::Isometry3d& X_WO);

@@ -8,6 +8,7 @@
 #include "robots/kinematics.hpp"
 #include "sim/shapes.hpp"
 #include "test_hand.hpp"
+#include "test_meshes.hpp"
 
 namespace graspsim {
 namespace {
@@ -39,26 +40,9 @@ TEST(ObjectPhysics, ConeComIsAQuarterUpFromTheBase) {
 }
 
 TEST(ObjectPhysics, ConcaveMeshIsDecomposedIntoSeveralConvexPieces) {
-  // A U-shaped block (a crude mug cross-section): three boxes joined, concave.
-  TriangleMesh u;
   const double a = 0.03, b = 0.01, h = 0.05;
-  const Eigen::Vector2d outline[] = {{-a, -a}, {a, -a}, {a, a}, {a - b, a}, {a - b, -a + b}, {-a + b, -a + b}, {-a + b, a}, {-a, a}};
-  const int n = 8;
-  for (int i = 0; i < n; ++i) u.vertices.emplace_back(outline[i].x(), outline[i].y(), 0.0);
-  for (int i = 0; i < n; ++i) u.vertices.emplace_back(outline[i].x(), outline[i].y(), h);
-  for (int i = 0; i < n; ++i) {  // side walls (outline is counter-clockwise seen from +z)
-    const int j = (i + 1) % n;
-    u.triangles.emplace_back(i, j, n + j);
-    u.triangles.emplace_back(i, n + j, n + i);
-  }
-  // Bottom (facing -z) and top (+z) of the U, as three quads each: left post, base, right post.
-  const int quads[3][4] = {{0, 5, 6, 7}, {0, 1, 4, 5}, {4, 1, 2, 3}};
-  for (const auto& q : quads) {
-    u.triangles.emplace_back(q[0], q[2], q[1]);
-    u.triangles.emplace_back(q[0], q[3], q[2]);
-    u.triangles.emplace_back(n + q[0], n + q[1], n + q[2]);
-    u.triangles.emplace_back(n + q[0], n + q[2], n + q[3]);
-  }
+  // A U-shaped block (a crude mug cross-section): three boxes joined, concave.
+  const TriangleMesh u = testing::u_block_mesh(a, b, h);
   const SolidInertia mp = solid_inertia(u, 1.0);
   ASSERT_GT(mp.volume_m3, 0.0);
   const double expected = h * (4 * a * a - (2 * a - 2 * b) * (2 * a - b));

@@ -49,6 +49,9 @@ void add_validate_command(CLI::App& app, CommandRunner& runner) {
   cmd->add_flag("--floating-hand", r.floating_hand, "drive the hand's base directly, no arm");
   cmd->add_option("--rejected-fraction", r.rejected_fraction,
                   "share of trials from samples the planner rejected as not force closure (default 1/3)");
+  cmd->add_option("--cache", r.cache,
+                  "folder of cached object colliders (default: $XDG_CACHE_HOME/graspsim/colliders)");
+  cmd->add_flag("--no-cache", r.no_cache, "build the object's collider without reading or writing the cache");
   cmd->add_option("--out", args->out, "output folder for results.jsonl and summary.json")->required();
   cmd->callback([args, &runner] { runner = [args] { return run_validate(*args); }; });
 }

@@ -89,7 +89,7 @@ Scenario load_scenario(const std::string& path) {
   }
   if (const YAML::Node p = root["physics"]) {
     r.allow_keys(p, {"time_step", "solver_iterations", "gravity", "friction_anchors", "self_collision",
-                     "lock_spread_joints", "base_tracking_gain"},
+                     "lock_spread_joints", "base_tracking_gain", "collider"},
                  "physics");
     if (p["time_step"]) s.physics.time_step_s = r.positive(p["time_step"], "time_step");
     if (p["solver_iterations"])
@@ -102,6 +102,17 @@ Scenario load_scenario(const std::string& path) {
       s.physics.base_tracking_gain = r.number(p["base_tracking_gain"], "base_tracking_gain");
       if (!(s.physics.base_tracking_gain > 0.0 && s.physics.base_tracking_gain <= 1.0))
         r.fail(p["base_tracking_gain"], "'base_tracking_gain' must be in (0, 1]");
+    }
+    if (const YAML::Node c = p["collider"]) {
+      r.allow_keys(c, {"max_hull_vertices", "max_hulls", "decomposition_triangles", "concavity"}, "physics.collider");
+      ColliderSettings& cs = s.physics.collider;
+      if (c["max_hull_vertices"])
+        cs.max_hull_vertices = static_cast<int>(r.at_least(c["max_hull_vertices"], "max_hull_vertices", 4));
+      if (c["max_hulls"]) cs.max_hulls = static_cast<int>(r.at_least(c["max_hulls"], "max_hulls", 1));
+      if (c["decomposition_triangles"])
+        cs.decomposition_triangles =
+            static_cast<int>(r.at_least(c["decomposition_triangles"], "decomposition_triangles", 4));
+      if (c["concavity"]) cs.concavity = r.positive(c["concavity"], "concavity");
     }
   }
   if (const YAML::Node t = root["test"]) {

@@ -15,7 +15,8 @@
 namespace graspsim::pipeline {
 
 TrialWorld make_trial_world(const RobotDescription& desc, const ObjectModel& object, const Eigen::Isometry3d& X_WO,
-                            const TablePlacement& placement, const PhysicsSettings& physics, double mu, bool floating) {
+                            const TablePlacement& placement, const PhysicsSettings& physics, double mu, bool floating,
+                            const std::optional<std::filesystem::path>& collider_cache) {
   WorldModelOptions wopt;
   wopt.base_mode = floating ? BaseMode::floating : BaseMode::fixed;
   wopt.floating_root_link = floating ? hand_root_link(desc) : -1;
@@ -27,7 +28,7 @@ TrialWorld make_trial_world(const RobotDescription& desc, const ObjectModel& obj
   wopt.object_friction = mu;
   // One decomposition of the object for every trial's world.
   wopt.object_physics = std::make_shared<const ObjectPhysics>(
-      object_physics(object, wopt.default_density_kg_m3, wopt.fallback_mass_kg));
+      object_physics(object, wopt.default_density_kg_m3, wopt.fallback_mass_kg, physics.collider, collider_cache));
   if (physics.lock_spread_joints) wopt.locked_joints = spread_joints(hand_structure(desc), desc.model);
   const auto robot = std::make_shared<const RobotModel>(desc.model);
   return TrialWorld{std::make_shared<const WorldModel>(make_world_model(robot, object, wopt))};

@@ -7,7 +7,9 @@
 //
 // Frames: W world (the robot's root link frame, z up), O object. Units: m, s.
 #include <Eigen/Geometry>
+#include <filesystem>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -29,10 +31,13 @@ struct TrialWorld {
 
 // Builds the shared world for the object at X_WO standing on the placement's table, before any trial runs, so
 // that a robot or object Bullet cannot take is reported (InputError, status 2) first. With
-// physics.lock_spread_joints, the description's spread joints are welded (each trial gives their values).
+// physics.lock_spread_joints, the description's spread joints are welded (each trial gives their values). The
+// object's collider is built with physics.collider, through the cache folder when one is given
+// (sim/collider.hpp); WorldModel::object_collider says how it was made.
 TrialWorld make_trial_world(const RobotDescription& robot, const ObjectModel& object, const Eigen::Isometry3d& X_WO,
                             const TablePlacement& placement, const PhysicsSettings& physics, double friction,
-                            bool floating_hand);
+                            bool floating_hand,
+                            const std::optional<std::filesystem::path>& collider_cache = std::nullopt);
 
 struct TrialRun {
   TrialResult result;

@@ -60,8 +60,11 @@ ValidateRun run_validate(const ValidateRequest& a) {
   const ValidatePolicy policy{sc.grasps, sc.rejected_fraction, sc.types, sc.grasps_per_type, sc.seed, run.friction};
   run.plan = plan_validate_trials(object, desc, policy, X_WO, gopt, run.floating_hand);
 
+  std::optional<std::filesystem::path> cache;
+  if (!a.no_cache) cache = a.cache.empty() ? default_collider_cache_dir() : std::filesystem::path(a.cache);
   const TrialWorld world =
-      make_trial_world(desc, object, X_WO, placement, sc.physics, run.friction, run.floating_hand);
+      make_trial_world(desc, object, X_WO, placement, sc.physics, run.friction, run.floating_hand, cache);
+  run.collider = world.model->object_collider;
   const auto sim_start = std::chrono::steady_clock::now();
   run.runs = run_trials(world, run.plan.trials, run.test, run.jobs);
   run.trials_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sim_start).count();

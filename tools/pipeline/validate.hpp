@@ -27,6 +27,9 @@ struct ValidateRequest {
   int jobs = 0;       // parallel worlds; <= 0: every core
   bool floating_hand = false;
   std::optional<double> rejected_fraction;
+  // Where object colliders are cached across runs (sim/collider.hpp); empty: default_collider_cache_dir().
+  std::string cache;
+  bool no_cache = false;  // build the collider, neither reading nor writing a cache
 };
 
 struct ValidateRun {
@@ -38,6 +41,7 @@ struct ValidateRun {
   TrialSettings test;          // the scenario's
   double pre_grasp_distance_m = 0.0;  // the grasp pose solver's pre-grasp back-off (a grasp's own may be shorter)
   ValidatePlan plan;
+  ObjectCollider collider;      // how the object's collider was made (no pieces), for the summary
   std::vector<TrialRun> runs;  // one per plan.trials entry, same order
   ValidateStatistics statistics;
   double trials_wall_s = 0.0;  // wall-clock time of running the trials

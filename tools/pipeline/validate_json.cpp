@@ -48,6 +48,14 @@ json trial_settings_json(const TrialSettings& t, double pregrasp_backoff_m) {
             {"below_table_m", t.failure_below_table_m}, {"scene_distance_m", t.failure_scene_distance_m}}}};
 }
 
+json collider_json(const ObjectCollider& c, const ColliderSettings& s) {
+  return {{"kind", to_string(c.kind)}, {"hulls", c.hulls},
+          {"vertices", c.vertices}, {"max_deviation_m", c.max_deviation_m}, {"build_s", c.build_s},
+          {"cached", c.cached},
+          {"settings", {{"max_hull_vertices", s.max_hull_vertices}, {"max_hulls", s.max_hulls},
+                        {"decomposition_triangles", s.decomposition_triangles}, {"concavity", s.concavity}}}};
+}
+
 json physics_failure_json(const PhysicsFailure& f) {
   return {{"reason", f.reason}, {"phase", f.phase}, {"time_s", f.time_s}, {"value", number_or_null(f.value)},
           {"limit", f.limit}};
@@ -183,6 +191,7 @@ json summary_json(const ValidateRun& run, double wall_s) {
         {"real_time_factor_per_trial", wall_total > 0 ? json(sim_total / wall_total) : json(nullptr)},
         {"jobs", run.jobs}}},
       {"physics", physics_json(sc.physics)},
+      {"collider", collider_json(run.collider, sc.physics.collider)},
       {"test", trial_settings_json(run.test, run.pre_grasp_distance_m)}};
 }
 

@@ -5,7 +5,7 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev libassimp-dev libembree-dev libtbb-dev libqhull-dev libglpk-dev
   liburdfdom-dev libtinyxml-dev
-  libbullet-dev libbullet-extras-dev
+  libbullet-dev libbullet-extras-dev libmeshoptimizer-dev
   libosmesa6-dev libpng-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
