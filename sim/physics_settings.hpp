@@ -9,7 +9,9 @@ struct ColliderSettings {
   // Vertices of one convex piece: a scanned mesh's hull has thousands (the YCB apple's 4,380), and Bullet's convex
   // collision cost grows with them; 64 keep a 7 cm object within about 2 mm.
   int max_hull_vertices = 64;
-  int max_hulls = 16;  // pieces of a decomposition (the pair whose joint hull adds least volume is merged beyond it)
+  // Pieces of a decomposition (beyond it, the pair whose joint hull adds least volume is merged): an arm trial on
+  // the YCB soup can ran at 0.43 of the primitive can's real-time factor with 15 pieces, 0.65 with 8, 0.67 with 4.
+  int max_hulls = 8;
   // A concave mesh is decimated to this many triangles before it is decomposed: HACD's cost grows faster than
   // the triangle count (16,384 triangles: 35-127 s; 400: a quarter of a second).
   int decomposition_triangles = 400;

@@ -173,7 +173,8 @@ WorldModel make_world_model(std::shared_ptr<const RobotModel> robot_ptr, const O
   }
 
   ObjectPhysics op = options.object_physics ? *options.object_physics
-                                            : object_physics(object, options.default_density_kg_m3, options.fallback_mass_kg);
+                                            : object_physics(object, options.default_density_kg_m3, options.fallback_mass_kg,
+                                                             options.physics.collider);
   w.object_name = object.name;
   w.object_shapes = std::move(op.shapes);
   w.X_OC = op.X_OC;

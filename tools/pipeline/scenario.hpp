@@ -17,7 +17,7 @@
 //   placement: {object_xy: [0.45, 0.0], table_top_z: 0.70}
 //   physics: {time_step: 0.002, solver_iterations: 20, gravity: 9.81, friction_anchors: true,
 //             lock_spread_joints: true, base_tracking_gain: 0.5,
-//             collider: {max_hull_vertices: 64, max_hulls: 16, decomposition_triangles: 400, concavity: 100}}
+//             collider: {max_hull_vertices: 64, max_hulls: 8, decomposition_triangles: 400, concavity: 100}}
 //   test:                         # trial parameters (sim/trial.hpp TrialSettings), all optional
 //     touch_effort_fraction: 0.2  # closing until contact
 //     grip_effort_fraction: 0.5   # gripping (the most loaded joint); balanced_grip: true; squeeze: 0.1 (rad)

@@ -2,10 +2,12 @@
 // the arm and hand-only, and the speed-up of running trials on 2 threads over 1. Counters:
 //   rtf      simulated seconds per wall second;  rtf_cpu  per CPU second of this process (load-independent)
 //   speedup  wall time of 4 trials on 1 thread / on 2 threads (BM_TrialsOnTwoThreads)
-// A pinch on a can (graspsim's own robot), the grasp solved once by the robot's grasp pose solver.
+// A pinch on a can (graspsim's own robot), the grasp solved once by the robot's grasp pose solver; the can is a
+// primitive, or the YCB tomato soup can scan (16,384 triangles, its default collider: a bounded decomposition).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <fstream>
 #include <ctime>
 #include <thread>
 
@@ -34,20 +36,29 @@ struct Setup {
   TrialSettings settings;
 };
 
-Setup make_setup(bool floating) {
+const char* kScannedCan = GRASPSIM_TESTDATA_DIR "/objects/ycb/005_tomato_soup_can/google_16k/textured.obj";
+
+Setup make_setup(bool floating, bool scanned = false) {
   Setup s;
   s.desc = load_robot_description(std::string(GRASPSIM_SOURCE_DIR) + "/robots/graspsim_arm_hand/graspsim_arm_hand.yaml");
-  s.object.name = "can";
-  s.object.primitive = Primitive::cylinder(0.034, 0.102);
+  if (scanned) {
+    s.object = make_mesh_object(std::make_shared<const TriangleMesh>(load_mesh(kScannedCan)), "soup_can",
+                                PrimitiveKind::cylinder);
+  } else {
+    s.object = make_primitive_object(Primitive::cylinder(0.034, 0.102), "can");
+  }
   s.object.mass_kg = 0.35;
   TablePlacement placement;
   const Eigen::Isometry3d X_WO = place_object_on_table(s.object, placement);
-  const double r = 0.034;
+  // The can's axis through c, radius r (the scan's: its fitted cylinder, whose axis is the mesh's z).
+  const Primitive& can = s.object.virtual_primitive.primitive;
+  const double r = can.radius;
+  const Eigen::Vector3d c = can.pose.translation();
   // Object frame; the can stands upright (X_WO has no rotation), so these normals are the world ones too.
   std::vector<Contact> contacts(3);
-  contacts[0].part = HandPart::thumb, contacts[0].position = Eigen::Vector3d(-r, 0, -0.02), contacts[0].normal = Eigen::Vector3d::UnitX();
-  contacts[1].part = HandPart::finger1, contacts[1].position = Eigen::Vector3d(r * 0.94, 0.012, -0.02), contacts[1].normal = -Eigen::Vector3d::UnitX();
-  contacts[2].part = HandPart::finger2, contacts[2].position = Eigen::Vector3d(r * 0.94, -0.012, -0.02), contacts[2].normal = -Eigen::Vector3d::UnitX();
+  contacts[0].part = HandPart::thumb, contacts[0].position = c + Eigen::Vector3d(-r, 0, -0.02), contacts[0].normal = Eigen::Vector3d::UnitX();
+  contacts[1].part = HandPart::finger1, contacts[1].position = c + Eigen::Vector3d(r * 0.94, 0.012, -0.02), contacts[1].normal = -Eigen::Vector3d::UnitX();
+  contacts[2].part = HandPart::finger2, contacts[2].position = c + Eigen::Vector3d(r * 0.94, -0.012, -0.02), contacts[2].normal = -Eigen::Vector3d::UnitX();
   GraspPoseOptions gopt;
   gopt.floor_z_W = placement.table_top_z;
   gopt.solve_arm = !floating;
@@ -96,9 +107,7 @@ Setup make_setup(bool floating) {
   return s;
 }
 
-void run_trials(benchmark::State& state, bool floating) {
-  static const Setup setups[2] = {make_setup(false), make_setup(true)};
-  const Setup& s = setups[floating ? 1 : 0];
+void run_setup(benchmark::State& state, const Setup& s) {
   double sim = 0.0, wall = 0.0, cpu = 0.0;
   bool held = true;
   for (auto _ : state) {
@@ -116,7 +125,22 @@ void run_trials(benchmark::State& state, bool floating) {
   state.counters["held"] = held ? 1 : 0;
 }
 
+void run_trials(benchmark::State& state, bool floating) {
+  static const Setup setups[2] = {make_setup(false), make_setup(true)};
+  run_setup(state, setups[floating ? 1 : 0]);
+}
+
 void BM_TrialWithArm(benchmark::State& state) { run_trials(state, false); }
+// The same with the arm on the scanned can: what a bounded collider costs (a 709-vertex hull ran at RTF ~3).
+void BM_TrialWithArmOnScannedCan(benchmark::State& state) {
+  if (!std::ifstream(kScannedCan)) {
+    state.SkipWithError("no YCB soup can in GRASPSIM_TESTDATA_DIR");
+    return;
+  }
+  static const Setup s = make_setup(false, true);
+  run_setup(state, s);
+}
+BENCHMARK(BM_TrialWithArmOnScannedCan)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
 void BM_TrialHandOnly(benchmark::State& state) { run_trials(state, true); }
 BENCHMARK(BM_TrialWithArm)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
 BENCHMARK(BM_TrialHandOnly)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
