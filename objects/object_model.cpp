@@ -74,12 +74,42 @@ class ObjectFileReader {
     return p;
   }
 
+  // A mesh scale: a positive number or [sx, sy, sz].
+  Vector3d scale(const YAML::Node& s, const std::string& key) const {
+    if (!s.IsSequence()) return Vector3d::Constant(y_.positive(s, key));
+    const Vector3d v = y_.vector<3>(s, key);
+    for (int k = 0; k < 3; ++k)
+      if (!(v[k] > 0)) y_.fail(s, key + "[" + std::to_string(k) + "] must be positive");
+    return v;
+  }
+
+  // A path relative to the object file, which must name an existing file.
+  std::string existing_file(const YAML::Node& node, const std::string& key) const {
+    const fs::path relative = y_.text(node, key);
+    const fs::path path = relative.is_absolute() ? relative : fs::path(y_.file()).parent_path() / relative;
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) y_.fail(node, "mesh file '" + path.string() + "' not found");
+    return path.string();
+  }
+
+  CollisionShape collision_shape(const YAML::Node& node, const std::string& key) const {
+    const std::string kind = y_.text(node, key);
+    if (kind == "auto") return CollisionShape::automatic;
+    if (kind == "convex_hull") return CollisionShape::convex_hull;
+    if (kind == "decomposition") return CollisionShape::decomposition;
+    if (kind == "convex_pieces") return CollisionShape::convex_pieces;
+    y_.fail(node, "unknown " + key + " '" + kind + "' (expected auto, convex_hull, decomposition or convex_pieces)");
+  }
+
   ObjectModel read() const {
     const YAML::Node root = y_.load("object file not found");
     if (!root.IsMap()) throw InputError(y_.file(), "an object file must be a YAML mapping (primitive: or mesh:)");
-    y_.allow_keys(root, {"name", "primitive", "mesh", "mass", "density", "friction"}, "object file");
+    y_.allow_keys(root, {"name", "primitive", "mesh", "collision", "visual", "mass", "density", "friction"},
+                  "object file");
     if (static_cast<bool>(root["primitive"]) == static_cast<bool>(root["mesh"]))
       throw InputError(y_.file(), "an object file needs exactly one of 'primitive' and 'mesh'");
+    if (root["primitive"] && (root["collision"] || root["visual"]))
+      throw InputError(y_.file(), "'collision' and 'visual' go with a 'mesh', not a 'primitive'");
 
     const std::string name = root["name"] ? y_.text(root["name"], "name") : fs::path(y_.file()).stem().string();
     ObjectModel object;
@@ -90,18 +120,7 @@ class ObjectFileReader {
       y_.require_map(m, "mesh");
       y_.allow_keys(m, {"path", "scale", "virtual_primitive", "collision"}, "mesh");
       const YAML::Node path_node = y_.required(m, "path", "mesh");
-      const fs::path relative = y_.text(path_node, "mesh.path");
-      const fs::path mesh_path = relative.is_absolute() ? relative : fs::path(y_.file()).parent_path() / relative;
-      Vector3d scale = Vector3d::Ones();
-      if (const YAML::Node s = m["scale"]) {
-        if (s.IsSequence()) {
-          scale = y_.vector<3>(s, "mesh.scale");
-          for (int k = 0; k < 3; ++k)
-            if (!(scale[k] > 0)) y_.fail(s, "mesh.scale[" + std::to_string(k) + "] must be positive");
-        } else {
-          scale = Vector3d::Constant(y_.positive(s, "mesh.scale"));
-        }
-      }
+      const Vector3d scale = m["scale"] ? this->scale(m["scale"], "mesh.scale") : Vector3d::Ones();
       std::optional<PrimitiveKind> forced;
       if (const YAML::Node vp = m["virtual_primitive"]) {
         const std::string kind = y_.text(vp, "mesh.virtual_primitive");
@@ -109,17 +128,24 @@ class ObjectFileReader {
         if (!forced) y_.fail(vp, "unknown virtual_primitive '" + kind + "' (expected box, sphere, cylinder or cone)");
       }
       CollisionShape collision = CollisionShape::automatic;
-      if (const YAML::Node c = m["collision"]) {
-        const std::string kind = y_.text(c, "mesh.collision");
-        if (kind == "convex_hull") collision = CollisionShape::convex_hull;
-        else if (kind != "auto") y_.fail(c, "unknown collision '" + kind + "' (expected auto or convex_hull)");
-      }
-      std::error_code ec;
-      if (!fs::is_regular_file(mesh_path, ec))
-        y_.fail(path_node, "mesh file '" + mesh_path.string() + "' not found");
-      auto mesh = std::make_shared<const TriangleMesh>(load_mesh(mesh_path.string(), scale));
+      if (const YAML::Node c = m["collision"]) collision = collision_shape(c, "mesh.collision");
+      auto mesh = std::make_shared<const TriangleMesh>(load_mesh(existing_file(path_node, "mesh.path"), scale));
       object = make_mesh_object(std::move(mesh), name, forced);
       object.collision = collision;
+      // A separate collision mesh (e.g. convex pieces that ship with the object), by default at the mesh's scale.
+      if (const YAML::Node c = root["collision"]) {
+        y_.require_map(c, "collision");
+        y_.allow_keys(c, {"path", "scale", "type"}, "collision");
+        const Vector3d collision_scale = c["scale"] ? this->scale(c["scale"], "collision.scale") : scale;
+        object.collision_mesh = std::make_shared<const TriangleMesh>(
+            load_mesh(existing_file(y_.required(c, "path", "collision"), "collision.path"), collision_scale));
+        if (c["type"]) object.collision = collision_shape(c["type"], "collision.type");
+      }
+      if (const YAML::Node v = root["visual"]) {
+        y_.require_map(v, "visual");
+        y_.allow_keys(v, {"path"}, "visual");
+        object.visual_mesh_path = existing_file(y_.required(v, "path", "visual"), "visual.path");
+      }
     }
     object.source = y_.file();
     if (const YAML::Node n = root["mass"]) object.mass_kg = y_.positive(n, "mass");

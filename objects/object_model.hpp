@@ -13,8 +13,8 @@
 namespace graspsim {
 
 // How the simulator builds a mesh object's collider (sim/collider.hpp), from the collision mesh when the object
-// has one, else from its mesh: automatic takes the collision mesh's parts as convex pieces when every part is
-// (nearly) convex, decomposes a closed concave mesh and takes the convex hull otherwise; convex_hull always takes
+// has one, else from its mesh: automatic takes a separate collision mesh's parts as convex pieces when it has
+// several, decomposes a closed concave mesh and takes the convex hull otherwise; convex_hull always takes
 // the hull (fingers cannot reach into concavities, e.g. a can's recessed lid); decomposition always decomposes;
 // convex_pieces takes each edge-connected part of the collision mesh as one convex piece (a decomposition that
 // ships with the object, e.g. YCB's textured_vhacd.stl, whose pieces are concatenated into one file).
@@ -47,7 +47,11 @@ struct ObjectModel {
 //                                                            # cone {radius, height}; optional pose {xyz, rpy}
 //   mesh: {path: mug.stl, scale: 0.001}   # instead of primitive; path relative to the YAML file; scale scalar
 //                                         # or [sx, sy, sz]; optional virtual_primitive: cylinder;
-//                                         # optional collision: auto | convex_hull (CollisionShape)
+//                                         # optional collision: auto | convex_hull | decomposition |
+//                                         # convex_pieces (CollisionShape)
+//   collision: {path: pieces.stl, scale: 0.001, type: convex_pieces}   # mesh objects: a separate collision
+//                                         # mesh (scale: default the mesh's; type: as mesh.collision)
+//   visual: {path: textured.obj}          # mesh objects: a mesh for display only
 //   mass: 0.3                    # kg, optional;  density: 500 (kg/m^3), optional
 //   friction: 0.5                # optional, >= 0
 // Unknown keys are errors (they are usually typos). Throws InputError naming the file (and line) on any problem:

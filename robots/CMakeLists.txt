@@ -3,6 +3,7 @@ add_library(graspsim_robots
   # model, loading and description
   robot_model.cpp
   urdf_loader.cpp
+  urdf_object.cpp
   hand_description.cpp
   # kinematics and inverse kinematics
   kinematics.cpp

@@ -27,7 +27,7 @@ namespace {
 
 using Piece = std::vector<Eigen::Vector3d>;
 constexpr double kNearlyConvex = 0.97;  // a closed mesh with this share of its hull's volume is taken as convex
-constexpr int kCacheFormat = 1;         // bump when the algorithm or the file format changes
+constexpr int kCacheFormat = 2;         // bump when the algorithm or the file format changes
 
 // Outward face planes (unit normal n, offset d: n . p <= d inside) of the hull of `points`.
 struct Plane {
@@ -236,10 +236,9 @@ ColliderKind kind_for(const ObjectModel& object, const TriangleMesh& collision) 
     case CollisionShape::convex_pieces: return ColliderKind::convex_pieces;
     case CollisionShape::automatic: break;
   }
-  if (object.collision_mesh) {
-    const std::vector<TriangleMesh> parts = connected_parts(collision);
-    if (parts.size() > 1 && std::all_of(parts.begin(), parts.end(), nearly_convex)) return ColliderKind::convex_pieces;
-  }
+  // A separate collision mesh in several parts is a decomposition shipped as one file (YCB's textured_vhacd.stl;
+  // touching pieces may weld into one part that is not itself convex).
+  if (object.collision_mesh && connected_parts(collision).size() > 1) return ColliderKind::convex_pieces;
   return nearly_convex(collision) ? ColliderKind::convex_hull : ColliderKind::decomposition;
 }
 
@@ -254,8 +253,7 @@ std::vector<Piece> build_pieces(const TriangleMesh& collision, ColliderKind kind
     case ColliderKind::convex_pieces:
       for (const TriangleMesh& part : connected_parts(collision))
         if (Piece p = bounded_hull(part.vertices, s.max_hull_vertices); !p.empty()) pieces.push_back(std::move(p));
-      pieces = merged_to(std::move(pieces), s.max_hulls, s.max_hull_vertices);
-      break;
+      break;  // as many as shipped: merging the author's pieces would undo their decomposition
     case ColliderKind::decomposition: {
       for (Piece& p : convex_decomposition(decimated(collision, s.decomposition_triangles), s.concavity,
                                            s.max_hull_vertices))

@@ -40,8 +40,8 @@ struct ObjectCollider {
 std::optional<std::filesystem::path> default_collider_cache_dir();
 
 // The collider of `object`: its primitive; for a mesh, by ObjectModel::collision and its collision mesh
-// (objects/object_model.hpp), convex pieces that ship with the object, the convex hull, or a decomposition
-// (HACD on the decimated mesh, merged down to max_hulls). With a cache folder, a mesh's collider is looked up
+// (objects/object_model.hpp), convex pieces that ship with the object (each part of the collision mesh, as many
+// as shipped), the convex hull, or a decomposition (HACD on the decimated mesh, merged down to max_hulls). With a cache folder, a mesh's collider is looked up
 // under its key (collider_cache_key) and stored there after a build; an unreadable or corrupt cache entry is
 // rebuilt, and a cache that cannot be written is ignored (the collider is the same either way).
 ObjectCollider object_collider(const ObjectModel& object, const ColliderSettings& settings = {},

@@ -131,6 +131,29 @@ TEST(ObjectModel, ShippedExamplesLoad) {
   EXPECT_NEAR(bottle.virtual_primitive.primitive.radius, 0.035, 1e-6);
 }
 
+TEST(ObjectModel, LoadsASeparateCollisionMeshAndAVisualMesh) {
+  write_cube_obj("pieces/surface.obj", 0.04);
+  write_cube_obj("pieces/collision.obj", 0.05);
+  const std::string path = write_file("pieces/object.yaml",
+                                      "mesh: {path: surface.obj, scale: 2}\n"
+                                      "collision: {path: collision.obj, type: convex_pieces}\n"
+                                      "visual: {path: surface.obj}\n");
+  const ObjectModel o = load_object(path);
+  ASSERT_TRUE(o.mesh);
+  ASSERT_TRUE(o.collision_mesh);
+  EXPECT_EQ(o.collision, CollisionShape::convex_pieces);
+  // The collision mesh takes the mesh's scale unless it names its own.
+  double reach = 0.0;
+  for (const Vector3d& v : o.collision_mesh->vertices) reach = std::max(reach, v.cwiseAbs().maxCoeff());
+  EXPECT_NEAR(reach, 0.05, 1e-6);
+  EXPECT_EQ(fs::path(o.visual_mesh_path).filename(), "surface.obj");
+  // A missing collision file names its key's line.
+  const std::string bad = write_file("pieces/bad.yaml", "mesh: {path: surface.obj}\ncollision: {path: none.obj}\n");
+  const InputError e = load_error(bad);
+  EXPECT_NE(e.detail().find("not found"), std::string::npos) << e.what();
+  EXPECT_EQ(e.line(), 2);
+}
+
 TEST(ObjectModel, BadInputGivesFileLineAndReason) {
   struct Case {
     const char* file;
@@ -152,6 +175,8 @@ TEST(ObjectModel, BadInputGivesFileLineAndReason) {
       {"box.yaml", "primitive: {type: box, half_extents: [0.1, 0.2]}\n", "list of 3 numbers", 1},
       {"scalar.yaml", "just text\n", "mapping", 0},
       {"vp.yaml", "mesh: {path: a.stl, virtual_primitive: blob}\n", "unknown virtual_primitive", 1},
+      {"kind.yaml", "mesh: {path: a.stl, collision: vhacd}\n", "unknown mesh.collision 'vhacd'", 1},
+      {"prim_collision.yaml", "primitive: {type: sphere, radius: 0.1}\ncollision: {path: a.stl}\n", "go with a 'mesh'", 0},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.file);

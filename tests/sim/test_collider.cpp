@@ -169,8 +169,12 @@ TEST(ObjectCollider, ShippedConvexPiecesAreSplitIntoPieces) {
   const ObjectCollider c = object_collider(mug, s);
   EXPECT_EQ(c.kind, ColliderKind::convex_pieces);
   EXPECT_GE(c.pieces.size(), 4u);  // a mug is no single hull
-  EXPECT_LE(static_cast<int>(c.pieces.size()), s.max_hulls);
-  EXPECT_LT(c.max_deviation_m, 0.01);
+  EXPECT_EQ(c.pieces.size(), connected_parts(*mug.collision_mesh).size());  // as shipped
+  for (const auto& p : c.pieces) EXPECT_LE(static_cast<int>(p.size()), s.max_hull_vertices);
+  EXPECT_LT(c.max_deviation_m, 0.005);
+  // Left to choose, a collision mesh in several parts is taken as shipped pieces.
+  mug.collision = CollisionShape::automatic;
+  EXPECT_EQ(object_collider(mug, s).kind, ColliderKind::convex_pieces);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "objects/error.hpp"
 #include "pipeline/robot_grasp.hpp"
 #include "planner/taxonomy.hpp"
+#include "robots/urdf_object.hpp"
 
 namespace graspsim::pipeline {
 
@@ -27,6 +28,10 @@ RobotFilter filter_for_robot(const RobotDescription& robot, const ObjectModel& o
     }
   }
   return out;
+}
+
+ObjectModel load_object_file(const std::string& path) {
+  return is_urdf_path(path) ? load_urdf_object(path) : load_object(path);
 }
 
 void warn_about_object_size(const ObjectModel& object) {
@@ -67,7 +72,7 @@ PlanRun run_plan(const PlanRequest& a) {
   validate(options);  // flags first: bad flags are reported before any file is read
 
   const Taxonomy taxonomy = a.taxonomy.empty() ? default_taxonomy() : load_taxonomy(a.taxonomy);
-  run.object = load_object(a.object);
+  run.object = load_object_file(a.object);
   warn_about_object_size(run.object);
 
   if (!a.robot.empty()) {

@@ -69,6 +69,10 @@ struct PlanRun {
 // unit (a mesh in millimetres read as metres); the run goes on, after a warning on standard error naming the file.
 void warn_about_object_size(const ObjectModel& object);
 
+// Loads any object file the commands take: an object URDF (robots/urdf_object.hpp), else an object YAML or a mesh
+// file (objects/object_model.hpp).
+ObjectModel load_object_file(const std::string& path);
+
 // Checks the flags (before reading any file), loads, plans and filters. Throws InputError on bad input.
 PlanRun run_plan(const PlanRequest& request);
 

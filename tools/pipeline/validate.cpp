@@ -39,7 +39,7 @@ ValidateRun run_validate(const ValidateRequest& a) {
     throw InputError("", "--rejected-fraction must be in [0, 1]");
   run.jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
 
-  const ObjectModel object = load_object(sc.object_path);
+  const ObjectModel object = load_object_file(sc.object_path);
   warn_about_object_size(object);  // pipeline/plan.hpp
   const RobotDescription desc = load_robot_description(sc.robot_path);
   run.object_name = object.name;
