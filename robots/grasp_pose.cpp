@@ -46,6 +46,39 @@ void set_pre_grasp(const CheckContext& context, GraspPose& g) {
   }
 }
 
+// "out of reach: ..." when the target frame T (X_LT on the arm's tool link L) at p_W lies farther from the arm's
+// first joint than the chain can stretch (the sum of the joint offsets after it, the prismatic strokes and |X_LT|:
+// an upper bound, so a target it rejects no IK could reach); empty otherwise.
+std::string out_of_reach(const RobotDescription& desc, const Eigen::Isometry3d& X_LT, const Eigen::Vector3d& p_W,
+                         const std::vector<Eigen::Isometry3d>& X_WL) {
+  const RobotModel& model = desc.model;
+  std::vector<int> chain;  // joints from the tool link up to the base link
+  for (int l = desc.arm_tool_link; l != desc.arm_base_link && l >= 0 && model.links[l].parent_joint >= 0;
+       l = model.joints[model.links[l].parent_joint].parent_link)
+    chain.push_back(model.links[l].parent_joint);
+  int first = -1;
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+    if (model.joints[*it].type != JointType::fixed) {
+      first = *it;
+      break;
+    }
+  if (first < 0) return "";
+  double reach = X_LT.translation().norm();
+  bool after_first = false;
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    const Joint& j = model.joints[*it];
+    if (after_first) reach += j.X_PJ.translation().norm();
+    if (j.type == JointType::prismatic) reach += std::max(std::abs(j.lower), std::abs(j.upper));
+    after_first = after_first || *it == first;
+  }
+  const Joint& j1 = model.joints[first];
+  const Eigen::Vector3d p_J1 = (X_WL[j1.parent_link] * j1.X_PJ).translation();
+  const double distance = (p_W - p_J1).norm();
+  if (distance <= reach) return "";
+  return "out of reach: the palm target is " + format_mm(distance) + " from the arm's first joint, which reaches " +
+         format_mm(reach);
+}
+
 // The arm for the grasp and the pre-grasp (backed off the full distance, or, where the arm cannot get there, 60% or
 // 30% of it), then the arm links against the object; appends the arm joints' margins. Returns the reason of a
 // failure, empty when the arm reaches both.
@@ -63,6 +96,9 @@ std::string solve_arm(const CheckContext& context, const Eigen::Isometry3d& X_LT
   Eigen::VectorXd seed = q_arm_seed;
   for (int qi : hand.free_q) seed[qi] = g.q[qi];
   seed = expand_mimic(model, seed);
+  if (std::string far = out_of_reach(desc, X_LT, g.X_WP.translation(), forward_kinematics(model, seed));
+      !far.empty())
+    return far;  // no IK could: said apart from an IK that did not converge
   const IkResult arm = solve_arm_ik(desc, g.X_WP, seed, ik, rng);
   g.arm_position_error_m = arm.position_error_m;
   g.arm_orientation_error_rad = arm.orientation_error_rad;

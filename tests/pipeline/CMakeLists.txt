@@ -4,3 +4,4 @@ graspsim_add_test(test_pipeline_trial_start SOURCES test_trial_start.cpp LIBS gr
 graspsim_add_test(test_pipeline_statistics SOURCES test_statistics.cpp LIBS graspsim::pipeline)
 graspsim_add_test(test_pipeline_default_robot SOURCES test_default_robot.cpp LIBS graspsim::pipeline)
 add_dependencies(test_pipeline_default_robot graspsim)
+graspsim_add_test(test_pipeline_type_fallthrough SOURCES test_type_fallthrough.cpp LIBS graspsim::pipeline)

@@ -258,7 +258,7 @@ TEST(GraspPose, ContactsThirtyCentimetresApartAreRejectedAsUnreachable) {
   EXPECT_GT(g.max_residual_m, 0.02);  // the hand opens to about 20 cm: far beyond the 2 mm tolerance
 }
 
-TEST(GraspPose, ArmOutOfReachIsRejectedByTheArmIk) {
+TEST(GraspPose, ArmOutOfReachIsSaidApartFromAnIkFailure) {
   const RobotDescription& d = robot();
   const ObjectModel box = make_primitive_object(Primitive::box(Eigen::Vector3d(0.03, 0.03, 0.03)), "box");
   TablePlacement far;
@@ -270,7 +270,9 @@ TEST(GraspPose, ArmOutOfReachIsRejectedByTheArmIk) {
   options.arm_ik.max_restarts = 5;
   const GraspPose g = solve_grasp_pose(d, GraspType::pinch, contacts, box, X_WO, options);
   EXPECT_FALSE(g.feasible);
-  EXPECT_EQ(g.reason.rfind("arm IK failed", 0), 0u) << g.reason;
+  // The target's distance from the arm's first joint beats the sum of the chain's offsets: no IK is tried.
+  EXPECT_EQ(g.reason.rfind("out of reach: the palm target is ", 0), 0u) << g.reason;
+  EXPECT_NE(g.reason.find("from the arm's first joint, which reaches "), std::string::npos) << g.reason;
   EXPECT_LE(g.max_residual_m, 0.002);  // the hand itself was fine
 }
 

@@ -174,7 +174,7 @@ int run_plan(const PlanArgs& args) {
         {"rejected_not_force_closure", result.rejected_not_force_closure}, {"probes", result.probes}}},
       {"rejected", rejected},
       {"robot", robot ? json({{"description", a.robot}, {"name", robot->name}, {"floating_hand", a.floating_hand},
-                              {"infeasible", infeasible}})
+                              {"infeasible", infeasible}, {"types", pipeline::robot_types_json(run.robot_types)}})
                       : json(nullptr)},
       {"timing",
        {{"total_ms", 1e3 * result.timing.total_s},

@@ -12,6 +12,7 @@ add_library(graspsim_pipeline
   validate_json.cpp
   validate.cpp
   plan.cpp
+  type_fallthrough.cpp
   ik_self_test.cpp
   quality_cases.cpp
   force_limited_cases.cpp

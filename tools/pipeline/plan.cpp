@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <iterator>
 #include <iostream>
 #include <random>
 #include <sstream>
@@ -93,6 +94,25 @@ PlanRun run_plan(const PlanRequest& a) {
     pose_options.solve_arm = !a.floating_hand;
     pose_options.seed = a.seed;
     RobotFilter filter = filter_for_robot(*run.robot, run.object, run.result.grasps, a.grasps, X_WO, pose_options);
+    std::vector<std::pair<GraspType, std::string>> tried;
+    auto note = [&](const RobotFilter& f) {
+      for (const PlannedGrasp& g : f.feasible) tried.emplace_back(g.candidate.type, "");
+      for (const RobotInfeasibleGrasp& g : f.infeasible) tried.emplace_back(g.type, g.reason);
+    };
+    note(filter);
+    std::vector<GraspType> planned_alone;
+    for (GraspType t : fall_through_types(run.result)) {
+      const int missing = a.grasps - static_cast<int>(filter.feasible.size());
+      if (missing <= 0) break;
+      const PlanResult one = plan_one_type(run.object, options, run.result, t, a.seed);
+      planned_alone.push_back(t);
+      RobotFilter more = filter_for_robot(*run.robot, run.object, one.grasps, missing, X_WO, pose_options);
+      note(more);
+      std::move(more.feasible.begin(), more.feasible.end(), std::back_inserter(filter.feasible));
+      std::move(more.poses.begin(), more.poses.end(), std::back_inserter(filter.poses));
+      std::move(more.infeasible.begin(), more.infeasible.end(), std::back_inserter(filter.infeasible));
+    }
+    run.robot_types = robot_type_reports(run.result, planned_alone, tried);
     run.result.grasps = std::move(filter.feasible);
     run.robot_poses = std::move(filter.poses);
     run.infeasible = std::move(filter.infeasible);

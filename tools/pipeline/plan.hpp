@@ -4,7 +4,8 @@
 // reason). The command line prints the result.
 //
 // With a robot the object stands on the default table (TablePlacement{}), the planner is asked for 3 K grasps
-// (spares for those out of reach) and uses the hand geometry measured on the robot.
+// (spares for those out of reach) and uses the hand geometry measured on the robot; when fewer than K are
+// feasible, the types that gave none fall through to the next (pipeline/type_fallthrough.hpp).
 // Frames: contacts in the object frame O; grasp poses in the world W (the robot's root link frame). Units: m, rad.
 // Deterministic: one generator seeded with `seed` plans; the grasp pose solver's arm IK uses the same seed.
 #include <cstdint>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "objects/object_model.hpp"
+#include "pipeline/type_fallthrough.hpp"
 #include "planner/planning.hpp"
 #include "robots/grasp_pose.hpp"
 #include "robots/hand_description.hpp"
@@ -63,6 +65,7 @@ struct PlanRun {
   std::optional<RobotDescription> robot;
   std::vector<GraspPose> robot_poses;     // with a robot: one per result.grasps entry
   std::vector<RobotInfeasibleGrasp> infeasible;
+  std::vector<RobotTypeReport> robot_types;  // with a robot: per type, what the robot made of it (fall-through)
 };
 
 // Objects larger than 5 m or smaller than 5 mm across (their bounding box's longest side) are likely in the wrong

@@ -185,6 +185,7 @@ json summary_json(const ValidateRun& run, double wall_s) {
       {"success_rate_by_J", j_success},
       {"success_rate_by_epsilon", bins_json(stats.by_epsilon)},
       {"infeasible", infeasible_json(plan.infeasible)},
+      {"grasp_types", robot_types_json(plan.robot_types)},
       {"timing",
        {{"wall_s", wall_s}, {"trials_wall_s", run.trials_wall_s}, {"trial_wall_sum_s", wall_total},
         {"sim_time_s", sim_total},

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "pipeline/robot_grasp.hpp"
+#include "pipeline/type_fallthrough.hpp"
 #include "planner/taxonomy.hpp"
 
 namespace graspsim::pipeline {
@@ -48,8 +49,10 @@ ValidatePlan plan_validate_trials(const ObjectModel& object, const RobotDescript
 
   // Solve grasp poses, in order, until enough feasible ones of each kind.
   const Eigen::VectorXd q_home = default_arm_posture(desc);
+  std::vector<std::pair<GraspType, std::string>> tried;  // accepted candidates, for the per-type report
   auto try_candidate = [&](const GraspCandidate& cand, const Quality& q, CandidateSource source) -> bool {
     const GraspPose pose = solve_planned_grasp(desc, cand, object, X_WO, gopt);
+    if (source == CandidateSource::accepted) tried.emplace_back(cand.type, pose.feasible ? "" : pose.reason);
     if (!pose.feasible) {
       out.infeasible.push_back({source, cand, q, pose.reason});
       return false;
@@ -77,6 +80,21 @@ ValidatePlan plan_validate_trials(const ObjectModel& object, const RobotDescript
       if (accepted_here >= n_accepted_wanted) break;
       if (try_candidate(pg.candidate, pg.quality, CandidateSource::accepted)) ++accepted_here;
     }
+    // Types fall through: those that gave the robot nothing are followed by the next ones, planned alone.
+    std::vector<GraspType> planned_alone;
+    if (!policy.grasps_per_type) {
+      for (GraspType t : fall_through_types(plan)) {
+        if (accepted_here >= n_accepted_wanted) break;
+        planned_alone.push_back(t);
+        for (const PlannedGrasp& pg : plan_one_type(object, group_options, plan, t, policy.seed).grasps) {
+          if (accepted_here >= n_accepted_wanted) break;
+          if (try_candidate(pg.candidate, pg.quality, CandidateSource::accepted)) ++accepted_here;
+        }
+      }
+    }
+    const std::vector<RobotTypeReport> reports = robot_type_reports(plan, planned_alone, tried);
+    out.robot_types.insert(out.robot_types.end(), reports.begin(), reports.end());
+    tried.clear();
     for (const RejectedSample& rs : plan.rejected) {
       if (rejected_here >= n_rejected_wanted) break;
       if (rs.quality.force_closure) continue;  // below-threshold FC samples are not the other side of the prediction

@@ -6,7 +6,8 @@
 // about rejected_fraction x K trials are samples the planner rejected as not force closure, the rest its best
 // force-closure grasps, both in planner order. Every candidate goes through the robot's grasp pose solver; an
 // infeasible one is listed with its reason and the next candidate replaces it. The planner is asked for spares
-// (3 x the trials wanted, at least 6 accepted). When a group's own rejected samples are too few, the same sampler
+// (3 x the trials wanted, at least 6 accepted); without grasps_per_type, when the group's types leave accepted
+// trials missing, the types that gave none are planned alone in taxonomy order (pipeline/type_fallthrough.hpp). When a group's own rejected samples are too few, the same sampler
 // is drawn once more with a threshold nothing passes, so that every sample counts as rejected (probes included).
 //
 // Seeds: group g plans from seed + 0x9e3779b97f4a7c15 g (group 0 from the seed itself), its extra draw from that
@@ -20,6 +21,7 @@
 #include "objects/grasp.hpp"
 #include "objects/object_model.hpp"
 #include "pipeline/trial_start.hpp"
+#include "pipeline/type_fallthrough.hpp"
 #include "planner/planning.hpp"
 #include "robots/grasp_pose.hpp"
 #include "robots/hand_description.hpp"
@@ -59,6 +61,9 @@ struct InfeasibleGrasp {
 struct ValidatePlan {
   std::vector<TrialJob> trials;         // in trial order: group by group, accepted then rejected
   std::vector<InfeasibleGrasp> infeasible;  // in the order they were tried
+  // Per group, per type: what the robot made of its force-closure grasps and why the next type was tried (without
+  // grasps_per_type, types that give no feasible grasp fall through to the next, pipeline/type_fallthrough.hpp).
+  std::vector<RobotTypeReport> robot_types;
   int groups = 0;
   int accepted_wanted = 0, rejected_wanted = 0;  // per group
   int accepted_used = 0, rejected_used = 0;      // over all groups
