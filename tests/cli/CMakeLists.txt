@@ -4,7 +4,9 @@ graspsim_add_test(test_cli_quality SOURCES test_cli_quality.cpp LIBS graspsim_pl
 graspsim_add_test(test_cmd_robot SOURCES test_cmd_robot.cpp LIBS nlohmann_json::nlohmann_json)
 graspsim_add_test(test_cli_validate SOURCES test_validate.cpp LIBS nlohmann_json::nlohmann_json)
 graspsim_add_test(test_cli_validate_ycb SOURCES test_validate_ycb.cpp LIBS nlohmann_json::nlohmann_json)
-foreach(test test_cli_plan test_cli_quality test_cmd_robot test_cli_validate test_cli_validate_ycb)
+graspsim_add_test(test_cli_validate_ycb_all SOURCES test_validate_ycb_all.cpp LIBS nlohmann_json::nlohmann_json)
+foreach(test test_cli_plan test_cli_quality test_cmd_robot test_cli_validate test_cli_validate_ycb
+        test_cli_validate_ycb_all)
   add_dependencies(${test} graspsim)
 endforeach()
 graspsim_add_test(test_cli_errors SOURCES test_cli_errors.cpp)
