@@ -69,6 +69,28 @@ TEST(CmdRobot, TestRobotSameSeedSameOutput) {
   EXPECT_EQ(ja, jb);
 }
 
+TEST(CmdRobot, IkToleranceAndRestartsAreFlagsAndTheSelfTestReportsMeansAndTheTightTolerance) {
+  const std::string yaml = test::robots_data("test_arm_hand.yaml");
+  const CommandRun a = run(yaml + " --ik-trials 40 --seed 3");
+  ASSERT_EQ(a.status, 0) << a.err;
+  const nlohmann::json ik = nlohmann::json::parse(a.out)["ik_self_test"];
+  for (const char* key : {"position_error_m", "orientation_error_rad", "solve_time_us"})
+    EXPECT_TRUE(ik[key].contains("mean")) << key;
+  EXPECT_LE(ik["position_error_m"]["mean"].get<double>(), ik["position_error_m"]["max"].get<double>());
+  EXPECT_EQ(ik["tight"]["position_tolerance_m"], 1e-5);
+  // The tight tolerance is never easier than the grasping one.
+  EXPECT_LE(ik["tight"]["converged"].get<int>(), ik["converged"].get<int>());
+  EXPECT_EQ(ik["max_restarts"], 40);
+  // No restarts and a looser tolerance: the flags reach the solver.
+  const CommandRun b = run(yaml + " --ik-trials 40 --seed 3 --ik-restarts 0 --ik-tolerance 0.01");
+  ASSERT_EQ(b.status == 0 || b.status == 1, true) << b.err;  // without restarts the success may fall below target
+  const nlohmann::json ikb = nlohmann::json::parse(b.out)["ik_self_test"];
+  EXPECT_EQ(ikb["max_restarts"], 0);
+  EXPECT_EQ(ikb["tolerance"]["position_m"], 0.01);
+  EXPECT_EQ(ikb["mean_restarts"], 0.0);
+  EXPECT_EQ(run(yaml + " --ik-tolerance 0").status, 2);
+}
+
 TEST(CmdRobot, BadInputIsStatus2) {
   const auto dir = test::temp_dir();
   const std::string missing = (dir / "missing.yaml").string();

@@ -1,4 +1,5 @@
-// graspsim robot ROBOT.yaml [--ik-trials N] [--seed S] [--package-path P]... [--out FILE]
+// graspsim robot ROBOT.yaml [--ik-trials N] [--seed S] [--ik-tolerance M] [--ik-restarts N] [--package-path P]...
+//                [--out FILE]
 // Loads a robot description and its URDF, prints its structure, the planner hand measured on it and an arm IK
 // self-test (pipeline/ik_self_test.hpp) as JSON.
 #include <cmath>
@@ -40,12 +41,15 @@ struct RobotArgs {
   std::string file;
   int ik_trials = 200;
   std::uint64_t seed = 1;
+  ArmIkOptions ik;  // --ik-tolerance, --ik-restarts
   std::vector<std::string> package_paths;
   std::string out;
 };
 
 int run_robot(const RobotArgs& args) {
   if (args.ik_trials < 0) throw InputError("", "--ik-trials must not be negative");
+  if (!(args.ik.position_tolerance_m > 0.0)) throw InputError("", "--ik-tolerance must be positive (metres)");
+  if (args.ik.max_restarts < 0) throw InputError("", "--ik-restarts must not be negative");
   pipeline::check_output_file(args.out, "--out");
   const RobotDescription d = load_robot_description(args.file, args.package_paths);
   const RobotModel& m = d.model;
@@ -144,8 +148,8 @@ int run_robot(const RobotArgs& args) {
   out["preshapes"] = preshapes;
 
   // IK self-test (pipeline/ik_self_test.hpp).
-  const pipeline::IkSelfTest ik = pipeline::run_ik_self_test(d, args.ik_trials, args.seed);
-  const ArmIkOptions defaults;
+  const pipeline::IkSelfTest ik = pipeline::run_ik_self_test(d, args.ik_trials, args.seed, args.ik);
+  const ArmIkOptions& used = args.ik;
   out["ik_self_test"] = {
       {"trials", ik.trials},
       {"skipped", ik.skipped ? nlohmann::json("the description has no arm") : nlohmann::json(nullptr)},
@@ -153,10 +157,15 @@ int run_robot(const RobotArgs& args) {
       {"converged", ik.converged},
       {"success_rate", ik.success_rate},
       {"required_success_rate", pipeline::kIkRequiredSuccessRate},
-      {"tolerance", {{"position_m", defaults.position_tolerance_m}, {"orientation_rad", defaults.orientation_tolerance_rad}}},
-      {"position_error_m", {{"median", ik.position_error_m.median}, {"max", ik.position_error_m.max}}},
-      {"orientation_error_rad", {{"median", ik.orientation_error_rad.median}, {"max", ik.orientation_error_rad.max}}},
-      {"solve_time_us", {{"median", ik.solve_time_median_us}, {"p99", ik.solve_time_p99_us}}},
+      {"tolerance", {{"position_m", used.position_tolerance_m}, {"orientation_rad", used.orientation_tolerance_rad}}},
+      {"max_restarts", used.max_restarts},
+      {"tight", {{"position_tolerance_m", pipeline::kIkTightToleranceM}, {"converged", ik.converged_tight},
+                 {"success_rate", ik.success_rate_tight}}},
+      {"position_error_m", {{"median", ik.position_error_m.median}, {"mean", ik.position_error_m.mean},
+                            {"max", ik.position_error_m.max}}},
+      {"orientation_error_rad", {{"median", ik.orientation_error_rad.median}, {"mean", ik.orientation_error_rad.mean},
+                                 {"max", ik.orientation_error_rad.max}}},
+      {"solve_time_us", {{"median", ik.solve_time_median_us}, {"mean", ik.solve_time_mean_us}, {"p99", ik.solve_time_p99_us}}},
       {"mean_restarts", ik.mean_restarts}};
   write_json(out, args.out);
   // A self-test below the required success rate is a run whose checks fail.
@@ -175,6 +184,9 @@ void add_robot_command(CLI::App& app, CommandRunner& runner) {
   cmd->add_option("ROBOT", args->file, "robot description YAML")->required();
   cmd->add_option("--ik-trials", args->ik_trials, "random reachable poses in the IK self-test (default 200)");
   cmd->add_option("--seed", args->seed, "seed of the IK self-test (default 1)");
+  cmd->add_option("--ik-tolerance", args->ik.position_tolerance_m,
+                  "arm IK position tolerance in metres (default 0.001: the grasping one)");
+  cmd->add_option("--ik-restarts", args->ik.max_restarts, "arm IK random restarts after the first attempt (default 40)");
   cmd->add_option("--package-path", args->package_paths,
                   "package:// root (a folder holding packages, a package folder, or NAME=DIR); repeatable; "
                   "searched before GRASPSIM_PACKAGE_PATH");

@@ -20,11 +20,24 @@ double quantile(std::vector<double> values, double q) {
   return values[lo] + (pos - static_cast<double>(lo)) * (values[hi] - values[lo]);
 }
 
-IkSelfTest run_ik_self_test(const RobotDescription& d, int ik_trials, std::uint64_t seed) {
+namespace {
+
+ErrorSummary summary(const std::vector<double>& v) {
+  if (v.empty()) return {};
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  return {quantile(v, 0.5), sum / static_cast<double>(v.size()), *std::max_element(v.begin(), v.end())};
+}
+
+}  // namespace
+
+IkSelfTest run_ik_self_test(const RobotDescription& d, int ik_trials, std::uint64_t seed, const ArmIkOptions& options) {
   const RobotModel& m = d.model;
   std::vector<double> position_errors, orientation_errors, times_us;
-  int converged = 0;
+  int converged = 0, converged_tight = 0;
   long restarts = 0;
+  ArmIkOptions tight = options;
+  tight.position_tolerance_m = kIkTightToleranceM;
   const std::vector<int> arm = d.arm_q_indices();
   const int trials = arm.empty() ? 0 : ik_trials;
   for (int t = 0; t < trials; ++t) {
@@ -34,8 +47,10 @@ IkSelfTest run_ik_self_test(const RobotDescription& d, int ik_trials, std::uint6
     const Eigen::Isometry3d X_target = forward_kinematics(m, q_goal)[d.arm_tool_link];
     const Eigen::VectorXd q_seed = random_configuration(m, rng, arm);
     const auto start = std::chrono::steady_clock::now();
-    const IkResult r = solve_arm_ik(d, X_target, q_seed, ArmIkOptions{}, rng);
+    std::mt19937_64 tight_rng = rng;  // the same restarts for the tight solve
+    const IkResult r = solve_arm_ik(d, X_target, q_seed, options, rng);
     times_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+    converged_tight += solve_arm_ik(d, X_target, q_seed, tight, tight_rng).converged;
     converged += r.converged;
     restarts += r.restarts;
     position_errors.push_back(r.position_error_m);
@@ -48,13 +63,15 @@ IkSelfTest run_ik_self_test(const RobotDescription& d, int ik_trials, std::uint6
   out.seed = seed;
   out.converged = converged;
   out.success_rate = trials > 0 ? converged / n : 0.0;
-  out.position_error_m = {quantile(position_errors, 0.5),
-                          position_errors.empty() ? 0.0 : *std::max_element(position_errors.begin(), position_errors.end())};
-  out.orientation_error_rad = {
-      quantile(orientation_errors, 0.5),
-      orientation_errors.empty() ? 0.0 : *std::max_element(orientation_errors.begin(), orientation_errors.end())};
+  out.position_error_m = summary(position_errors);
+  out.orientation_error_rad = summary(orientation_errors);
   out.solve_time_median_us = quantile(times_us, 0.5);
   out.solve_time_p99_us = quantile(times_us, 0.99);
+  out.solve_time_mean_us = summary(times_us).mean;
+  out.position_tolerance_m = options.position_tolerance_m;
+  out.max_restarts = options.max_restarts;
+  out.converged_tight = converged_tight;
+  out.success_rate_tight = trials > 0 ? converged_tight / n : 0.0;
   out.mean_restarts = restarts / n;
   return out;
 }
