@@ -323,6 +323,28 @@ RobotDescription load_description(const std::string& path, const YAML::Node& roo
   return desc;
 }
 
+// A body moved by a joint (a link and the links welded to it by fixed joints) with no mass, or whose only mass
+// has a zero principal moment, cannot be simulated as given.
+void warn_about_massless_links(RobotDescription& desc) {
+  const RobotModel& m = desc.model;
+  for (const Link& link : m.links) {
+    if (link.parent_joint < 0 || m.joints[link.parent_joint].type == JointType::fixed) continue;
+    bool massless = true, no_inertia = true;
+    std::vector<const Link*> body{&link};
+    for (std::size_t i = 0; i < body.size(); ++i) {
+      if (body[i]->inertial && body[i]->inertial->mass > 0.0) {
+        massless = false;
+        no_inertia = no_inertia && !(body[i]->inertial->inertia.diagonal().minCoeff() > 0.0);
+      }
+      for (int j : body[i]->child_joints)
+        if (m.joints[j].type == JointType::fixed) body.push_back(&m.links[m.joints[j].child_link]);
+    }
+    if (massless || no_inertia)
+      desc.warnings.push_back(m.urdf_path + ": link '" + link.name + "' has no " + (massless ? "mass" : "inertia") +
+                              "; the simulator gives it 1 g and 1e-7 kg m^2");
+  }
+}
+
 }  // namespace
 
 RobotDescription load_robot_description(const std::string& path, const std::vector<std::string>& package_paths,
@@ -347,7 +369,9 @@ RobotDescription load_robot_description(const std::string& path, const std::vect
   // Const: looking a key up never inserts it.
   const YAML::Node root = YamlReader(path).load("cannot open robot description");
   try {
-    return load_description(path, root, package_paths, urdf_options);
+    RobotDescription desc = load_description(path, root, package_paths, urdf_options);
+    warn_about_massless_links(desc);
+    return desc;
   } catch (const YAML::Exception& e) {  // e.g. a list where a name was expected
     throw InputError(path, "unexpected YAML content: " + e.msg, e.mark.line >= 0 ? e.mark.line + 1 : 0);
   }

@@ -69,6 +69,9 @@ struct RobotDescription {
   PalmDescription palm;
   std::vector<FingerDescription> fingers;  // three, exactly one with role thumb
   std::map<GraspType, std::map<int, double>> preshapes;  // grasp type -> joint index -> angle
+  // Loading went on despite these (e.g. a moving link without mass or inertia, which the simulator gives 1 g and
+  // 1e-7 kg m^2, as ROS tools give a small default); the commands print them as warnings.
+  std::vector<std::string> warnings;
 
   int thumb() const;                                  // index into fingers of the role-thumb finger
   int finger_index(const std::string& finger_name) const;  // -1 if absent

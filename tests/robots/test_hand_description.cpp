@@ -88,6 +88,27 @@ std::string error_of(const std::string& path) {
   return "";
 }
 
+TEST(HandDescription, AMovingLinkWithoutMassOrInertiaIsAWarning) {
+  EXPECT_TRUE(load_robot_description(test::robots_data("test_arm_hand.yaml")).warnings.empty());
+  // The same robot with F1's distal link massless and F2's distal link without inertia.
+  const std::string path = variant("urdf: test_arm_hand.urdf", "urdf: massless.urdf", "massless.yaml");
+  std::string urdf = read(test::robots_data("test_arm_hand.urdf"));
+  const std::string f1 = "<link name=\"f1_distal\">\n    <inertial>";
+  const auto at = urdf.find(f1);
+  ASSERT_NE(at, std::string::npos);
+  const auto end = urdf.find("</inertial>", at);
+  urdf.erase(at + f1.size() - std::string("<inertial>").size(), end + std::string("</inertial>").size() - (at + f1.size() - std::string("<inertial>").size()));
+  const auto f2 = urdf.find("<link name=\"f2_distal\">");
+  const auto inertia = urdf.find("<inertia ", f2);
+  urdf.replace(inertia, urdf.find("/>", inertia) + 2 - inertia, "<inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/>");
+  test::write_file(std::filesystem::path(path).parent_path() / "massless.urdf", urdf);
+  const RobotDescription d = load_robot_description(path);
+  ASSERT_EQ(d.warnings.size(), 2u);
+  EXPECT_NE(d.warnings[0].find("link 'f1_distal' has no mass"), std::string::npos) << d.warnings[0];
+  EXPECT_NE(d.warnings[1].find("link 'f2_distal' has no inertia"), std::string::npos) << d.warnings[1];
+  EXPECT_NE(d.warnings[0].find("1 g"), std::string::npos);
+}
+
 TEST(HandDescription, JointTheUrdfLacks) {
   const std::string path = variant("[f1_spread, f1_proximal_joint", "[f1_spread, f1_knuckle", "lacks.yaml");
   const std::string msg = error_of(path);

@@ -52,12 +52,14 @@ int run_robot(const RobotArgs& args) {
   if (args.ik.max_restarts < 0) throw InputError("", "--ik-restarts must not be negative");
   pipeline::check_output_file(args.out, "--out");
   const RobotDescription d = load_robot_description(args.file, args.package_paths);
+  for (const std::string& w : d.warnings) std::cerr << "graspsim: warning: " << w << "\n";
   const RobotModel& m = d.model;
   nlohmann::json out;
   out["robot"] = d.name;
   out["file"] = d.file;
   out["urdf"] = m.urdf_path;
   out["nq"] = m.nq;
+  out["warnings"] = d.warnings;
 
   nlohmann::json links = nlohmann::json::array();
   for (const Link& link : m.links) {

@@ -22,6 +22,7 @@ int run_validate(const ValidateArgs& a) {
   if (a.out.empty()) throw InputError("", "validate needs --out DIR");
   pipeline::check_output_folder(a.out, "--out");  // before minutes of simulation, not after
   const pipeline::ValidateRun run = pipeline::run_validate(a.request);
+  for (const std::string& w : run.robot_warnings) std::cerr << "graspsim: warning: " << w << "\n";
   pipeline::write_validate_outputs(run, a.out);
   // The outputs are written either way; the line makes sure nobody reads a failed simulation as a result.
   if (const std::string failures = pipeline::physics_failure_summary(run); !failures.empty())

@@ -42,6 +42,7 @@ ValidateRun run_validate(const ValidateRequest& a) {
   const ObjectModel object = load_object_file(sc.object_path);
   warn_about_object_size(object);  // pipeline/plan.hpp
   const RobotDescription desc = load_robot_description(sc.robot_path);
+  run.robot_warnings = desc.warnings;
   run.object_name = object.name;
   run.robot_name = desc.name;
   run.floating_hand = sc.floating_hand || desc.arm_joints.empty();

@@ -35,6 +35,7 @@ struct ValidateRequest {
 struct ValidateRun {
   Scenario scenario;  // as run: the overrides applied, the robot path resolved
   std::string object_name, robot_name;
+  std::vector<std::string> robot_warnings;  // RobotDescription::warnings, printed by the command
   bool floating_hand = false;  // asked for, or the robot has no arm
   double friction = kDefaultFriction;  // the planner's mu and the object's in physics
   int jobs = 1;
