@@ -134,7 +134,7 @@ RobotDescription load_description(const std::string& path, const YAML::Node& roo
   const Reader r(path);
   if (!root.IsMap()) throw InputError(path, "a robot description must be a YAML mapping");
   static const std::set<std::string> known_keys{"name", "urdf", "arm", "palm", "fingers", "preshapes",
-                                                "effort_overrides", "package_paths"};
+                                                "effort_overrides", "package_paths", "ik"};
   for (const auto& entry : root)
     if (!known_keys.count(entry.first.as<std::string>()))
       r.fail(entry.first, "unknown key '" + entry.first.as<std::string>() + "'");
@@ -179,6 +179,24 @@ RobotDescription load_description(const std::string& path, const YAML::Node& roo
       const double effort = r.number(entry.second, "effort_overrides." + entry.first.as<std::string>());
       if (!(effort > 0)) r.fail(entry.second, "'effort_overrides." + model.joints[j].name + "' must be positive");
       model.joints[j].effort = effort;
+    }
+  }
+
+  // ik: the arm IK's grasping tolerance and restart budget (the grasp pose solver and the self-test use them).
+  if (const YAML::Node ik = root["ik"]) {
+    if (!ik.IsMap()) r.fail(ik, "'ik' must be a mapping (position_tolerance, max_restarts)");
+    for (const auto& entry : ik) {
+      const std::string key = entry.first.as<std::string>();
+      if (key == "position_tolerance") {
+        desc.ik_position_tolerance_m = r.number(entry.second, "ik.position_tolerance");
+        if (!(*desc.ik_position_tolerance_m > 0)) r.fail(entry.second, "'ik.position_tolerance' must be positive");
+      } else if (key == "max_restarts") {
+        const double n = r.number(entry.second, "ik.max_restarts");
+        if (!(n >= 0 && n == std::floor(n))) r.fail(entry.second, "'ik.max_restarts' must be a whole number >= 0");
+        desc.ik_max_restarts = static_cast<int>(n);
+      } else {
+        r.fail(entry.first, "unknown key 'ik." + key + "' (expected position_tolerance, max_restarts)");
+      }
     }
   }
 

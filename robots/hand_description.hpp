@@ -20,6 +20,8 @@
 //     pinch: {f1_spread: 0.0, f2_spread: 0.0}
 //   effort_overrides: {/j01: 1.5}   # optional: N m limits replacing the URDF's (e.g. URDFs declaring 0)
 //   package_paths: [..]              # optional extra package:// roots
+//   ik: {position_tolerance: 0.001, max_restarts: 40}   # optional: the arm IK's grasping tolerance [m] and
+//                                    # restart budget (ArmIkOptions; flags of `graspsim robot` override them)
 //
 // Grasp type names (preshape keys): pinch, spherical, thumb_supported_pinch, palm_supported_pinch (as parsed by
 // grasp_type_from_string in objects/grasp.hpp, so hyphens may stand for underscores).
@@ -27,6 +29,7 @@
 // A finger's DOF is the number of its joints that are not mimic followers.
 #include <Eigen/Geometry>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -72,6 +75,9 @@ struct RobotDescription {
   // Loading went on despite these (e.g. a moving link without mass or inertia, which the simulator gives 1 g and
   // 1e-7 kg m^2, as ROS tools give a small default); the commands print them as warnings.
   std::vector<std::string> warnings;
+  // The description's `ik` settings (unset: ArmIkOptions' defaults).
+  std::optional<double> ik_position_tolerance_m;
+  std::optional<int> ik_max_restarts;
 
   int thumb() const;                                  // index into fingers of the role-thumb finger
   int finger_index(const std::string& finger_name) const;  // -1 if absent

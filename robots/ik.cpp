@@ -361,4 +361,10 @@ FingerIkResult solve_finger_ik(const RobotDescription& desc, int finger, const E
   return result;
 }
 
+ArmIkOptions arm_ik_options(const RobotDescription& robot, ArmIkOptions base) {
+  if (robot.ik_position_tolerance_m) base.position_tolerance_m = *robot.ik_position_tolerance_m;
+  if (robot.ik_max_restarts) base.max_restarts = *robot.ik_max_restarts;
+  return base;
+}
+
 }  // namespace graspsim

@@ -90,4 +90,8 @@ FingerIkResult solve_finger_ik(const RobotDescription& desc, int finger, const E
                                const Eigen::Vector3d& p_W_target, const Eigen::Vector3d& n_W_target,
                                const FingerIkOptions& options = {});
 
+// `base` with the description's `ik` settings (RobotDescription::ik_position_tolerance_m, ik_max_restarts) where
+// it has them.
+ArmIkOptions arm_ik_options(const RobotDescription& robot, ArmIkOptions base = {});
+
 }  // namespace graspsim

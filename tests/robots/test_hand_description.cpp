@@ -109,6 +109,21 @@ TEST(HandDescription, AMovingLinkWithoutMassOrInertiaIsAWarning) {
   EXPECT_NE(d.warnings[0].find("1 g"), std::string::npos);
 }
 
+TEST(HandDescription, IkToleranceAndRestartsAreSettings) {
+  const std::string path = variant("urdf: test_arm_hand.urdf", "urdf: test_arm_hand.urdf\nik: {position_tolerance: 0.005, max_restarts: 3}", "ik.yaml");
+  const RobotDescription d = load_robot_description(path);
+  EXPECT_EQ(d.ik_position_tolerance_m, 0.005);
+  EXPECT_EQ(d.ik_max_restarts, 3);
+  const ArmIkOptions o = arm_ik_options(d);
+  EXPECT_EQ(o.position_tolerance_m, 0.005);
+  EXPECT_EQ(o.max_restarts, 3);
+  EXPECT_EQ(o.max_iterations, ArmIkOptions{}.max_iterations);  // the rest keeps its defaults
+  const std::string bad = variant("urdf: test_arm_hand.urdf", "urdf: test_arm_hand.urdf\nik: {tolerance: 0.005}", "ik_bad.yaml");
+  EXPECT_NE(error_of(bad).find("unknown key 'ik.tolerance'"), std::string::npos);
+  const std::string negative = variant("urdf: test_arm_hand.urdf", "urdf: test_arm_hand.urdf\nik: {max_restarts: -1}", "ik_neg.yaml");
+  EXPECT_NE(error_of(negative).find("'ik.max_restarts' must be a whole number"), std::string::npos);
+}
+
 TEST(HandDescription, JointTheUrdfLacks) {
   const std::string path = variant("[f1_spread, f1_proximal_joint", "[f1_spread, f1_knuckle", "lacks.yaml");
   const std::string msg = error_of(path);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <iostream>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -41,15 +42,16 @@ struct RobotArgs {
   std::string file;
   int ik_trials = 200;
   std::uint64_t seed = 1;
-  ArmIkOptions ik;  // --ik-tolerance, --ik-restarts
+  std::optional<double> ik_tolerance;  // --ik-tolerance, else the description's, else ArmIkOptions'
+  std::optional<int> ik_restarts;      // --ik-restarts, likewise
   std::vector<std::string> package_paths;
   std::string out;
 };
 
 int run_robot(const RobotArgs& args) {
   if (args.ik_trials < 0) throw InputError("", "--ik-trials must not be negative");
-  if (!(args.ik.position_tolerance_m > 0.0)) throw InputError("", "--ik-tolerance must be positive (metres)");
-  if (args.ik.max_restarts < 0) throw InputError("", "--ik-restarts must not be negative");
+  if (args.ik_tolerance && !(*args.ik_tolerance > 0.0)) throw InputError("", "--ik-tolerance must be positive (metres)");
+  if (args.ik_restarts && *args.ik_restarts < 0) throw InputError("", "--ik-restarts must not be negative");
   pipeline::check_output_file(args.out, "--out");
   const RobotDescription d = load_robot_description(args.file, args.package_paths);
   for (const std::string& w : d.warnings) std::cerr << "graspsim: warning: " << w << "\n";
@@ -150,8 +152,10 @@ int run_robot(const RobotArgs& args) {
   out["preshapes"] = preshapes;
 
   // IK self-test (pipeline/ik_self_test.hpp).
-  const pipeline::IkSelfTest ik = pipeline::run_ik_self_test(d, args.ik_trials, args.seed, args.ik);
-  const ArmIkOptions& used = args.ik;
+  ArmIkOptions used = arm_ik_options(d);
+  if (args.ik_tolerance) used.position_tolerance_m = *args.ik_tolerance;
+  if (args.ik_restarts) used.max_restarts = *args.ik_restarts;
+  const pipeline::IkSelfTest ik = pipeline::run_ik_self_test(d, args.ik_trials, args.seed, used);
   out["ik_self_test"] = {
       {"trials", ik.trials},
       {"skipped", ik.skipped ? nlohmann::json("the description has no arm") : nlohmann::json(nullptr)},
@@ -186,9 +190,9 @@ void add_robot_command(CLI::App& app, CommandRunner& runner) {
   cmd->add_option("ROBOT", args->file, "robot description YAML")->required();
   cmd->add_option("--ik-trials", args->ik_trials, "random reachable poses in the IK self-test (default 200)");
   cmd->add_option("--seed", args->seed, "seed of the IK self-test (default 1)");
-  cmd->add_option("--ik-tolerance", args->ik.position_tolerance_m,
-                  "arm IK position tolerance in metres (default 0.001: the grasping one)");
-  cmd->add_option("--ik-restarts", args->ik.max_restarts, "arm IK random restarts after the first attempt (default 40)");
+  cmd->add_option("--ik-tolerance", args->ik_tolerance,
+                  "arm IK position tolerance in metres (default: the description's ik.position_tolerance, else 0.001)");
+  cmd->add_option("--ik-restarts", args->ik_restarts, "arm IK random restarts after the first attempt (default: the description's ik.max_restarts, else 40)");
   cmd->add_option("--package-path", args->package_paths,
                   "package:// root (a folder holding packages, a package folder, or NAME=DIR); repeatable; "
                   "searched before GRASPSIM_PACKAGE_PATH");

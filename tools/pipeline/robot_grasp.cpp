@@ -15,8 +15,10 @@ namespace graspsim::pipeline {
 GraspPose solve_planned_grasp(const RobotDescription& robot, const GraspCandidate& candidate, const ObjectModel& object,
                               const Eigen::Isometry3d& X_WO, const GraspPoseOptions& options) {
   GraspPose pose;
+  GraspPoseOptions with_robot_ik = options;
+  with_robot_ik.arm_ik = arm_ik_options(robot, options.arm_ik);  // the description's `ik` settings
   try {
-    pose = solve_grasp_pose(robot, candidate.type, candidate.contacts, object, X_WO, options);
+    pose = solve_grasp_pose(robot, candidate.type, candidate.contacts, object, X_WO, with_robot_ik);
   } catch (const std::invalid_argument& e) {  // the robot has no preshape or part for this grasp
     pose.feasible = false;
     pose.reason = e.what();
