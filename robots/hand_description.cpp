@@ -134,7 +134,7 @@ RobotDescription load_description(const std::string& path, const YAML::Node& roo
   const Reader r(path);
   if (!root.IsMap()) throw InputError(path, "a robot description must be a YAML mapping");
   static const std::set<std::string> known_keys{"name", "urdf", "arm", "palm", "fingers", "preshapes",
-                                                "effort_overrides", "package_paths"};
+                                                "effort_overrides", "package_paths", "ik"};
   for (const auto& entry : root)
     if (!known_keys.count(entry.first.as<std::string>()))
       r.fail(entry.first, "unknown key '" + entry.first.as<std::string>() + "'");
@@ -179,6 +179,24 @@ RobotDescription load_description(const std::string& path, const YAML::Node& roo
       const double effort = r.number(entry.second, "effort_overrides." + entry.first.as<std::string>());
       if (!(effort > 0)) r.fail(entry.second, "'effort_overrides." + model.joints[j].name + "' must be positive");
       model.joints[j].effort = effort;
+    }
+  }
+
+  // ik: the arm IK's grasping tolerance and restart budget (the grasp pose solver and the self-test use them).
+  if (const YAML::Node ik = root["ik"]) {
+    if (!ik.IsMap()) r.fail(ik, "'ik' must be a mapping (position_tolerance, max_restarts)");
+    for (const auto& entry : ik) {
+      const std::string key = entry.first.as<std::string>();
+      if (key == "position_tolerance") {
+        desc.ik_position_tolerance_m = r.number(entry.second, "ik.position_tolerance");
+        if (!(*desc.ik_position_tolerance_m > 0)) r.fail(entry.second, "'ik.position_tolerance' must be positive");
+      } else if (key == "max_restarts") {
+        const double n = r.number(entry.second, "ik.max_restarts");
+        if (!(n >= 0 && n == std::floor(n))) r.fail(entry.second, "'ik.max_restarts' must be a whole number >= 0");
+        desc.ik_max_restarts = static_cast<int>(n);
+      } else {
+        r.fail(entry.first, "unknown key 'ik." + key + "' (expected position_tolerance, max_restarts)");
+      }
     }
   }
 
@@ -323,6 +341,28 @@ RobotDescription load_description(const std::string& path, const YAML::Node& roo
   return desc;
 }
 
+// A body moved by a joint (a link and the links welded to it by fixed joints) with no mass, or whose only mass
+// has a zero principal moment, cannot be simulated as given.
+void warn_about_massless_links(RobotDescription& desc) {
+  const RobotModel& m = desc.model;
+  for (const Link& link : m.links) {
+    if (link.parent_joint < 0 || m.joints[link.parent_joint].type == JointType::fixed) continue;
+    bool massless = true, no_inertia = true;
+    std::vector<const Link*> body{&link};
+    for (std::size_t i = 0; i < body.size(); ++i) {
+      if (body[i]->inertial && body[i]->inertial->mass > 0.0) {
+        massless = false;
+        no_inertia = no_inertia && !(body[i]->inertial->inertia.diagonal().minCoeff() > 0.0);
+      }
+      for (int j : body[i]->child_joints)
+        if (m.joints[j].type == JointType::fixed) body.push_back(&m.links[m.joints[j].child_link]);
+    }
+    if (massless || no_inertia)
+      desc.warnings.push_back(m.urdf_path + ": link '" + link.name + "' has no " + (massless ? "mass" : "inertia") +
+                              "; the simulator gives it 1 g and 1e-7 kg m^2");
+  }
+}
+
 }  // namespace
 
 RobotDescription load_robot_description(const std::string& path, const std::vector<std::string>& package_paths,
@@ -347,7 +387,9 @@ RobotDescription load_robot_description(const std::string& path, const std::vect
   // Const: looking a key up never inserts it.
   const YAML::Node root = YamlReader(path).load("cannot open robot description");
   try {
-    return load_description(path, root, package_paths, urdf_options);
+    RobotDescription desc = load_description(path, root, package_paths, urdf_options);
+    warn_about_massless_links(desc);
+    return desc;
   } catch (const YAML::Exception& e) {  // e.g. a list where a name was expected
     throw InputError(path, "unexpected YAML content: " + e.msg, e.mark.line >= 0 ? e.mark.line + 1 : 0);
   }

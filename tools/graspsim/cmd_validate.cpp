@@ -27,6 +27,7 @@ int run_validate(const ValidateArgs& a) {
   pipeline::ValidateRequest request = a.request;
   if (a.snapshots || a.report) request.snapshot_dir = a.out;
   const pipeline::ValidateRun run = pipeline::run_validate(request);
+  for (const std::string& w : run.robot_warnings) std::cerr << "graspsim: warning: " << w << "\n";
   pipeline::write_validate_outputs(run, a.out);
   if (a.report) pipeline::write_validate_report(run, a.out);
   std::cout << pipeline::validate_summary_text(run);
@@ -56,6 +57,9 @@ void add_validate_command(CLI::App& app, CommandRunner& runner) {
   cmd->add_flag("--floating-hand", r.floating_hand, "drive the hand's base directly, no arm");
   cmd->add_option("--rejected-fraction", r.rejected_fraction,
                   "share of trials from samples the planner rejected as not force closure (default 1/3)");
+  cmd->add_option("--cache", r.cache,
+                  "folder of cached object colliders (default: $XDG_CACHE_HOME/graspsim/colliders)");
+  cmd->add_flag("--no-cache", r.no_cache, "build the object's collider without reading or writing the cache");
   cmd->add_option("--out", args->out, "output folder for results.jsonl and summary.json")->required();
   cmd->add_flag("--snapshots", args->snapshots,
                 "also draw every trial's key frames into DIR/trials/<trial>/ (PNG, and end.glb); results unchanged");

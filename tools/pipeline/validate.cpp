@@ -43,9 +43,10 @@ ValidateRun run_validate(const ValidateRequest& a) {
     throw InputError("", "--rejected-fraction must be in [0, 1]");
   run.jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
 
-  const ObjectModel object = load_object(sc.object_path);
+  const ObjectModel object = load_object_file(sc.object_path);
   warn_about_object_size(object);  // pipeline/plan.hpp
   const RobotDescription desc = load_robot_description(sc.robot_path);
+  run.robot_warnings = desc.warnings;
   run.object_name = object.name;
   run.robot_name = desc.name;
   run.floating_hand = sc.floating_hand || desc.arm_joints.empty();
@@ -64,8 +65,11 @@ ValidateRun run_validate(const ValidateRequest& a) {
   const ValidatePolicy policy{sc.grasps, sc.rejected_fraction, sc.types, sc.grasps_per_type, sc.seed, run.friction};
   run.plan = plan_validate_trials(object, desc, policy, X_WO, gopt, run.floating_hand);
 
+  std::optional<std::filesystem::path> cache;
+  if (!a.no_cache) cache = a.cache.empty() ? default_collider_cache_dir() : std::filesystem::path(a.cache);
   const TrialWorld world =
-      make_trial_world(desc, object, X_WO, placement, sc.physics, run.friction, run.floating_hand);
+      make_trial_world(desc, object, X_WO, placement, sc.physics, run.friction, run.floating_hand, cache);
+  run.collider = world.model->object_collider;
   plan_grips(run.plan.trials, desc, world, X_WO, sc.grip);
   std::vector<TrialRecorder> recorders(a.snapshot_dir.empty() ? 0 : run.plan.trials.size());
   const TrialInstrument record = [&recorders](std::size_t i, TrialSettings& s) { attach_recorder(recorders[i], s); };

@@ -31,17 +31,22 @@ struct ValidateRequest {
   // Non-empty: every trial's key frames are recorded and drawn into <snapshot_dir>/trials/<trial>/ after the
   // trials (pipeline/trial_snapshots.hpp); the results do not change.
   std::string snapshot_dir;
+  // Where object colliders are cached across runs (sim/collider.hpp); empty: default_collider_cache_dir().
+  std::string cache;
+  bool no_cache = false;  // build the collider, neither reading nor writing a cache
 };
 
 struct ValidateRun {
   Scenario scenario;  // as run: the overrides applied, the robot path resolved
   std::string object_name, robot_name;
+  std::vector<std::string> robot_warnings;  // RobotDescription::warnings, printed by the command
   bool floating_hand = false;  // asked for, or the robot has no arm
   double friction = kDefaultFriction;  // the planner's mu and the object's in physics
   int jobs = 1;
   TrialSettings test;          // the scenario's
   double pre_grasp_distance_m = 0.0;  // the grasp pose solver's pre-grasp back-off (a grasp's own may be shorter)
   ValidatePlan plan;
+  ObjectCollider collider;      // how the object's collider was made (no pieces), for the summary
   std::vector<TrialRun> runs;  // one per plan.trials entry, same order
   std::vector<ExecutionReport> execution;  // one per plan.trials entry, same order
   GripPolicy grip;             // the scenario's
