@@ -6,6 +6,7 @@ add_executable(graspsim
   graspsim/cmd_plan.cpp
   graspsim/cmd_robot.cpp
   graspsim/cmd_validate.cpp
+  graspsim/cmd_run.cpp
 )
 # `graspsim --version`: the revision is taken when CMake configures ("unknown" outside a git checkout).
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"

@@ -16,6 +16,10 @@ void add_quality_command(CLI::App& app, CommandRunner& runner);
 void add_plan_command(CLI::App& app, CommandRunner& runner);
 void add_robot_command(CLI::App& app, CommandRunner& runner);
 void add_validate_command(CLI::App& app, CommandRunner& runner);
+void add_run_command(CLI::App& app, CommandRunner& runner);
+void add_merge_command(CLI::App& app, CommandRunner& runner);
+void add_replay_command(CLI::App& app, CommandRunner& runner);
+void add_export_command(CLI::App& app, CommandRunner& runner);
 
 using pipeline::read_text;
 using pipeline::write_json;

@@ -1,6 +1,8 @@
 // graspsim validate SCENARIO|OBJECT: plans grasps, executes each in Bullet, and compares the planner's
 // force-closure prediction with what physics shows (pipeline/validate.hpp). Writes DIR/results.jsonl (one trial
 // per line, in trial order) and DIR/summary.json (keys in pipeline/validate_json.hpp are a contract).
+#include <unistd.h>
+
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -21,7 +23,8 @@ struct ValidateArgs {
 int run_validate(const ValidateArgs& a) {
   if (a.out.empty()) throw InputError("", "validate needs --out DIR");
   pipeline::check_output_folder(a.out, "--out");  // before minutes of simulation, not after
-  const pipeline::ValidateRun run = pipeline::run_validate(a.request);
+  pipeline::Progress progress(std::cerr, ::isatty(STDERR_FILENO) == 1, "validate");
+  const pipeline::ValidateRun run = pipeline::run_validate(a.request, &progress);
   pipeline::write_validate_outputs(run, a.out);
   // The outputs are written either way; the line makes sure nobody reads a failed simulation as a result.
   if (const std::string failures = pipeline::physics_failure_summary(run); !failures.empty())
@@ -49,6 +52,11 @@ void add_validate_command(CLI::App& app, CommandRunner& runner) {
   cmd->add_flag("--floating-hand", r.floating_hand, "drive the hand's base directly, no arm");
   cmd->add_option("--rejected-fraction", r.rejected_fraction,
                   "share of trials from samples the planner rejected as not force closure (default 1/3)");
+  cmd->add_option("--trials", r.trials, "planner samples per grasp type (default 60, or the scenario's)");
+  cmd->add_option("--friction", r.friction, "friction mu of planner and object (default: the scenario's, the object's)");
+  cmd->add_option("--types", r.types, "grasp types, comma-separated (default: the scenario's, the taxonomy's)");
+  cmd->add_option("--taxonomy", r.taxonomy, "taxonomy YAML file (default: the scenario's, paper Table 2)");
+  cmd->add_option("--min-j", r.min_J, "planner J threshold (default 0.1, or the scenario's)");
   cmd->add_option("--out", args->out, "output folder for results.jsonl and summary.json")->required();
   cmd->callback([args, &runner] { runner = [args] { return run_validate(*args); }; });
 }

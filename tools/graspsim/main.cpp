@@ -120,6 +120,10 @@ int main(int argc, char** argv) {
   graspsim::cli::add_plan_command(app, runner);
   graspsim::cli::add_robot_command(app, runner);
   graspsim::cli::add_validate_command(app, runner);
+  graspsim::cli::add_run_command(app, runner);
+  graspsim::cli::add_merge_command(app, runner);
+  graspsim::cli::add_replay_command(app, runner);
+  graspsim::cli::add_export_command(app, runner);
 
   // --version alone needs no command (CLI11 would ask for one).
   if (argc == 2 && std::string_view(argv[1]) == "--version") {

@@ -1,5 +1,7 @@
 # The pipeline: the only library that sees planner, robots and sim together (see README.md here). Headers are
 # included as "pipeline/<file>.hpp".
+# HDF5 (Debian's libhdf5-dev, serial) for `graspsim export --format hdf5`.
+find_package(HDF5 REQUIRED COMPONENTS C)
 add_library(graspsim_pipeline
   json_io.cpp
   scenario.cpp
@@ -11,6 +13,10 @@ add_library(graspsim_pipeline
   statistics.cpp
   validate_json.cpp
   validate.cpp
+  progress.cpp
+  results_file.cpp
+  batch.cpp
+  export.cpp
   plan.cpp
   ik_self_test.cpp
   quality_cases.cpp
@@ -20,7 +26,7 @@ add_library(graspsim::pipeline ALIAS graspsim_pipeline)
 target_include_directories(graspsim_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/tools ${GRASPSIM_INCLUDE_ROOT})
 target_link_libraries(graspsim_pipeline
   PUBLIC graspsim_objects graspsim_planner graspsim_robots graspsim_sim nlohmann_json::nlohmann_json Eigen3::Eigen
-  PRIVATE graspsim_warnings yaml-cpp Threads::Threads)
+  PRIVATE graspsim_warnings yaml-cpp Threads::Threads HDF5::HDF5)
 
 # The shipped robot, copied where default_robot.hpp's rule finds it from an executable in <build>/tools/:
 # <build>/share/graspsim/robots/graspsim_arm_hand/ (an install puts it at <prefix>/share/graspsim/robots/).

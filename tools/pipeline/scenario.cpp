@@ -1,5 +1,6 @@
 #include "pipeline/scenario.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include "objects/error.hpp"
@@ -51,7 +52,8 @@ Scenario load_scenario(const std::string& path) {
   s.name = std::filesystem::path(path).stem().string();
   r.require_map(root, "a scenario file");
   r.allow_keys(root, {"name", "object", "robot", "mode", "grasps", "seed", "rejected_fraction", "friction", "types",
-                      "grasps_per_type", "placement", "physics", "test", "description"},
+                      "grasps_per_type", "placement", "physics", "test", "description", "trials", "min_j", "taxonomy",
+                      "scene", "expect"},
                "the scenario");
   if (!root["object"]) throw InputError(path, "the scenario names no 'object'");
   if (root["name"]) s.name = r.string(root["name"], "name");
@@ -81,6 +83,55 @@ Scenario load_scenario(const std::string& path) {
       joined += r.string(t, "types");
     }
     if (!joined.empty()) s.types = parse_grasp_types(joined, path);
+  }
+  if (root["trials"]) s.planner_trials = static_cast<int>(r.at_least(root["trials"], "trials", 1));
+  if (root["min_j"]) s.min_J = r.non_negative(root["min_j"], "min_j");
+  if (root["taxonomy"]) s.taxonomy_path = r.path(root["taxonomy"], "taxonomy");
+  if (const YAML::Node sc = root["scene"]) {
+    r.require_map(sc, "'scene'");
+    r.allow_keys(sc, {"table", "object", "robot_base"}, "scene");
+    if (const YAML::Node t = sc["table"]) {
+      r.allow_keys(t, {"height", "size", "center"}, "scene.table");
+      if (t["height"]) s.table_top_z = r.positive(t["height"], "height");
+      if (t["size"]) {
+        s.table_size = r.vector<2>(t["size"], "'scene.table.size'");
+        if (!(s.table_size->minCoeff() > 0.0)) r.fail(t["size"], "'scene.table.size' must be positive");
+      }
+      if (t["center"]) s.table_center_xy = r.vector<2>(t["center"], "'scene.table.center'");
+    }
+    if (const YAML::Node o = sc["object"]) {
+      r.allow_keys(o, {"xy", "yaw_deg"}, "scene.object");
+      if (o["xy"]) s.object_xy_W = r.vector<2>(o["xy"], "'scene.object.xy'");
+      if (o["yaw_deg"]) s.object_yaw_rad = r.number(o["yaw_deg"], "yaw_deg") * M_PI / 180.0;
+    }
+    if (const YAML::Node b = sc["robot_base"]) {
+      r.allow_keys(b, {"position"}, "scene.robot_base");
+      if (b["position"]) s.robot_base_S = r.vector<3>(b["position"], "'scene.robot_base.position'");
+    }
+  }
+  if (const YAML::Node e = root["expect"]) {
+    r.require_map(e, "'expect'");
+    r.allow_keys(e, {"found", "min_j", "held", "agreement"}, "expect");
+    auto type_of = [&](const YAML::Node& n, const std::string& key) {
+      const std::string name = r.string(n, key);
+      const std::optional<GraspType> type = grasp_type_from_string(name);
+      if (!type) r.fail(n, "unknown grasp type '" + name + "' in '" + key + "'");
+      return *type;
+    };
+    if (const YAML::Node f = e["found"]) {
+      if (!f.IsSequence()) r.fail(f, "'expect.found' must be a list of grasp types");
+      for (const auto& t : f) s.expect.found.push_back(type_of(t, "expect.found"));
+    }
+    if (e["min_j"]) s.expect.min_J = r.non_negative(e["min_j"], "expect.min_j");
+    if (const YAML::Node h = e["held"]) {
+      if (!h.IsMap()) r.fail(h, "'expect.held' must map grasp types to true or false");
+      for (const auto& kv : h) s.expect.held.emplace_back(type_of(kv.first, "expect.held"), r.boolean(kv.second, "expect.held"));
+    }
+    if (e["agreement"]) {
+      s.expect.agreement = r.number(e["agreement"], "expect.agreement");
+      if (!(*s.expect.agreement >= 0.0 && *s.expect.agreement <= 1.0))
+        r.fail(e["agreement"], "'expect.agreement' must be in [0, 1]");
+    }
   }
   if (const YAML::Node p = root["placement"]) {
     r.allow_keys(p, {"object_xy", "table_top_z"}, "placement");

@@ -14,7 +14,13 @@
 //   friction: 0.5                 # the planner's mu, also the object's friction in physics (default: object's)
 //   types: [pinch, spherical]     # optional grasp types (default: the taxonomy's); names as in objects/grasp.hpp
 //   grasps_per_type: false        # true: K trials for each of those types (the paper compares types)
-//   placement: {object_xy: [0.45, 0.0], table_top_z: 0.70}
+//   placement: {object_xy: [0.45, 0.0], table_top_z: 0.70}   # the short form of scene:
+//   scene: {table: {height: 0.70, size: [0.6, 0.8], center: [0.5, 0.0]}, object: {xy: [0.5, 0.0], yaw_deg: 0},
+//           robot_base: {position: [0, 0, 0]}}
+//   trials: 60                    # planner samples per grasp type (plan --trials)
+//   min_j: 0.1                    # planner J threshold (plan --min-j)
+//   taxonomy: my_taxonomy.yaml    # default: the built-in one (plan --taxonomy)
+//   expect: {found: [pinch], min_j: 0.5, held: {pinch: true}, agreement: 0.6}   # regression checks
 //   physics: {time_step: 0.002, solver_iterations: 20, gravity: 9.81, friction_anchors: true,
 //             lock_spread_joints: true, base_tracking_gain: 0.5}
 //   test:                         # trial parameters (sim/trial.hpp TrialSettings), all optional
@@ -38,6 +44,16 @@
 
 namespace graspsim::pipeline {
 
+// What a regression run must show (`expect:`); each is checked once every trial of the scenario has a record.
+struct Expectations {
+  std::vector<GraspType> found;  // each type has at least one trial predicted force closure
+  std::optional<double> min_J;   // the best predicted J of the trials (unbounded passes) is at least this
+  std::vector<std::pair<GraspType, bool>> held;  // true: every compared force-closure trial of the type held;
+                                                 // false: none did (either needs one such trial)
+  std::optional<double> agreement;  // the agreement rate is at least this
+  bool empty() const { return found.empty() && !min_J && held.empty() && !agreement; }
+};
+
 struct Scenario {
   std::string name;
   std::string file;         // the scenario file ("" when made from an object on the command line)
@@ -50,10 +66,21 @@ struct Scenario {
   std::optional<double> friction;
   std::vector<GraspType> types;  // in the file's order; empty: the taxonomy's for the object's primitive
   bool grasps_per_type = false;  // K trials for each type (planned one type at a time) instead of K in all
-  Eigen::Vector2d object_xy_W = Eigen::Vector2d(0.50, 0.0);  // = TablePlacement{} (robots/grasp_pose.hpp)
-  std::optional<double> table_top_z;  // default: the grasp pose solver's placement
+  // The planner's settings, named as plan's flags: `trials` samples per type, `min_j`, `taxonomy` (a file).
+  int planner_trials = 60;
+  double min_J = 0.1;
+  std::string taxonomy_path;  // resolved; empty: the built-in taxonomy
+  // The scene, in the scene frame S (z up, the floor at z = 0); the robot's base stands at robot_base_S
+  // (translation only: the world frame W of the simulation is the robot's root link frame).
+  Eigen::Vector2d object_xy_W = Eigen::Vector2d(0.50, 0.0);  // = TablePlacement{} (objects/scene.hpp); in S
+  double object_yaw_rad = 0.0;        // the object turned about the vertical
+  std::optional<double> table_top_z;  // in S; default: TablePlacement's
+  std::optional<Eigen::Vector2d> table_size;       // x, y of the table top [m]; default TablePlacement's
+  std::optional<Eigen::Vector2d> table_center_xy;  // default: under the object
+  Eigen::Vector3d robot_base_S = Eigen::Vector3d::Zero();
   PhysicsSettings physics;
   TrialSettings trial;
+  Expectations expect;
 };
 
 // Whether a YAML file is a scenario (a top-level map with an `object` key) rather than an object file.

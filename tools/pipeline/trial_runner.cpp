@@ -59,20 +59,27 @@ void trace_if_asked(std::size_t i, const TrialGrasp& grasp, TrialSettings& trial
 
 }  // namespace
 
+TrialRun run_one_trial(const TrialWorld& world, const TrialJob& trial, const TrialSettings& ts, std::size_t i) {
+  const auto t0 = std::chrono::steady_clock::now();
+  TrialRun run;
+  TrialSettings trial_settings = ts;
+  trace_if_asked(i, trial.start.grasp, trial_settings);
+  run.result = run_trial(world.model, trial.start.world, trial.start.grasp, trial_settings);
+  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return run;
+}
+
 std::vector<TrialRun> run_trials(const TrialWorld& world, std::span<const TrialJob> trials, const TrialSettings& ts,
-                                 int jobs) {
+                                 int jobs, const TrialFinished& on_finished) {
   std::vector<TrialRun> runs(trials.size());
   std::vector<std::string> errors(trials.size());
   for_each_index(trials.size(), worker_count(jobs, trials.size()), [&](std::size_t i) {
-    const auto t0 = std::chrono::steady_clock::now();
     try {
-      TrialSettings trial_settings = ts;
-      trace_if_asked(i, trials[i].start.grasp, trial_settings);
-      runs[i].result = run_trial(world.model, trials[i].start.world, trials[i].start.grasp, trial_settings);
+      runs[i] = run_one_trial(world, trials[i], ts, i);
+      if (on_finished) on_finished(i, runs[i]);
     } catch (const std::exception& e) {
       errors[i] = e.what();
     }
-    runs[i].wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   });
   for (std::size_t i = 0; i < trials.size(); ++i)
     if (!errors[i].empty()) throw std::runtime_error("trial " + std::to_string(i) + ": " + errors[i]);

@@ -7,6 +7,7 @@
 //
 // Frames: W world (the robot's root link frame, z up), O object. Units: m, s.
 #include <Eigen/Geometry>
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -39,11 +40,18 @@ struct TrialRun {
   double wall_s = 0.0;  // wall-clock time of this trial [s]
 };
 
+// Called from a worker thread as each trial finishes (trial index, its run); must be thread-safe.
+using TrialFinished = std::function<void(std::size_t, const TrialRun&)>;
+
+// Runs one trial (index i of its run: GRASPSIM_TRACE below) in its own World. Throws what the trial throws.
+TrialRun run_one_trial(const TrialWorld& world, const TrialJob& trial, const TrialSettings& settings, std::size_t i);
+
 // Runs every trial on `jobs` threads
 // (>= 1). Returns one TrialRun per trial, in trial order. A trial that throws makes the whole call throw
 // std::runtime_error("trial I: what") after every thread has finished.
 // GRASPSIM_TRACE=<trial index> prints a line every 100 steps of that trial on stderr (diagnostics only).
+// on_finished (optional) hears of every trial that did not throw, in completion order.
 std::vector<TrialRun> run_trials(const TrialWorld& world, std::span<const TrialJob> trials, const TrialSettings& settings,
-                                 int jobs);
+                                 int jobs, const TrialFinished& on_finished = {});
 
 }  // namespace graspsim::pipeline

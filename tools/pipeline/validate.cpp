@@ -12,16 +12,37 @@
 #include "pipeline/json_io.hpp"
 #include "pipeline/plan.hpp"
 #include "pipeline/validate_json.hpp"
+#include "planner/taxonomy.hpp"
 #include "robots/grasp_pose.hpp"
 #include "robots/hand_description.hpp"
 
 namespace graspsim::pipeline {
 
-ValidateRun run_validate(const ValidateRequest& a) {
+ValidateRun run_validate(const ValidateRequest& a, Progress* progress) {
+  ValidateRun run = prepare_validate(a, true);
+  TrialFinished on_finished;
+  if (progress) {
+    progress->start(run.plan.trials.size());
+    on_finished = [&run, progress](std::size_t i, const TrialRun& r) {
+      const bool fc = run.plan.trials[i].quality.force_closure;
+      progress->trial_done(r.result.physics_failure ? std::nullopt
+                                                    : std::optional<bool>(fc == r.result.held_after_shake));
+    };
+  }
+  const auto sim_start = std::chrono::steady_clock::now();
+  run.runs = run_trials(*run.world, run.plan.trials, run.test, run.jobs, on_finished);
+  if (progress) progress->finish();
+  run.trials_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sim_start).count();
+  const std::vector<TrialRecord> records = trial_records(run.plan, run.runs);
+  run.statistics = validate_statistics(records);
+  return run;
+}
+
+ValidateRun prepare_validate(const ValidateRequest& a, bool build_world) {
   ValidateRun run;
   run.started = std::chrono::steady_clock::now();
   Scenario& sc = run.scenario;
-  if (is_scenario_file(a.input)) {
+  if (a.require_scenario || is_scenario_file(a.input)) {
     sc = load_scenario(a.input);
   } else {
     if (!std::filesystem::exists(a.input)) throw InputError(a.input, "no such file");
@@ -34,6 +55,14 @@ ValidateRun run_validate(const ValidateRequest& a) {
   if (a.seed) sc.seed = *a.seed;
   if (a.floating_hand) sc.floating_hand = true;
   if (a.rejected_fraction) sc.rejected_fraction = *a.rejected_fraction;
+  if (a.trials) sc.planner_trials = *a.trials;
+  if (a.friction) sc.friction = *a.friction;
+  if (a.min_J) sc.min_J = *a.min_J;
+  if (!a.types.empty()) sc.types = parse_grasp_types(a.types);
+  if (!a.taxonomy.empty()) sc.taxonomy_path = a.taxonomy;
+  if (sc.planner_trials < 1) throw InputError("", "--trials must be at least 1");
+  if (sc.friction && !(*sc.friction >= 0.0)) throw InputError("", "--friction must be at least 0");
+  if (!(sc.min_J >= 0.0)) throw InputError("", "--min-j must be at least 0");
   if (sc.grasps < 1) throw InputError("", "--grasps must be at least 1");
   if (!(sc.rejected_fraction >= 0.0 && sc.rejected_fraction <= 1.0))
     throw InputError("", "--rejected-fraction must be in [0, 1]");
@@ -47,26 +76,34 @@ ValidateRun run_validate(const ValidateRequest& a) {
   run.floating_hand = sc.floating_hand || desc.arm_joints.empty();
   run.friction = sc.friction.value_or(surface_friction(object));
 
-  // Where the object stands.
+  std::shared_ptr<const Taxonomy> taxonomy;
+  if (!sc.taxonomy_path.empty()) taxonomy = std::make_shared<const Taxonomy>(load_taxonomy(sc.taxonomy_path));
+
+  // Where the object stands: the scene frame S moved into the robot's frame W (the base at robot_base_S).
   TablePlacement placement;
-  placement.object_xy_W = sc.object_xy_W;
-  placement.table_center_xy_W = sc.object_xy_W;
-  if (sc.table_top_z) placement.table_top_z = *sc.table_top_z;
-  const Eigen::Isometry3d X_WO = place_object_on_table(object, placement);
+  const Eigen::Vector3d& base_S = sc.robot_base_S;
+  placement.object_xy_W = sc.object_xy_W - base_S.head<2>();
+  placement.table_center_xy_W = sc.table_center_xy.value_or(sc.object_xy_W) - base_S.head<2>();
+  placement.table_top_z = sc.table_top_z.value_or(placement.table_top_z) - base_S.z();
+  if (sc.table_size) placement.table_half_extents.head<2>() = *sc.table_size / 2.0;
+  const Eigen::Matrix3d R_WO = Eigen::AngleAxisd(sc.object_yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Isometry3d X_WO = place_object_on_table(object, placement, R_WO);
 
   const GraspPoseOptions gopt = validate_grasp_pose_options(placement.table_top_z, run.floating_hand, sc.seed);
   run.test = sc.trial;
   run.pre_grasp_distance_m = gopt.pre_grasp_distance_m;
-  const ValidatePolicy policy{sc.grasps, sc.rejected_fraction, sc.types, sc.grasps_per_type, sc.seed, run.friction};
+  const ValidatePolicy policy{sc.grasps,  sc.rejected_fraction, sc.types, sc.grasps_per_type, sc.seed,
+                              run.friction, sc.planner_trials,    sc.min_J, taxonomy};
   run.plan = plan_validate_trials(object, desc, policy, X_WO, gopt, run.floating_hand);
-
-  const TrialWorld world =
-      make_trial_world(desc, object, X_WO, placement, sc.physics, run.friction, run.floating_hand);
-  const auto sim_start = std::chrono::steady_clock::now();
-  run.runs = run_trials(world, run.plan.trials, run.test, run.jobs);
-  run.trials_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sim_start).count();
-  const std::vector<TrialRecord> records = trial_records(run.plan, run.runs);
-  run.statistics = validate_statistics(records);
+  run.X_WO = X_WO;
+  run.joint_names.assign(static_cast<std::size_t>(desc.model.nq), "");
+  for (const Joint& joint : desc.model.joints)
+    if (joint.q_index >= 0) run.joint_names[static_cast<std::size_t>(joint.q_index)] = joint.name;
+  run.build_world = [desc, object, X_WO, placement, physics = sc.physics, friction = run.friction,
+                     floating = run.floating_hand] {
+    return make_trial_world(desc, object, X_WO, placement, physics, friction, floating);
+  };
+  if (build_world) run.world = run.build_world();
   return run;
 }
 

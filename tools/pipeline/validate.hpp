@@ -8,10 +8,12 @@
 // Deterministic: everything but wall-clock times depends only on the scenario, the overrides and the files it
 // names; `jobs` changes nothing but the times.
 #include <chrono>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "pipeline/progress.hpp"
 #include "pipeline/scenario.hpp"
 #include "pipeline/statistics.hpp"
 #include "pipeline/trial_runner.hpp"
@@ -27,6 +29,12 @@ struct ValidateRequest {
   int jobs = 0;       // parallel worlds; <= 0: every core
   bool floating_hand = false;
   std::optional<double> rejected_fraction;
+  // The planner's settings (plan's flags); override the scenario's.
+  std::optional<int> trials;
+  std::optional<double> friction, min_J;
+  std::string types;     // comma-separated, as plan --types; empty: the scenario's
+  std::string taxonomy;  // a taxonomy file; empty: the scenario's
+  bool require_scenario = false;  // input must be a scenario file (a batch's folders hold nothing else)
 };
 
 struct ValidateRun {
@@ -40,12 +48,22 @@ struct ValidateRun {
   ValidatePlan plan;
   std::vector<TrialRun> runs;  // one per plan.trials entry, same order
   ValidateStatistics statistics;
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  // the object standing on the table, in W
+  std::vector<std::string> joint_names;  // the robot's moving joints by q index (records' joint values)
+  std::optional<TrialWorld> world;       // built by prepare_validate when asked; shared read-only by the trials
+  std::function<TrialWorld()> build_world;  // builds it later (throws InputError as make_trial_world)
   double trials_wall_s = 0.0;  // wall-clock time of running the trials
   std::chrono::steady_clock::time_point started;  // when the run began (summary's timing.wall_s)
 };
 
-// Loads, plans, solves and runs. Throws InputError on bad input (before any trial runs).
-ValidateRun run_validate(const ValidateRequest& request);
+// Loads, plans, solves and runs. Throws InputError on bad input (before any trial runs). progress (optional)
+// hears of each trial as it ends.
+ValidateRun run_validate(const ValidateRequest& request, Progress* progress = nullptr);
+
+// Everything run_validate does before the trials: the scenario, object, robot, plan and grasp poses, and with
+// build_world the shared world (the expensive part for meshes: leave it out when only the plan is needed).
+// `runs` is left empty. Throws InputError on bad input.
+ValidateRun prepare_validate(const ValidateRequest& request, bool build_world);
 
 // The statistics' input: one record per trial of the run.
 std::vector<TrialRecord> trial_records(const ValidatePlan& plan, const std::vector<TrialRun>& runs);

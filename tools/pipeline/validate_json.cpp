@@ -58,6 +58,30 @@ const char* outcome(const TrialResult& r) {
   return r.physics_failure ? "physics_failure" : r.held_after_shake ? "held" : "dropped";
 }
 
+json pose_json(const Eigen::Isometry3d& X) {
+  const Eigen::Quaterniond q(X.linear());
+  const Eigen::Vector3d p = X.translation();
+  return {{"position", {p.x(), p.y(), p.z()}}, {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+}
+
+// What a rerun of the trial needs (graspsim replay reruns it from the scenario and compares): the grasp's
+// parameters, the palm pose and joint values in the object frame, the object's pose, the mode.
+json rerun_json(const ValidateRun& run, const TrialJob& t) {
+  json parameters = json::object();
+  for (const GraspParameter& p : t.candidate.params) parameters[p.name] = p.value;
+  json joints = json::object();
+  const Eigen::VectorXd& q = t.start.grasp.q;
+  for (std::size_t k = 0; k < run.joint_names.size() && k < static_cast<std::size_t>(q.size()); ++k)
+    joints[run.joint_names[k]] = q[static_cast<Eigen::Index>(k)];
+  json rerun = {{"mode", run.floating_hand ? "floating_hand" : "arm"},
+                {"grasp_parameters", parameters},
+                {"palm_pose_O", pose_json(t.start.grasp.X_OP)},
+                {"joints", joints},
+                {"object_pose_W", pose_json(run.X_WO)}};
+  if (run.floating_hand) rerun["hand_start_pose_W"] = pose_json(t.start.world.X_WB0);
+  return rerun;
+}
+
 json confusion_json(const Confusion& c) {
   return {{"predicted_fc_held", c.fc_held}, {"predicted_fc_dropped", c.fc_dropped},
           {"predicted_non_fc_held", c.nfc_held}, {"predicted_non_fc_dropped", c.nfc_dropped}};
@@ -119,7 +143,33 @@ json trial_json(const ValidateRun& run, std::size_t i) {
       {"seed", t.seed},
       {"outcome", outcome(r)}};
   if (r.physics_failure) record["physics_failure"] = physics_failure_json(*r.physics_failure);
+  record["scenario_file"] = run.scenario.file;
+  record["rerun"] = rerun_json(run, t);
   return record;
+}
+
+TrialRun trial_run_from_json(const json& record) {
+  auto number = [](const json& v) { return v.is_null() ? std::nan("") : v.get<double>(); };
+  TrialRun run;
+  TrialResult& r = run.result;
+  const json& o = record.at("observed");
+  r.held_after_lift = o.at("held_after_lift").get<bool>();
+  r.held_after_gravity = o.at("held_after_gravity").get<bool>();
+  r.held_after_shake = o.at("held_after_shake").get<bool>();
+  r.slip_m = number(o.at("slip_m"));
+  r.rotation_deg = number(o.at("rotation_deg"));
+  r.max_penetration_m = number(o.at("max_penetration_m"));
+  if (!o.at("drop_reason").is_null()) r.drop_reason = o.at("drop_reason").get<std::string>();
+  r.drop_time_s = o.at("drop_time_s").is_null() ? -1.0 : o.at("drop_time_s").get<double>();
+  r.object_lift_m = o.at("object_lift_m").get<double>();
+  r.sim_time_s = record.at("sim_time_s").get<double>();
+  r.steps = record.at("steps").get<long>();
+  if (const auto f = record.find("physics_failure"); f != record.end())
+    r.physics_failure = PhysicsFailure{f->at("reason").get<std::string>(), f->at("phase").get<std::string>(),
+                                       f->at("time_s").get<double>(), number(f->at("value")),
+                                       f->at("limit").get<double>()};
+  if (const auto w = record.find("wall_time_s"); w != record.end()) run.wall_s = w->get<double>();
+  return run;
 }
 
 std::string results_jsonl(const ValidateRun& run) {

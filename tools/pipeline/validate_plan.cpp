@@ -33,12 +33,14 @@ ValidatePlan plan_validate_trials(const ObjectModel& object, const RobotDescript
   PlanOptions popt;
   popt.friction = policy.friction;
   popt.grasps = std::max(3 * n_accepted_wanted, 6);  // spares replace infeasible grasps
-  popt.trials = 60;
+  popt.trials = policy.trials;
+  popt.min_J = policy.min_J;
+  const Taxonomy& taxonomy = policy.taxonomy ? *policy.taxonomy : default_taxonomy();
   popt.rejected_wanted = std::min(popt.max_rejected, 3 * n_rejected_wanted);  // spares for infeasible ones
   popt.hand = hand_geometry(desc);
   std::vector<std::vector<GraspType>> groups;
   if (policy.grasps_per_type) {
-    for (GraspType t : policy.types.empty() ? default_taxonomy().grasp_types(object.virtual_primitive.primitive.kind)
+    for (GraspType t : policy.types.empty() ? taxonomy.grasp_types(object.virtual_primitive.primitive.kind)
                                             : policy.types)
       groups.push_back({t});
   } else {
@@ -67,7 +69,7 @@ ValidatePlan plan_validate_trials(const ObjectModel& object, const RobotDescript
     group_options.types = groups[group];
     // The first group plans from the scenario's seed (as without grasps_per_type), the others from their own.
     std::mt19937_64 plan_rng(policy.seed + 0x9e3779b97f4a7c15ULL * group);
-    const PlanResult plan = plan_grasps(object, default_taxonomy(), group_options, plan_rng);
+    const PlanResult plan = plan_grasps(object, taxonomy, group_options, plan_rng);
     out.planner_accepted += static_cast<int>(plan.grasps.size());
     out.planner_rejected += plan.rejected_total;
     out.planner_probes += plan.probes;
@@ -91,7 +93,7 @@ ValidatePlan plan_validate_trials(const ObjectModel& object, const RobotDescript
       more.trials = 200;
       more.compute_epsilon = false;
       std::mt19937_64 more_rng((policy.seed + 0x9e3779b97f4a7c15ULL * group) ^ 0x9e3779b97f4a7c15ULL);
-      const PlanResult extra = plan_grasps(object, default_taxonomy(), more, more_rng);
+      const PlanResult extra = plan_grasps(object, taxonomy, more, more_rng);
       out.extra_samples += extra.samples;
       for (const RejectedSample& rs : extra.rejected) {
         if (rejected_here >= n_rejected_wanted) break;

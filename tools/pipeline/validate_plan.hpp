@@ -14,6 +14,7 @@
 // and X_WO give the same trials in the same order.
 // Frames: X_WO is the object's pose in the world W (the robot's root link frame); contacts are in O. Units: m.
 #include <Eigen/Geometry>
+#include <memory>
 #include <string_view>
 #include <vector>
 
@@ -37,6 +38,9 @@ struct ValidatePolicy {
   bool grasps_per_type = false;
   unsigned long long seed = 1;
   double friction = 0.5;                  // the planner's mu
+  int trials = 60;                        // the planner's samples per grasp type (plan --trials)
+  double min_J = 0.1;                     // the planner's J threshold (plan --min-j)
+  std::shared_ptr<const Taxonomy> taxonomy;  // null: the built-in one (plan --taxonomy)
 };
 
 // One trial to run: a planned (or rejected) grasp with its solved pose, adapted for the simulator.

@@ -8,6 +8,7 @@ packages=(
   libbullet-dev libbullet-extras-dev
   libosmesa6-dev libpng-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libhdf5-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-scipy
 )
