@@ -6,3 +6,5 @@ grasps: 2
 seed: 4
 rejected_fraction: 0.5
 test: {hold: 0.5, gravity_phase: 0.3}
+# Regression checks (graspsim run): the spherical grasp is found, closes and holds; the rejected one drops.
+expect: {found: [spherical], min_j: 1.0, held: {spherical: true}, agreement: 1.0}

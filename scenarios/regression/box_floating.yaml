@@ -5,3 +5,5 @@ mode: floating_hand
 grasps: 3
 seed: 2
 test: {hold: 0.5, gravity_phase: 0.3}
+# Regression checks (graspsim run): pinches are found; at least two of the three trials agree.
+expect: {found: [pinch], min_j: 0.5, agreement: 0.6}

@@ -4,7 +4,8 @@ graspsim_add_test(test_cli_quality SOURCES test_cli_quality.cpp LIBS graspsim_pl
 graspsim_add_test(test_cmd_robot SOURCES test_cmd_robot.cpp LIBS nlohmann_json::nlohmann_json)
 graspsim_add_test(test_cli_validate SOURCES test_validate.cpp LIBS nlohmann_json::nlohmann_json)
 graspsim_add_test(test_cli_validate_ycb SOURCES test_validate_ycb.cpp LIBS nlohmann_json::nlohmann_json)
-foreach(test test_cli_plan test_cli_quality test_cmd_robot test_cli_validate test_cli_validate_ycb)
+graspsim_add_test(test_cli_run SOURCES test_run.cpp LIBS nlohmann_json::nlohmann_json)
+foreach(test test_cli_plan test_cli_quality test_cmd_robot test_cli_validate test_cli_validate_ycb test_cli_run)
   add_dependencies(${test} graspsim)
 endforeach()
 graspsim_add_test(test_cli_errors SOURCES test_cli_errors.cpp)
@@ -19,3 +20,9 @@ if(GRASPSIM_PYTHON3)
            COMMAND sh -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \"$0\" \"$1\" generate --count 200 --seed 3 --force-limited --out $d/cases.json; \"$2\" quality $d/cases.json --out $d/ours.json; \"$0\" \"$1\" reference $d/cases.json --out $d/ref.json; \"$0\" \"$1\" compare $d/ours.json $d/ref.json"
                    ${GRASPSIM_PYTHON3} ${reference} $<TARGET_FILE:graspsim>)
 endif()
+
+# The regression suite (scenarios/regression: short runs with expectations) through graspsim run: a change to the
+# planner or the physics that breaks a known outcome fails here (status 1 names the scenario and expectation).
+add_test(NAME regression_suite
+         COMMAND sh -c "d=$(mktemp -d); \"$0\" run \"$1\" --out $d/run; s=$?; rm -rf $d; exit $s"
+                 $<TARGET_FILE:graspsim> ${PROJECT_SOURCE_DIR}/scenarios/regression)

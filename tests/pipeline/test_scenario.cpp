@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -182,7 +183,7 @@ TEST(Scenario, BadValuesNameFileLineAndKey) {
 TEST(Scenario, BadGraspTypesAreReportedAsByPlan) {
   const std::string file = (scratch() / "scenario.yaml").string();
   EXPECT_EQ(error_of("object: box.yaml\ntypes: [pinch, grip]\n"),
-            file + ": unknown grasp type 'grip' (expected " + known_grasp_types() + ")");
+            file + ":2: unknown grasp type 'grip' (expected " + known_grasp_types() + ")");
   EXPECT_EQ(error_of("object: box.yaml\ntypes: [pinch, pinch]\n"), file + ": grasp type 'pinch' listed twice");
 }
 
@@ -191,6 +192,53 @@ TEST(Scenario, NoObjectAndBrokenYaml) {
   EXPECT_EQ(error_of("name: x\n"), file + ": the scenario names no 'object'");
   EXPECT_NE(error_of("object: [box.yaml\n").find(file + ":"), std::string::npos);
   EXPECT_NE(error_of("object: [box.yaml\n").find("malformed YAML"), std::string::npos);
+}
+
+TEST(Scenario, PlannerSceneAndExpectationKeysAreRead) {
+  const Scenario defaults = load_scenario(write("object: box.yaml\n"));
+  EXPECT_EQ(defaults.planner_trials, 60);
+  EXPECT_DOUBLE_EQ(defaults.min_J, 0.1);
+  EXPECT_TRUE(defaults.taxonomy_path.empty());
+  EXPECT_TRUE(defaults.expect.empty());
+  EXPECT_FALSE(defaults.table_size.has_value());
+  EXPECT_EQ(defaults.robot_base_S, Eigen::Vector3d::Zero());
+  const Scenario s = load_scenario(write(
+      "object: box.yaml\ntrials: 12\nmin_j: 0.4\ntaxonomy: tax.yaml\n"
+      "scene: {table: {height: 0.8, size: [0.5, 0.6], center: [0.4, 0.1]}, object: {xy: [0.45, 0.05], yaw_deg: 90},"
+      " robot_base: {position: [0.1, 0.0, 0.2]}}\n"
+      "expect: {found: [pinch, thumb-supported-pinch], min_j: 0.5, held: {pinch: true, spherical: false},"
+      " agreement: 0.75}\n"));
+  EXPECT_EQ(s.planner_trials, 12);
+  EXPECT_DOUBLE_EQ(s.min_J, 0.4);
+  EXPECT_EQ(s.taxonomy_path, (scratch() / "tax.yaml").string());
+  ASSERT_TRUE(s.table_top_z && s.table_size && s.table_center_xy);
+  EXPECT_DOUBLE_EQ(*s.table_top_z, 0.8);
+  EXPECT_EQ(*s.table_size, Eigen::Vector2d(0.5, 0.6));
+  EXPECT_EQ(*s.table_center_xy, Eigen::Vector2d(0.4, 0.1));
+  EXPECT_EQ(s.object_xy_W, Eigen::Vector2d(0.45, 0.05));
+  EXPECT_NEAR(s.object_yaw_rad, M_PI / 2, 1e-15);
+  EXPECT_EQ(s.robot_base_S, Eigen::Vector3d(0.1, 0.0, 0.2));
+  EXPECT_EQ(s.expect.found, (std::vector<GraspType>{GraspType::pinch, GraspType::thumb_supported_pinch}));
+  ASSERT_TRUE(s.expect.min_J && s.expect.agreement);
+  EXPECT_DOUBLE_EQ(*s.expect.min_J, 0.5);
+  EXPECT_DOUBLE_EQ(*s.expect.agreement, 0.75);
+  ASSERT_EQ(s.expect.held.size(), 2u);
+  EXPECT_EQ(s.expect.held[0], std::make_pair(GraspType::pinch, true));
+  EXPECT_EQ(s.expect.held[1], std::make_pair(GraspType::spherical, false));
+}
+
+TEST(Scenario, BadNewKeysNameFileLineAndKey) {
+  const std::string file = (scratch() / "scenario.yaml").string();
+  EXPECT_EQ(error_of("object: box.yaml\ntrials: 0\n"), file + ":2: 'trials' must be at least 1");
+  EXPECT_EQ(error_of("object: box.yaml\nscene:\n  table: {width: 1}\n"),
+            file + ":3: unknown key 'width' in scene.table (allowed: height size center)");
+  EXPECT_EQ(error_of("object: box.yaml\nexpect:\n  found: [pinch, grab]\n"),
+            file + ":3: unknown grasp type 'grab' in 'expect.found'");
+  EXPECT_EQ(error_of("object: box.yaml\nexpect:\n  agreement: 1.5\n"),
+            file + ":3: 'expect.agreement' must be in [0, 1]");
+  EXPECT_EQ(error_of("object: box.yaml\nexpect: {held: {pinch: maybe}}\n"),
+            file + ":2: 'expect.held' must be true or false, got 'maybe'");
+  EXPECT_EQ(error_of("object: box.yaml\nmin_j: .nan\n").substr(0, file.size() + 3), file + ":2:");
 }
 
 TEST(Scenario, IsScenarioFile) {

@@ -79,8 +79,12 @@ Scenario load_scenario(const std::string& path) {
     // Parsed as the comma-separated list of `plan --types`, so that both report a bad name the same way.
     std::string joined;
     for (const auto& t : root["types"]) {
+      const std::string name = r.string(t, "types");
+      if (!grasp_type_from_string(name))  // here, where the line is known
+        r.fail(t, "unknown grasp type '" + name + "' (expected pinch, spherical, thumb_supported_pinch, "
+                  "palm_supported_pinch)");
       if (!joined.empty()) joined += ",";  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on a + chain
-      joined += r.string(t, "types");
+      joined += name;
     }
     if (!joined.empty()) s.types = parse_grasp_types(joined, path);
   }
