@@ -429,7 +429,7 @@ BatchReport run_batch(const BatchRequest& a) {
     const TrialKey key{run.scenario.name, i};
     try {
       TrialRun trial = run_one_trial(*run.world, run.plan.trials[i], run.test, i);
-      const std::lock_guard lock(mutex);
+      std::unique_lock lock(mutex);
       run.runs[i] = trial;
       const json record = batch_record(run, i);
       StoredRecord stored{record, record.dump()};
@@ -439,6 +439,8 @@ BatchReport run_batch(const BatchRequest& a) {
       const json& agrees = record.at("agrees");
       records.emplace(key, std::move(stored));
       if (a.progress) progress.trial_done(agrees.is_null() ? std::nullopt : std::optional<bool>(agrees.get<bool>()));
+      lock.unlock();
+      if (a.on_trial) a.on_trial(run, i);
     } catch (const std::exception& e) {
       const std::lock_guard lock(mutex);
       errors.push_back(trial_id(key) + ": " + e.what());

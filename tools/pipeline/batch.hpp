@@ -16,6 +16,7 @@
 //
 // Bad input in one scenario (a missing mesh, a NaN, a negative mass, an unknown grasp type or key, a robot file
 // that does not parse) fails that scenario alone: it is reported in the summary and the others run.
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
@@ -33,9 +34,12 @@ struct BatchRequest {
   int shard = 1, shards = 1;        // run shard K of N
   bool resume = false;
   bool floating_hand = false;
-  // Asked to render each trial. Rendering is not part of this layer yet; the request is carried so that a
-  // renderer can be called from run_batch where a trial ends (the cmd warns that it has no effect).
+  // Asked to render each trial. No renderer is wired in yet (the cmd warns that it has no effect); on_trial is
+  // the hook for one: called, from the worker thread, after each trial this invocation ran and recorded, with
+  // its scenario's run (world, plan, test settings; read-only) and the trial index, so that a renderer can rerun
+  // run.plan.trials[i] in *run.world with its own observer. Null: nothing.
   bool animate = false;
+  std::function<void(const ValidateRun&, std::size_t)> on_trial;
   std::ostream* progress = nullptr;  // where progress goes (standard error); null: none
   bool progress_terminal = false;    // redraw a bar (the stream is a terminal)
 };

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job: installs dependencies, builds graspsim, plans grasps for every shipped example object and prints
-# them (JSON, one plan per object), then validates grasps of each object in Bullet with graspsim's own arm and
-# hand (results in out/validate/<object>/results.jsonl and summary.json; the agreement is printed).
+# them (JSON, one plan per object), then runs the shipped scenario suite in Bullet with graspsim's own arm and
+# hand through `graspsim run` (report in out/run/summary.json, one record per trial in out/run/results.jsonl).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 tools/scripts/install-deps.sh
@@ -12,15 +12,10 @@ for object in objects/examples/*.yaml; do
   echo "== plan $object"
   build/tools/graspsim plan "$object" --grasps 3 --seed 1 || status=$?
 done
-for object in objects/examples/*.yaml; do
-  name=$(basename "$object" .yaml)
-  echo "== validate $object"
-  build/tools/graspsim validate "$object" --grasps 6 --seed 1 --out "out/validate/$name" || status=$?
-  python3 - "out/validate/$name/summary.json" <<'PY' || status=$?
-import json, sys
-s = json.load(open(sys.argv[1]))
-c = s["confusion"]
-print(f"  trials {s['trials']}, agreement {s['agreement_rate']}, confusion {c}, infeasible {len(s['infeasible'])}")
-PY
-done
+# The shipped scenario suite (scenarios/: the paper's experiments and the regression runs) as one batch run:
+# progress on standard error, a table per scenario on standard output, the report in out/run/summary.json.
+# --resume continues an interrupted run of the same suite (a fresh run needs an empty out/run).
+rm -rf out/run
+build/tools/graspsim run scenarios --out out/run || status=$?
+echo "== report: out/run/summary.json (per trial: out/run/results.jsonl; a table: graspsim export out/run --format csv)"
 exit $status
