@@ -229,11 +229,17 @@ TEST_F(Run, BadInputFailsItsScenarioAloneAndExpectationsDecideTheStatus) {
   std::ofstream(suite / "strict.yaml") << "name: strict\nobject: " << examples << "ball.yaml\nmode: floating_hand\n"
                                        << "grasps: 1\ntest: {hold: 0.3, gravity_phase: 0.2}\n"
                                        << "expect: {min_j: 1000000, found: [spherical]}\n";
+  // A scenario that plans no trial (the cone's palm-supported pinch is out of the arm's reach) fails too.
+  std::ofstream(suite / "unreachable.yaml") << "name: unreachable\nobject: " << examples << "cone.yaml\n"
+                                            << "types: [palm_supported_pinch]\ngrasps: 1\n";
   const auto strict = graspsim_cmd("run " + (suite / "strict.yaml").string() + " " + (suite / "good.yaml").string() +
-                                   " --out " + (scratch_root() / "strict_out").string());
+                                   " " + (suite / "unreachable.yaml").string() + " --out " +
+                                   (scratch_root() / "strict_out").string());
   EXPECT_EQ(strict.status, 1) << strict.err;
   EXPECT_NE(strict.err.find("scenario strict failed: expectation 'min_j"), std::string::npos)
       << strict.err;
+  EXPECT_NE(strict.err.find("scenario unreachable failed: no trial ran"), std::string::npos) << strict.err;
+  EXPECT_EQ(strict.err.find("scenario good failed"), std::string::npos) << strict.err;
   // --out is checked before any work.
   std::ofstream(scratch_root() / "a_file") << "x";
   const auto bad_out = graspsim_cmd("run " + suite.string() + " --out " + (scratch_root() / "a_file" / "x").string());
