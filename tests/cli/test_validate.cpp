@@ -161,3 +161,23 @@ TEST(Validate, PhysicsFailuresAreRecordedCountedAndAnnounced) {
 }
 
 }  // namespace
+
+// Off a terminal, progress is plain lines on standard error: counts, agreement so far, ETA.
+TEST(Validate, ProgressIsPlainLinesOffATerminal) {
+  const auto dir = std::filesystem::temp_directory_path() / ("graspsim_validate_progress_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "ball.yaml";
+  std::ofstream(file) << "object: " << GRASPSIM_SOURCE_DIR << "/objects/examples/ball.yaml\n"
+                      << "mode: floating_hand\ngrasps: 2\ntest: {hold: 0.2, gravity_test: false, shake_test: false}\n";
+  const graspsim::test::CommandResult r =
+      graspsim::test::run_graspsim("validate " + file.string() + " --out " + (dir / "out").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  // One line per trial (the plan may find fewer than 2 the hand can make), the last with nothing left.
+  const nlohmann::json summary = nlohmann::json::parse(read_file(dir / "out" / "summary.json"));
+  const std::string n = std::to_string(summary["trials"].get<int>());
+  EXPECT_NE(r.err.find("graspsim: validate: 1/" + n + " trials, agreement "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("graspsim: validate: " + n + "/" + n + " trials, agreement "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("ETA 0s\n"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos);
+  std::filesystem::remove_all(dir);
+}

@@ -240,9 +240,11 @@ BatchReport summarize(const std::vector<BatchScenario>& scenarios, const Records
     ValidateRun view = full;
     view.plan.trials.clear();
     view.runs.clear();
+    std::vector<std::size_t> trial_of_view;  // the view's trials' indices in the scenario
     for (std::size_t i = 0; i < full.plan.trials.size(); ++i) {
       const auto it = records.find({r.name, i});
       if (it == records.end()) continue;
+      trial_of_view.push_back(i);
       TrialRun run = trial_run_from_json(it->second.value);
       if (const auto t = times.find(trial_id(it->first)); t != times.end()) run.wall_s = t->second;
       view.plan.trials.push_back(full.plan.trials[i]);
@@ -273,6 +275,8 @@ BatchReport summarize(const std::vector<BatchScenario>& scenarios, const Records
     const char* status = !r.problems.empty() ? "failed" : judged ? "passed" : "partial";
     (r.problems.empty() ? passed : failed) += judged ? 1 : 0;
     json summary = summary_json(view, r.wall_s);
+    for (json& failure : summary["physics_failure_trials"])
+      failure["trial"] = trial_of_view.at(failure["trial"].get<std::size_t>());
     entries.push_back({{"scenario", r.name}, {"scenario_file", s.file}, {"status", status}, {"problems", r.problems},
                        {"expectations", checks_json}, {"trials_planned", r.planned}, {"trials_recorded", r.recorded},
                        {"summary", summary}});
