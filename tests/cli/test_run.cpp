@@ -192,6 +192,26 @@ TEST_F(Run, ReplayReproducesTheRecord) {
   EXPECT_TRUE(out["identical"].get<bool>());
   EXPECT_EQ(out["record"].dump(), lines_of(read_file(reference_ / "results.jsonl"))[3]);
   EXPECT_EQ(graspsim_cmd("replay " + reference_.string() + " --trial box/9").status, 2);
+  // A record that physics does not reproduce (its step count altered): status 1 and the difference named.
+  const fs::path altered = scratch_root() / "altered";
+  fs::create_directories(altered);
+  fs::copy_file(reference_ / "run.json", altered / "run.json");
+  std::vector<std::string> lines = lines_of(read_file(reference_ / "results.jsonl"));
+  const std::size_t at = lines[3].find("\"steps\":");
+  ASSERT_NE(at, std::string::npos);
+  std::string changed = lines[3].substr(0, at + 8);  // built piecewise: GCC 12 warns falsely (-Wrestrict) on insert
+  changed.push_back('9');
+  changed.append(lines[3], at + 8);
+  lines[3] = changed;
+  std::ofstream text(altered / "results.jsonl");
+  for (const std::string& line : lines) text << line << "\n";
+  text.close();
+  const auto differs = graspsim_cmd("replay " + altered.string() + " --trial box/1");
+  EXPECT_EQ(differs.status, 1) << differs.err;
+  const json diff = json::parse(differs.out);
+  EXPECT_FALSE(diff["identical"].get<bool>());
+  ASSERT_EQ(diff["differences"].size(), 1u) << diff["differences"].dump();
+  EXPECT_EQ(diff["differences"][0]["path"], "/steps");
 }
 
 TEST_F(Run, ExportsOneRowPerTrial) {
