@@ -7,6 +7,7 @@ add_executable(graspsim
   graspsim/cmd_robot.cpp
   graspsim/cmd_validate.cpp
   graspsim/cmd_render.cpp
+  graspsim/cmd_run.cpp
 )
 # `graspsim --version`: the revision is taken when CMake configures ("unknown" outside a git checkout).
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"

@@ -14,8 +14,9 @@ if(GRASPSIM_CHROMIUM)
   target_compile_definitions(test_cli_validate_report PRIVATE GRASPSIM_CHROMIUM="${GRASPSIM_CHROMIUM}")
 endif()
 graspsim_add_test(test_cli_validate_ycb_all SOURCES test_validate_ycb_all.cpp LIBS nlohmann_json::nlohmann_json)
+graspsim_add_test(test_cli_run SOURCES test_run.cpp LIBS nlohmann_json::nlohmann_json)
 foreach(test test_cli_plan test_cli_quality test_cmd_robot test_cli_validate test_cli_validate_ycb test_cli_render
-        test_cli_validate_report test_cli_validate_fidelity test_cli_validate_ycb_all)
+        test_cli_validate_report test_cli_validate_fidelity test_cli_validate_ycb_all test_cli_run)
   add_dependencies(${test} graspsim)
 endforeach()
 graspsim_add_test(test_cli_errors SOURCES test_cli_errors.cpp)
@@ -30,3 +31,9 @@ if(GRASPSIM_PYTHON3)
            COMMAND sh -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \"$0\" \"$1\" generate --count 200 --seed 3 --force-limited --out $d/cases.json; \"$2\" quality $d/cases.json --out $d/ours.json; \"$0\" \"$1\" reference $d/cases.json --out $d/ref.json; \"$0\" \"$1\" compare $d/ours.json $d/ref.json"
                    ${GRASPSIM_PYTHON3} ${reference} $<TARGET_FILE:graspsim>)
 endif()
+
+# The regression suite (scenarios/regression: short runs with expectations) through graspsim run: a change to the
+# planner or the physics that breaks a known outcome fails here (status 1 names the scenario and expectation).
+add_test(NAME regression_suite
+         COMMAND sh -c "d=$(mktemp -d); \"$0\" run \"$1\" --out $d/run; s=$?; rm -rf $d; exit $s"
+                 $<TARGET_FILE:graspsim> ${PROJECT_SOURCE_DIR}/scenarios/regression)

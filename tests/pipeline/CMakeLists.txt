@@ -6,3 +6,6 @@ graspsim_add_test(test_pipeline_default_robot SOURCES test_default_robot.cpp LIB
 add_dependencies(test_pipeline_default_robot graspsim)
 graspsim_add_test(test_pipeline_grasp_pictures SOURCES test_grasp_pictures.cpp LIBS graspsim::pipeline)
 graspsim_add_test(test_pipeline_type_fallthrough SOURCES test_type_fallthrough.cpp LIBS graspsim::pipeline)
+graspsim_add_test(test_pipeline_progress SOURCES test_progress.cpp LIBS graspsim::pipeline)
+graspsim_add_test(test_pipeline_results_file SOURCES test_results_file.cpp LIBS graspsim::pipeline)
+graspsim_add_test(test_pipeline_validate SOURCES test_validate.cpp LIBS graspsim::pipeline)

@@ -1,6 +1,8 @@
 // graspsim validate SCENARIO|OBJECT: plans grasps, executes each in Bullet, and compares the planner's
 // force-closure prediction with what physics shows (pipeline/validate.hpp). Writes DIR/results.jsonl (one trial
 // per line, in trial order) and DIR/summary.json (keys in pipeline/validate_json.hpp are a contract).
+#include <unistd.h>
+
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -26,7 +28,8 @@ int run_validate(const ValidateArgs& a) {
   pipeline::check_output_folder(a.out, "--out");  // before minutes of simulation, not after
   pipeline::ValidateRequest request = a.request;
   if (a.snapshots || a.report) request.snapshot_dir = a.out;
-  const pipeline::ValidateRun run = pipeline::run_validate(request);
+  pipeline::Progress progress(std::cerr, ::isatty(STDERR_FILENO) == 1, "validate");
+  const pipeline::ValidateRun run = pipeline::run_validate(request, &progress);
   for (const std::string& w : run.robot_warnings) std::cerr << "graspsim: warning: " << w << "\n";
   pipeline::write_validate_outputs(run, a.out);
   if (a.report) pipeline::write_validate_report(run, a.out);
@@ -60,6 +63,11 @@ void add_validate_command(CLI::App& app, CommandRunner& runner) {
   cmd->add_option("--cache", r.cache,
                   "folder of cached object colliders (default: $XDG_CACHE_HOME/graspsim/colliders)");
   cmd->add_flag("--no-cache", r.no_cache, "build the object's collider without reading or writing the cache");
+  cmd->add_option("--trials", r.trials, "planner samples per grasp type (default 60, or the scenario's)");
+  cmd->add_option("--friction", r.friction, "friction mu of planner and object (default: the scenario's, the object's)");
+  cmd->add_option("--types", r.types, "grasp types, comma-separated (default: the scenario's, the taxonomy's)");
+  cmd->add_option("--taxonomy", r.taxonomy, "taxonomy YAML file (default: the scenario's, paper Table 2)");
+  cmd->add_option("--min-j", r.min_J, "planner J threshold (default 0.1, or the scenario's)");
   cmd->add_option("--out", args->out, "output folder for results.jsonl and summary.json")->required();
   cmd->add_flag("--snapshots", args->snapshots,
                 "also draw every trial's key frames into DIR/trials/<trial>/ (PNG, and end.glb); results unchanged");

@@ -44,6 +44,9 @@ struct TrialRun {
   TrialResult result;
   double wall_s = 0.0;  // wall-clock time of this trial [s]
   bool ran = true;      // false: not simulated (its grip is beyond the hand's strength)
+  // A record read back (results.jsonl): the force-limited scale on the contacts made, which its contacts are not
+  // read back to recompute.
+  std::optional<double> execution_scale;
 };
 
 // Fills every trial's grip from the shared world (the object's mass and centre of mass, the joints' effort
@@ -52,14 +55,23 @@ struct TrialRun {
 void plan_grips(std::vector<TrialJob>& trials, const RobotDescription& robot, const TrialWorld& world,
                 const Eigen::Isometry3d& X_WO, const GripPolicy& policy);
 
-// Runs every trial on `jobs` threads (a trial whose grip is beyond the hand's strength is not simulated)
-// (>= 1). Returns one TrialRun per trial, in trial order. A trial that throws makes the whole call throw
-// std::runtime_error("trial I: what") after every thread has finished.
-// GRASPSIM_TRACE=<trial index> prints a line every 100 steps of that trial on stderr (diagnostics only).
 // `instrument`, when set, is called with each trial's index and its own copy of the settings before it runs (to
 // attach an on_step observer, e.g. a TrialRecorder; pipeline/trial_snapshots.hpp).
 using TrialInstrument = std::function<void(std::size_t trial, TrialSettings& settings)>;
+// Called from a worker thread as each trial finishes (trial index, its run); must be thread-safe.
+using TrialFinished = std::function<void(std::size_t, const TrialRun&)>;
+
+// Runs one trial (index i of its run: GRASPSIM_TRACE below) in its own World. Throws what the trial throws. A
+// trial whose grip is beyond the hand's strength is not simulated (TrialRun::ran false).
+TrialRun run_one_trial(const TrialWorld& world, const TrialJob& trial, const TrialSettings& settings, std::size_t i,
+                       const TrialInstrument& instrument = {});
+
+// Runs every trial on `jobs` threads
+// (>= 1). Returns one TrialRun per trial, in trial order. A trial that throws makes the whole call throw
+// std::runtime_error("trial I: what") after every thread has finished.
+// GRASPSIM_TRACE=<trial index> prints a line every 100 steps of that trial on stderr (diagnostics only).
+// on_finished (optional) hears of every trial that did not throw, in completion order.
 std::vector<TrialRun> run_trials(const TrialWorld& world, std::span<const TrialJob> trials, const TrialSettings& settings,
-                                 int jobs, const TrialInstrument& instrument = {});
+                                 int jobs, const TrialInstrument& instrument = {}, const TrialFinished& on_finished = {});
 
 }  // namespace graspsim::pipeline

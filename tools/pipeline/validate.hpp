@@ -8,11 +8,13 @@
 // Deterministic: everything but wall-clock times depends only on the scenario, the overrides and the files it
 // names; `jobs` changes nothing but the times.
 #include <chrono>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "pipeline/execution.hpp"
+#include "pipeline/progress.hpp"
 #include "pipeline/scenario.hpp"
 #include "pipeline/statistics.hpp"
 #include "pipeline/trial_runner.hpp"
@@ -34,6 +36,12 @@ struct ValidateRequest {
   // Where object colliders are cached across runs (sim/collider.hpp); empty: default_collider_cache_dir().
   std::string cache;
   bool no_cache = false;  // build the collider, neither reading nor writing a cache
+  // The planner's settings (plan's flags); override the scenario's.
+  std::optional<int> trials;
+  std::optional<double> friction, min_J;
+  std::string types;     // comma-separated, as plan --types; empty: the scenario's
+  std::string taxonomy;  // a taxonomy file; empty: the scenario's
+  bool require_scenario = false;  // input must be a scenario file (a batch's folders hold nothing else)
 };
 
 struct ValidateRun {
@@ -51,17 +59,37 @@ struct ValidateRun {
   std::vector<ExecutionReport> execution;  // one per plan.trials entry, same order
   GripPolicy grip;             // the scenario's
   ValidateStatistics statistics;
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  // the object standing on the table, in W
+  std::vector<std::string> joint_names;  // the robot's moving joints by q index (records' joint values)
+  std::optional<TrialWorld> world;       // built by prepare_validate when asked; shared read-only by the trials
+  std::function<TrialWorld()> build_world;  // builds it later (throws InputError as make_trial_world)
+  // What the grips, execution reports and snapshots need once the world exists (build_validate_world).
+  std::shared_ptr<const RobotDescription> robot;
+  std::shared_ptr<const ObjectModel> object;
+  TablePlacement placement;
+  std::string snapshot_dir;
   double trials_wall_s = 0.0;  // wall-clock time of running the trials
   std::chrono::steady_clock::time_point started;  // when the run began (summary's timing.wall_s)
   std::vector<std::vector<std::string>> snapshots;  // with snapshot_dir: per trial, its files relative to that folder
 };
 
-// Loads, plans, solves and runs. Throws InputError on bad input (before any trial runs).
-ValidateRun run_validate(const ValidateRequest& request);
+// Loads, plans, solves and runs. Throws InputError on bad input (before any trial runs). progress (optional)
+// hears of each trial as it ends.
+ValidateRun run_validate(const ValidateRequest& request, Progress* progress = nullptr);
+
+// Everything run_validate does before the trials: the scenario, object, robot, plan and grasp poses, and with
+// build_world the shared world (the expensive part for meshes: leave it out when only the plan is needed).
+// `runs` is left empty. Throws InputError on bad input.
+ValidateRun prepare_validate(const ValidateRequest& request, bool build_world);
+
+// Builds the run's world (build_world) and with it each trial's grip and probes (plan_grips): the trials' records
+// carry the prediction only once this has run.
+void build_validate_world(ValidateRun& run);
 
 // The statistics' input: one record per trial of the run.
+// A run's execution scale comes from its report, else from TrialRun::execution_scale (a record read back).
 std::vector<TrialRecord> trial_records(const ValidatePlan& plan, const std::vector<TrialRun>& runs,
-                                       const std::vector<ExecutionReport>& execution);
+                                       const std::vector<ExecutionReport>& execution = {});
 
 // The outcome of a trial: "held", "dropped", "physics_failure" (the trial says nothing about the grasp) or
 // "beyond_hand_strength" (the grip it needs exceeds the hand's limits at the planned grasp: not simulated). A

@@ -137,6 +137,30 @@ json load_scales_json(const std::vector<TestLoad>& loads, const std::vector<doub
   return o;
 }
 
+json pose_json(const Eigen::Isometry3d& X) {
+  const Eigen::Quaterniond q(X.linear());
+  const Eigen::Vector3d p = X.translation();
+  return {{"position", {p.x(), p.y(), p.z()}}, {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+}
+
+// What a rerun of the trial needs (graspsim replay reruns it from the scenario and compares): the grasp's
+// parameters, the palm pose and joint values in the object frame, the object's pose, the mode.
+json rerun_json(const ValidateRun& run, const TrialJob& t) {
+  json parameters = json::object();
+  for (const GraspParameter& p : t.candidate.params) parameters[p.name] = p.value;
+  json joints = json::object();
+  const Eigen::VectorXd& q = t.start.grasp.q;
+  for (std::size_t k = 0; k < run.joint_names.size() && k < static_cast<std::size_t>(q.size()); ++k)
+    joints[run.joint_names[k]] = q[static_cast<Eigen::Index>(k)];
+  json rerun = {{"mode", run.floating_hand ? "floating_hand" : "arm"},
+                {"grasp_parameters", parameters},
+                {"palm_pose_O", pose_json(t.start.grasp.X_OP)},
+                {"joints", joints},
+                {"object_pose_W", pose_json(run.X_WO)}};
+  if (run.floating_hand) rerun["hand_start_pose_W"] = pose_json(t.start.world.X_WB0);
+  return rerun;
+}
+
 json confusion_json(const Confusion& c) {
   return {{"predicted_fc_held", c.fc_held}, {"predicted_fc_dropped", c.fc_dropped},
           {"predicted_non_fc_held", c.nfc_held}, {"predicted_non_fc_dropped", c.nfc_dropped}};
@@ -171,7 +195,11 @@ json trial_json(const ValidateRun& run, std::size_t i) {
   const bool held = r.held_after_shake;
   const std::string outcome = trial_outcome(t, run.runs[i]);
   const bool compared = outcome == "held" || outcome == "dropped";
-  const ExecutionReport* exec = i < run.execution.size() ? &run.execution[i] : nullptr;
+  // A batch writes each record as its trial finishes, before the run's reports exist: made here then.
+  std::optional<ExecutionReport> made_now;
+  if (i >= run.execution.size() && run.world && run.robot)
+    made_now = execution_report(t, r, *run.robot, *run.world->model);
+  const ExecutionReport* exec = i < run.execution.size() ? &run.execution[i] : made_now ? &*made_now : nullptr;
   json phases = json::array();
   for (const PhaseObservation& p : r.phases)
     phases.push_back({{"name", p.name}, {"ran", p.ran}, {"held", p.held}, {"slip_m", p.slip_m},
@@ -231,7 +259,49 @@ json trial_json(const ValidateRun& run, std::size_t i) {
                         {"gave_way", b.gave_way}, {"predicted_scale", number_or_null(breakaway_prediction(t, b))}});
     record["observed"]["breakaway"] = probes;
   }
+  record["scenario_file"] = run.scenario.file;
+  record["rerun"] = rerun_json(run, t);
   return record;
+}
+
+TrialRun trial_run_from_json(const json& record) {
+  auto number = [](const json& v) { return v.is_null() ? std::nan("") : v.get<double>(); };
+  TrialRun run;
+  TrialResult& r = run.result;
+  const json& o = record.at("observed");
+  r.held_after_lift = o.at("held_after_lift").get<bool>();
+  r.held_after_gravity = o.at("held_after_gravity").get<bool>();
+  r.held_after_shake = o.at("held_after_shake").get<bool>();
+  r.slip_m = number(o.at("slip_m"));
+  r.rotation_deg = number(o.at("rotation_deg"));
+  r.max_penetration_m = number(o.at("max_penetration_m"));
+  if (!o.at("drop_reason").is_null()) r.drop_reason = o.at("drop_reason").get<std::string>();
+  r.drop_time_s = o.at("drop_time_s").is_null() ? -1.0 : o.at("drop_time_s").get<double>();
+  r.object_lift_m = o.at("object_lift_m").get<double>();
+  r.sim_time_s = record.at("sim_time_s").get<double>();
+  r.steps = record.at("steps").get<long>();
+  if (const auto f = record.find("physics_failure"); f != record.end())
+    r.physics_failure = PhysicsFailure{f->at("reason").get<std::string>(), f->at("phase").get<std::string>(),
+                                       f->at("time_s").get<double>(), number(f->at("value")),
+                                       f->at("limit").get<double>()};
+  if (const auto w = record.find("wall_time_s"); w != record.end()) run.wall_s = w->get<double>();
+  // What the statistics read of the force-limited comparison and the test phases.
+  run.ran = record.value("outcome", "") != "beyond_hand_strength";
+  r.held_after_torque = o.value("held_after_torque", false);
+  r.held_after_weak_probe = o.value("held_after_weak_probe", false);
+  if (const auto e = o.find("ended_phase"); e != o.end() && e->is_string()) r.ended_phase = e->get<std::string>();
+  r.grip_short_of_strength = o.value("grip_short_of_target", false);
+  if (const auto e = o.find("execution"); e != o.end() && e->is_object() && e->at("min_resisted_scale").is_number())
+    run.execution_scale = e->at("min_resisted_scale").get<double>();
+  if (const auto phases = o.find("phases"); phases != o.end())
+    for (const json& p : *phases) {
+      PhaseObservation phase;
+      phase.name = p.at("name").get<std::string>();
+      phase.ran = p.at("ran").get<bool>();
+      phase.held = p.at("held").get<bool>();
+      r.phases.push_back(phase);
+    }
+  return run;
 }
 
 std::string results_jsonl(const ValidateRun& run) {

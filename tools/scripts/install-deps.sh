@@ -9,6 +9,7 @@ packages=(
   libosmesa6-dev libpng-dev libtinygltf-dev
   libjs-chart.js libjs-three chromium
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libhdf5-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-scipy
 )
