@@ -58,10 +58,13 @@ class MeshBuilder {
   std::unordered_map<PositionKey, int, PositionHash> index_;
 };
 
+// Walks the node tree. Every index is checked: a malformed file can reach here with indices assimp did not
+// validate (its PLY reader keeps out-of-range face indices).
 void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, const Vector3d& scale,
-             MeshBuilder& builder) {
+             const std::string& path, MeshBuilder& builder) {
   const aiMatrix4x4 transform = parent * node.mTransformation;
   for (unsigned m = 0; m < node.mNumMeshes; ++m) {
+    if (node.mMeshes[m] >= scene.mNumMeshes) throw InputError(path, "malformed mesh file: a node names a missing mesh");
     const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
     std::vector<int> index(mesh.mNumVertices);
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
@@ -71,10 +74,14 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines carry no surface
+      for (unsigned k = 0; k < 3; ++k)
+        if (face.mIndices[k] >= mesh.mNumVertices)
+          throw InputError(path, "malformed mesh file: face " + std::to_string(f) + " refers to vertex " +
+                                     std::to_string(face.mIndices[k]) + " of " + std::to_string(mesh.mNumVertices));
       builder.add_triangle(index[face.mIndices[0]], index[face.mIndices[1]], index[face.mIndices[2]]);
     }
   }
-  for (unsigned c = 0; c < node.mNumChildren; ++c) collect(scene, *node.mChildren[c], transform, scale, builder);
+  for (unsigned c = 0; c < node.mNumChildren; ++c) collect(scene, *node.mChildren[c], transform, scale, path, builder);
 }
 
 double signed_volume(const TriangleMesh& mesh) {
@@ -104,14 +111,15 @@ TriangleMesh load_mesh(const std::string& path, const Eigen::Vector3d& scale) {
   // convention; ROS tools (rviz, Gazebo) read the coordinates as written, and real robot files rely on that (the
   // Barrett WAM's visuals say Y_UP yet their coordinates match its Z-up collision STLs).
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_RemoveComponent | aiProcess_JoinIdenticalVertices);
+  // Validation first: assimp's other steps trust the indices a reader produced, and crash on a truncated file.
+  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                                                     aiProcess_RemoveComponent | aiProcess_JoinIdenticalVertices);
   if (scene == nullptr || scene->mRootNode == nullptr)
     throw InputError(path, std::string("cannot read mesh: ") + importer.GetErrorString());
 
   MeshBuilder builder;
   // Node transforms apply (a COLLADA file's <unit> is one: assimp folds it into the root node).
-  collect(*scene, *scene->mRootNode, aiMatrix4x4(), scale, builder);
+  collect(*scene, *scene->mRootNode, aiMatrix4x4(), scale, path, builder);
   TriangleMesh mesh = builder.take();
   mesh.source = path;
   if (mesh.triangles.empty()) throw InputError(path, "mesh holds no triangles");

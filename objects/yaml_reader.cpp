@@ -1,8 +1,10 @@
 #include "objects/yaml_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <vector>
 
 #include "objects/error.hpp"
 
@@ -42,8 +44,13 @@ void YamlReader::require_map(const YAML::Node& node, const std::string& what) co
 void YamlReader::allow_keys(const YAML::Node& map, std::initializer_list<std::string_view> keys,
                             const std::string& where) const {
   require_map(map, where);
+  std::vector<std::string> seen;
   for (const auto& entry : map) {
     const std::string key = entry.first.Scalar();
+    // yaml-cpp keeps both entries of a repeated key and lookups see the first: the second would be ignored.
+    if (std::find(seen.begin(), seen.end(), key) != seen.end())
+      fail(entry.first, "key '" + key + "' appears twice in " + where);
+    seen.push_back(key);
     bool known = false;
     for (std::string_view k : keys) known = known || key == k;
     if (known) continue;

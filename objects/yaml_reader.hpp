@@ -32,7 +32,7 @@ class YamlReader {
 
   // "<what> must be a mapping".
   void require_map(const YAML::Node& node, const std::string& what) const;
-  // Every key of `map` is one of `keys`, else "unknown key 'K' in <where> (allowed: a b c)".
+  // Every key of `map` is one of `keys`, else "unknown key 'K' in <where> (allowed: a b c)"; no key twice.
   void allow_keys(const YAML::Node& map, std::initializer_list<std::string_view> keys, const std::string& where) const;
   // map[key], else "<where> needs '<key>'" at the map.
   YAML::Node required(const YAML::Node& map, std::string_view key, const std::string& where) const;

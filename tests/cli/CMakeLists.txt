@@ -19,3 +19,7 @@ if(GRASPSIM_PYTHON3)
            COMMAND sh -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \"$0\" \"$1\" generate --count 200 --seed 3 --force-limited --out $d/cases.json; \"$2\" quality $d/cases.json --out $d/ours.json; \"$0\" \"$1\" reference $d/cases.json --out $d/ref.json; \"$0\" \"$1\" compare $d/ours.json $d/ref.json"
                    ${GRASPSIM_PYTHON3} ${reference} $<TARGET_FILE:graspsim>)
 endif()
+
+# The bad-input battery (tests/cli/bad_inputs/<format>/): one test per file, status 2 and the file named.
+graspsim_add_test(test_cli_bad_inputs SOURCES test_cli_bad_inputs.cpp)
+add_dependencies(test_cli_bad_inputs graspsim)

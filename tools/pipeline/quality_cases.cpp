@@ -271,6 +271,7 @@ QualityCases read_quality_cases(const std::string& text, const std::string& path
   QualityCases out;
   out.batch = document.is_array();
   if (out.batch) {
+    if (document.empty()) throw InputError(path, "holds an empty array: expected one case or an array of cases", 1);
     out.cases.reserve(document.size());
     out.force_limited.resize(document.size());
     for (std::size_t i = 0; i < document.size(); ++i)

@@ -17,12 +17,27 @@
 
 namespace graspsim::pipeline {
 
+namespace {
+
+// A file a scenario names, checked before any work so that the message names the scenario and its key.
+void check_named_file(const std::string& scenario, const std::string& key, const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(scenario, "'" + key + "' names '" + path + "', which is a folder, not a file");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(scenario, "'" + key + "' names '" + path + "', which is not a file");
+}
+
+}  // namespace
+
 ValidateRun run_validate(const ValidateRequest& a) {
   ValidateRun run;
   run.started = std::chrono::steady_clock::now();
   Scenario& sc = run.scenario;
   if (is_scenario_file(a.input)) {
     sc = load_scenario(a.input);
+    check_named_file(a.input, "object", sc.object_path);
+    if (!sc.robot_path.empty()) check_named_file(a.input, "robot", sc.robot_path);
   } else {
     if (!std::filesystem::exists(a.input)) throw InputError(a.input, "no such file");
     sc.object_path = a.input;

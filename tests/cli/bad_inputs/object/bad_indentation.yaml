@@ -1,0 +1,4 @@
+name: s
+ primitive:
+  type: sphere
+ radius: 0.04

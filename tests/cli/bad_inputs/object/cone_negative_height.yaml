@@ -1,0 +1,2 @@
+name: c
+primitive: {type: cone, radius: 0.03, height: -0.1}

@@ -1,0 +1,3 @@
+name: s
+name: t
+primitive: {type: sphere, radius: 0.04}

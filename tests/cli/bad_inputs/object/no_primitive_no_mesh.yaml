@@ -1,0 +1,2 @@
+name: nothing
+mass: 0.3

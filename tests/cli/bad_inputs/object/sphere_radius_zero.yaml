@@ -1,0 +1,2 @@
+name: s
+primitive: {type: sphere, radius: 0}

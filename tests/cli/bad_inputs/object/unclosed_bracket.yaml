@@ -1,0 +1,2 @@
+name: box
+primitive: {type: box, half_extents: [0.03, 0.03

@@ -1,0 +1,2 @@
+name: t
+primitive: {type: torus, radius: 0.05}

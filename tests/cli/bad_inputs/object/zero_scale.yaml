@@ -1,0 +1,2 @@
+name: m
+mesh: {path: ../../../../objects/examples/bottle.obj, scale: 0}

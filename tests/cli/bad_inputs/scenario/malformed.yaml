@@ -1,0 +1,2 @@
+name: s
+object: [unclosed

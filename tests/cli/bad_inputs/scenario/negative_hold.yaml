@@ -1,0 +1,4 @@
+name: s
+object: ../../../../objects/examples/box.yaml
+mode: floating_hand
+test: {hold: -1}

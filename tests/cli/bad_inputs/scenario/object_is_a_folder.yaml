@@ -1,0 +1,3 @@
+name: s
+object: .
+mode: floating_hand

@@ -1,0 +1,3 @@
+name: s
+object: ../../../../objects/examples/box.yaml
+mode: teleport
