@@ -1,5 +1,6 @@
 #include "planner/hull.hpp"
 
+#include <Eigen/QR>
 #include <cstdio>
 #include <functional>
 #include <limits>
@@ -50,6 +51,16 @@ bool for_each_facet(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynam
   return ok;
 }
 
+// True when the points' affine hull is all of R^6: the centred points have rank 6 (pivoted QR, the same
+// relative tolerance as the wrench rank).
+bool is_full_dimensional(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& points) {
+  if (points.cols() < 7) return false;
+  const Eigen::Matrix<double, 6, Eigen::Dynamic> centred = points.colwise() - points.rowwise().mean();
+  Eigen::ColPivHouseholderQR<Eigen::Matrix<double, Eigen::Dynamic, 6>> qr(centred.transpose());
+  qr.setThreshold(1e-9);
+  return qr.rank() == 6;
+}
+
 bool for_each_facet_with_fallback(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& points,
                                   const std::string& options,
                                   const std::function<void(const double* normal, double offset)>& visit,
@@ -57,7 +68,12 @@ bool for_each_facet_with_fallback(const Eigen::Ref<const Eigen::Matrix<double, 6
   if (for_each_facet(points, options, visit)) return true;
   if (options != kDefaultHullOptions) return false;
   reset();
-  return for_each_facet(points, kFallbackHullOptions, visit);
+  if (for_each_facet(points, kFallbackHullOptions, visit)) return true;
+  // Last resort, for full-dimensional input only: a flat input must stay rejected, and joggling would give it
+  // a sliver hull with meaningless facets.
+  if (!is_full_dimensional(points)) return false;
+  reset();
+  return for_each_facet(points, kJoggledHullOptions, visit);
 }
 
 }  // namespace

@@ -16,7 +16,8 @@
 //   is the distance from P to the nearest hull facet (the shortest PQ over all ray directions); such a grasp is
 //   force closure iff that distance exceeds closure_tolerance * s.
 // - epsilon (Ferrari-Canny, L1): distance from O to the nearest facet of conv(W), force-closure grasps only
-//   (planner/fast_hull.hpp, a beneath-beyond hull for up to 64 wrenches; Qhull, planner/hull.hpp, beyond that).
+//   (planner/fast_hull.hpp, a beneath-beyond hull for up to 64 wrenches; Qhull, planner/hull.hpp, beyond that,
+//   with joggled input when its precision checks fail: every force-closure result has an epsilon).
 #include <optional>
 #include <span>
 

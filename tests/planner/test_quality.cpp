@@ -334,6 +334,44 @@ TEST(Quality, EpsilonAgreesWithBruteForceFacets) {
   EXPECT_NEAR(*evaluate_wrenches(W).epsilon, brute_force_epsilon(W), 1e-9);
 }
 
+TEST(Quality, EpsilonAboveSixtyFourWrenchesSurvivesANearDuplicateContact) {
+  // Five contacts x 16 edges (80 wrenches: Qhull's range), the fifth within 1e-9 m of the first: found by a random
+  // search over such grasps, where merged-facet Qhull ("Qt") fails with a precision error. The fifth contact's
+  // wrenches lie within ~1e-9 of the first's, so the hull and its epsilon are those of the first four contacts (64
+  // wrenches, computed by the fast hull), to about that much.
+  std::vector<Contact> contacts(5);
+  const double data[5][7] = {
+      {0.03651371073431034, -0.0026093991612167805, -0.02275115498012683, -0.9807892215646381, 0.10053269624545985,
+       0.16716961400999067, 0.50686264114538115},
+      {-0.0049494357221140511, -0.011999812091044325, -0.012667853416669895, 0.39380500503686822, 0.63248146541942052,
+       0.66699686199322894, 0.60419620567915611},
+      {0.013779160473366549, -0.020068052293229988, 0.0082068482089222294, -0.70143190595161176, 0.6731426730240978,
+       -0.23424820824728185, 0.81829661136196896},
+      {-0.023483159571919415, -0.0029732098105460809, 0.019901615973079313, 0.40988243699539106, -0.25430380059337332,
+       -0.87597144065687726, 0.70335872828096924},
+      {0.036513710734978048, -0.0026093991623723058, -0.02275115497986183, -0.98078922156486281, 0.1005326962435088,
+       0.16716961400984592, 0.50686264114538115}};
+  for (int k = 0; k < 5; ++k) {
+    contacts[k].position = Eigen::Vector3d(data[k][0], data[k][1], data[k][2]);
+    contacts[k].normal = Eigen::Vector3d(data[k][3], data[k][4], data[k][5]);
+    contacts[k].friction = data[k][6];
+  }
+  WrenchSettings settings;
+  settings.cone_edges = 16;
+  const Matrix6X W = primitive_wrenches(contacts, settings);
+  ASSERT_EQ(W.cols(), 80);
+  // The case this test is about: Qhull alone, with its default and merged-facet options, gives up.
+  EXPECT_FALSE(hull_min_facet_distance(W, Wrench::Zero(), "Q0 Qt").has_value() &&
+               hull_min_facet_distance(W, Wrench::Zero(), "Qt").has_value());
+  const Quality q = evaluate_quality(contacts, settings);
+  ASSERT_TRUE(q.force_closure);
+  ASSERT_TRUE(q.epsilon.has_value()) << "every force-closure result has an epsilon";
+  const Quality four = evaluate_quality(std::span<const Contact>(contacts).first(4), settings);
+  ASSERT_TRUE(four.epsilon.has_value());
+  EXPECT_NEAR(*q.epsilon, *four.epsilon, 1e-6 * *four.epsilon);
+  EXPECT_GT(*q.epsilon, 0.0);
+}
+
 TEST(Quality, OrderingPutsUnboundedFirstThenJ) {
   const Quality unbounded = evaluate_quality(sphere_tripod(0.04, 0.5, 0.0), {8, Eigen::Vector3d::Zero(), 0.04});
   const Quality balanced = evaluate_quality(pinch(0.02, 0.015, 0.0, 0.5), {8, Eigen::Vector3d::Zero(), 0.02});
