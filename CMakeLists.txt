@@ -13,12 +13,21 @@ option(GRASPSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(GRASPSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GRASPSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(GRASPSIM_WERROR "Treat compiler warnings as errors (CI)" OFF)
+option(GRASPSIM_FUZZ "Build the parsers' libFuzzer targets (tests/fuzz; clang, implies GRASPSIM_SANITIZE)" OFF)
 set(GRASPSIM_TESTDATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/testdata"
     CACHE PATH "Third-party test data (robot URDFs, YCB meshes); tests that need it skip when absent")
 
 # Warnings apply to our targets only (not to third-party headers, which are SYSTEM includes).
 add_library(graspsim_warnings INTERFACE)
 target_compile_options(graspsim_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${GRASPSIM_WERROR}>:-Werror>)
+if(GRASPSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GRASPSIM_FUZZ needs clang: -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(GRASPSIM_SANITIZE ON)
+  # Coverage instrumentation for every library; the fuzz executables alone link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(GRASPSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -17,6 +17,7 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <string_view>
 
 #include "objects/error.hpp"
 #include "objects/mesh.hpp"
@@ -405,6 +406,45 @@ std::string resolve_mesh_uri(const std::string& uri, const std::string& urdf_fil
   return fs::absolute(path).lexically_normal().string();
 }
 
+// TinyXML parses elements recursively: a few hundred thousand nested elements overflow the stack. A real URDF
+// nests a handful deep, so anything past kMaxXmlDepth is rejected from a scan of the text (comments, CDATA,
+// declarations and quoted attribute values skipped) before any parser sees it.
+constexpr int kMaxXmlDepth = 200;
+
+static void check_nesting_depth(const std::string& xml, const std::string& file) {
+  int depth = 0;
+  std::size_t i = 0;
+  auto skip_past = [&](std::string_view end) {
+    const std::size_t at = xml.find(end, i);
+    i = at == std::string::npos ? xml.size() : at + end.size();
+  };
+  while ((i = xml.find('<', i)) != std::string::npos) {
+    if (xml.compare(i, 4, "<!--") == 0) skip_past("-->");
+    else if (xml.compare(i, 9, "<![CDATA[") == 0) skip_past("]]>");
+    else if (xml.compare(i, 2, "<?") == 0) skip_past("?>");
+    else if (xml.compare(i, 2, "<!") == 0) skip_past(">");
+    else if (xml.compare(i, 2, "</") == 0) --depth, skip_past(">");
+    else {
+      // A start tag: up to its '>' outside quotes; "/>" closes it at once.
+      char quote = 0, last = 0;
+      for (++i; i < xml.size(); ++i) {
+        const char c = xml[i];
+        if (quote) {
+          if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+          quote = c;
+        } else if (c == '>') {
+          break;
+        }
+        last = c;
+      }
+      ++i;
+      if (last != '/' && ++depth > kMaxXmlDepth)
+        throw InputError(file, "malformed URDF: elements nested more than " + std::to_string(kMaxXmlDepth) + " deep");
+    }
+  }
+}
+
 // The joint graph read straight from the XML, checked before urdfdom sees it: urdfdom keeps one parent of a link
 // with two silently, and on a loop it fails with "no root" and leaks the cyclic model it built. Returns quietly
 // when the XML does not parse (urdfdom reports that).
@@ -442,6 +482,7 @@ static void check_joint_graph(const std::string& xml, const std::string& file) {
 }
 
 RobotModel parse_urdf(const std::string& xml, const std::string& file, const UrdfLoadOptions& options) {
+  check_nesting_depth(xml, file);
   check_joint_graph(xml, file);
   std::vector<std::string> messages;
   const urdf::ModelInterfaceSharedPtr urdf_model = parse_with_messages(xml, messages);

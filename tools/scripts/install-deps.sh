@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # Installs graspsim's build and test dependencies on Debian 12 (idempotent; run as root or with sudo).
+#   install-deps.sh           build and test (the README's commands)
+#   install-deps.sh --fuzz    also clang and libFuzzer's runtime, for tools/scripts/fuzz.sh
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
@@ -11,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-scipy
 )
+[ "${1:-}" = --fuzz ] && packages+=(clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

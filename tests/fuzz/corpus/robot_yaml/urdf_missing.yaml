@@ -1,0 +1,2 @@
+name: r
+urdf: no_such_robot.urdf
