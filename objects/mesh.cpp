@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <unordered_map>
 
@@ -91,6 +92,21 @@ double signed_volume(const TriangleMesh& mesh) {
   return six_v / 6.0;
 }
 
+// assimp 5.2's PLY reader never returns on a header without "end_header" (it waits for more input at the end of
+// the file). A PLY file (by its "ply" magic line) must therefore show that line within its first megabyte.
+void check_ply_header(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line) || (line != "ply" && line != "ply\r")) return;  // not PLY: assimp decides
+  std::size_t read = line.size();
+  while (read < (1u << 20) && std::getline(in, line)) {
+    read += line.size() + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line == "end_header") return;
+  }
+  throw InputError(path, "malformed PLY: the header has no 'end_header' line");
+}
+
 }  // namespace
 
 TriangleMesh load_mesh(const std::string& path, const Eigen::Vector3d& scale) {
@@ -99,6 +115,8 @@ TriangleMesh load_mesh(const std::string& path, const Eigen::Vector3d& scale) {
   reject_folder(path);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "mesh file not found");
+
+  check_ply_header(path);
 
   Assimp::Importer importer;
   // Only positions matter: drop everything that costs time or splits vertices.
