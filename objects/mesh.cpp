@@ -5,6 +5,7 @@
 
 #include <array>
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -92,12 +93,19 @@ double signed_volume(const TriangleMesh& mesh) {
   return six_v / 6.0;
 }
 
-// assimp 5.2's PLY reader never returns on a header without "end_header" (it waits for more input at the end of
-// the file). A PLY file (by its "ply" magic line) must therefore show that line within its first megabyte.
+// assimp 5.2's PLY reader never returns on some malformed headers (without "end_header", or after a first line
+// that only starts with "ply": it waits for more input at the end of the file). It reads files named .ply and
+// files whose text starts with "ply"; those must open with the line "ply" and show "end_header" within their
+// first megabyte.
 void check_ply_header(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
-  if (!std::getline(in, line) || (line != "ply" && line != "ply\r")) return;  // not PLY: assimp decides
+  std::getline(in, line);
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension != ".ply" && !line.starts_with("ply")) return;  // not PLY: assimp decides
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line != "ply") throw InputError(path, "malformed PLY: the first line must be 'ply'", 1);
   std::size_t read = line.size();
   while (read < (1u << 20) && std::getline(in, line)) {
     read += line.size() + 1;
