@@ -137,9 +137,17 @@ TriangleMesh load_mesh(const std::string& path, const Eigen::Vector3d& scale) {
   // convention; ROS tools (rviz, Gazebo) read the coordinates as written, and real robot files rely on that (the
   // Barrett WAM's visuals say Y_UP yet their coordinates match its Z-up collision STLs).
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  // Validation first: assimp's other steps trust the indices a reader produced, and crash on a truncated file.
-  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate |
-                                                     aiProcess_RemoveComponent | aiProcess_JoinIdenticalVertices);
+  // Validation first, then the other steps, which trust what the reader produced: they crash on out-of-range
+  // indices (a truncated file) and abort on faces without vertices, which validation lets through.
+  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+  if (scene == nullptr || scene->mRootNode == nullptr)
+    throw InputError(path, std::string("cannot read mesh: ") + importer.GetErrorString());
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+    for (unsigned f = 0; f < scene->mMeshes[m]->mNumFaces; ++f)
+      if (scene->mMeshes[m]->mFaces[f].mNumIndices == 0)
+        throw InputError(path, "malformed mesh file: face " + std::to_string(f) + " has no vertices");
+  scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_RemoveComponent |
+                                       aiProcess_JoinIdenticalVertices);
   if (scene == nullptr || scene->mRootNode == nullptr)
     throw InputError(path, std::string("cannot read mesh: ") + importer.GetErrorString());
 
