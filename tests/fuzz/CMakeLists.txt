@@ -18,6 +18,11 @@ foreach(target IN LISTS GRASPSIM_FUZZ_TARGETS)
     add_test(NAME fuzz_replay_${target}
              COMMAND fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}
                      ${PROJECT_SOURCE_DIR}/tests/cli/bad_inputs/${format})
+    if(GRASPSIM_SANITIZE)
+      # Leaks inside third-party libraries on malformed input (assimp's) are not ours.
+      set_tests_properties(fuzz_replay_${target} PROPERTIES
+        ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan_suppressions.txt")
+    endif()
   endif()
   # The smallest library that holds the parser (a fuzz build compiles only what its targets need).
   if(target MATCHES "^(mesh_|object_)")

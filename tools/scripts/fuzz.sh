@@ -32,14 +32,14 @@ for target in "${targets[@]}"; do
   log="$build/fuzz_$target.log"
   format=${target%_json}; format=${format%_yaml}; format=${format%_obj}; format=${format%_stl}; format=${format%_ply}
   # Seeds: the stored corpus and the bad-input battery of the same format (libFuzzer adds to the first folder
-  # only). Leaks inside third-party libraries are suppressed (tests/lsan.supp), ours are findings.
+  # only). Leaks inside third-party libraries are suppressed (tests/lsan_suppressions.txt), ours are findings.
   # assimp leaks on most malformed meshes; with leak checks on, libFuzzer then scans the heap after every such
   # run (suppressed or not), a hundred times slower. Mesh targets run without them (the ASan replay in test.sh
   # still checks for leaks).
   leaks=1
   case "$target" in mesh_*) leaks=0 ;; esac
   set +e
-  LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp" \
+  LSAN_OPTIONS="suppressions=$PWD/tests/lsan_suppressions.txt" \
     "$build/tests/fuzz/fuzz_$target" "$corpus" "tests/fuzz/corpus/$target" "tests/cli/bad_inputs/$format" \
     -runs="$runs" -max_total_time="$seconds" -max_len=16384 -detect_leaks="$leaks" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$crashes/" >"$log" 2>&1

@@ -23,7 +23,7 @@ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Release -DGRASPSIM_WERROR=ON -DG
   -DGRASPSIM_BUILD_BENCHMARKS=OFF
 cmake --build build-sanitize -j"$(nproc)" --target "${sanitized_targets[@]}"
 # halt_on_error: a report fails the test even where the program would go on; leaks are reported too, but for
-# those inside third-party libraries (tests/lsan.supp: assimp on malformed meshes).
+# those inside third-party libraries (tests/lsan_suppressions.txt: assimp on malformed meshes).
 ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-  LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp" ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)" --timeout 900 -R "$sanitized_tests"
+  LSAN_OPTIONS="suppressions=$PWD/tests/lsan_suppressions.txt" ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)" --timeout 900 -R "$sanitized_tests"
 echo "sanitizer build and tests: $(( $(date +%s) - started )) s"
