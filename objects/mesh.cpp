@@ -5,9 +5,11 @@
 
 #include <array>
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <unordered_map>
 
@@ -58,10 +60,13 @@ class MeshBuilder {
   std::unordered_map<PositionKey, int, PositionHash> index_;
 };
 
+// Walks the node tree. Every index is checked: a malformed file can reach here with indices assimp did not
+// validate (its PLY reader keeps out-of-range face indices).
 void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, const Vector3d& scale,
-             MeshBuilder& builder) {
+             const std::string& path, MeshBuilder& builder) {
   const aiMatrix4x4 transform = parent * node.mTransformation;
   for (unsigned m = 0; m < node.mNumMeshes; ++m) {
+    if (node.mMeshes[m] >= scene.mNumMeshes) throw InputError(path, "malformed mesh file: a node names a missing mesh");
     const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
     std::vector<int> index(mesh.mNumVertices);
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
@@ -71,10 +76,14 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines carry no surface
+      for (unsigned k = 0; k < 3; ++k)
+        if (face.mIndices[k] >= mesh.mNumVertices)
+          throw InputError(path, "malformed mesh file: face " + std::to_string(f) + " refers to vertex " +
+                                     std::to_string(face.mIndices[k]) + " of " + std::to_string(mesh.mNumVertices));
       builder.add_triangle(index[face.mIndices[0]], index[face.mIndices[1]], index[face.mIndices[2]]);
     }
   }
-  for (unsigned c = 0; c < node.mNumChildren; ++c) collect(scene, *node.mChildren[c], transform, scale, builder);
+  for (unsigned c = 0; c < node.mNumChildren; ++c) collect(scene, *node.mChildren[c], transform, scale, path, builder);
 }
 
 double signed_volume(const TriangleMesh& mesh) {
@@ -82,6 +91,28 @@ double signed_volume(const TriangleMesh& mesh) {
   for (const Vector3i& t : mesh.triangles)
     six_v += mesh.vertices[t[0]].dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]]));
   return six_v / 6.0;
+}
+
+// assimp 5.2's PLY reader never returns on some malformed headers (without "end_header", or after a first line
+// that only starts with "ply": it waits for more input at the end of the file). It reads files named .ply and
+// files whose text starts with "ply"; those must open with the line "ply" and show "end_header" within their
+// first megabyte.
+void check_ply_header(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::getline(in, line);
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension != ".ply" && !line.starts_with("ply")) return;  // not PLY: assimp decides
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line != "ply") throw InputError(path, "malformed PLY: the first line must be 'ply'", 1);
+  std::size_t read = line.size();
+  while (read < (1u << 20) && std::getline(in, line)) {
+    read += line.size() + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line == "end_header") return;
+  }
+  throw InputError(path, "malformed PLY: the header has no 'end_header' line");
 }
 
 }  // namespace
@@ -92,6 +123,8 @@ TriangleMesh load_mesh(const std::string& path, const Eigen::Vector3d& scale) {
   reject_folder(path);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "mesh file not found");
+
+  check_ply_header(path);
 
   Assimp::Importer importer;
   // Only positions matter: drop everything that costs time or splits vertices.
@@ -104,14 +137,23 @@ TriangleMesh load_mesh(const std::string& path, const Eigen::Vector3d& scale) {
   // convention; ROS tools (rviz, Gazebo) read the coordinates as written, and real robot files rely on that (the
   // Barrett WAM's visuals say Y_UP yet their coordinates match its Z-up collision STLs).
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_RemoveComponent | aiProcess_JoinIdenticalVertices);
+  // Validation first, then the other steps, which trust what the reader produced: they crash on out-of-range
+  // indices (a truncated file) and abort on faces without vertices, which validation lets through.
+  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+  if (scene == nullptr || scene->mRootNode == nullptr)
+    throw InputError(path, std::string("cannot read mesh: ") + importer.GetErrorString());
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+    for (unsigned f = 0; f < scene->mMeshes[m]->mNumFaces; ++f)
+      if (scene->mMeshes[m]->mFaces[f].mNumIndices == 0)
+        throw InputError(path, "malformed mesh file: face " + std::to_string(f) + " has no vertices");
+  scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_RemoveComponent |
+                                       aiProcess_JoinIdenticalVertices);
   if (scene == nullptr || scene->mRootNode == nullptr)
     throw InputError(path, std::string("cannot read mesh: ") + importer.GetErrorString());
 
   MeshBuilder builder;
   // Node transforms apply (a COLLADA file's <unit> is one: assimp folds it into the root node).
-  collect(*scene, *scene->mRootNode, aiMatrix4x4(), scale, builder);
+  collect(*scene, *scene->mRootNode, aiMatrix4x4(), scale, path, builder);
   TriangleMesh mesh = builder.take();
   mesh.source = path;
   if (mesh.triangles.empty()) throw InputError(path, "mesh holds no triangles");

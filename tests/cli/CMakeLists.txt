@@ -37,3 +37,6 @@ endif()
 add_test(NAME regression_suite
          COMMAND sh -c "d=$(mktemp -d); \"$0\" run \"$1\" --out $d/run; s=$?; rm -rf $d; exit $s"
                  $<TARGET_FILE:graspsim> ${PROJECT_SOURCE_DIR}/scenarios/regression)
+# The bad-input battery (tests/cli/bad_inputs/<format>/): one test per file, status 2 and the file named.
+graspsim_add_test(test_cli_bad_inputs SOURCES test_cli_bad_inputs.cpp)
+add_dependencies(test_cli_bad_inputs graspsim)
