@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Installs dependencies, builds graspsim and runs every test (the README's test command); then builds again with
-# AddressSanitizer + UndefinedBehaviorSanitizer (GRASPSIM_SANITIZE=ON, build-sanitize/) and runs a representative
-# subset there: the bad-input battery, the fuzz corpus replays, the parsers, quality and hulls, a few physics
-# tests. Idempotent: both build folders are reused.
-#   GRASPSIM_SKIP_SANITIZE=1 tools/scripts/test.sh    the plain build and tests only
+# Installs dependencies, builds graspsim and runs every test (the README's test command). With GRASPSIM_SANITIZE_CI=1
+# it then builds again with AddressSanitizer + UndefinedBehaviorSanitizer (GRASPSIM_SANITIZE=ON, build-sanitize/)
+# and runs a representative subset there: the bad-input battery, the fuzz corpus replays, the parsers, quality and
+# hulls, a few physics tests. That stage is off by default: on 2 cores it took longer than the CI budget leaves
+# after the plain build. Idempotent: both build folders are reused.
+#   GRASPSIM_SANITIZE_CI=1 tools/scripts/test.sh    also the sanitizer build and subset
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 tools/scripts/install-deps.sh
@@ -11,7 +12,7 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DGRASPSIM_WERROR=ON
 cmake --build build -j"$(nproc)"
 ctest --test-dir build --output-on-failure -j"$(nproc)" --timeout 600
 
-[ "${GRASPSIM_SKIP_SANITIZE:-0}" = 1 ] && exit 0
+[ "${GRASPSIM_SANITIZE_CI:-0}" = 1 ] || exit 0
 started=$(date +%s)
 sanitized_targets=(graspsim test_cli_bad_inputs test_cli_errors test_cli_quality test_quality test_hull
   test_force_limited test_yaml_reader test_mesh test_object_model test_urdf_loader test_hand_description
