@@ -128,6 +128,17 @@ std::string check_hand(const CheckContext& context, const PoseProblem& p, const 
     if (z < options.floor_z_W - options.max_penetration_m)
       reason = "table: " + model.links[link].name + " " + mm(options.floor_z_W - z) + " below the table top";
   }
+  // Informative: how near the links that plan no contact come to the object.
+  for (const LinkSample& sample : *context.fine) {
+    if (!p.kept_clear(sample.link)) continue;
+    const Eigen::Vector3d p_W = X[sample.link] * sample.p_L;
+    if ((p_W - context.object->center_W()).norm() > context.object->radius() + 0.01) continue;
+    const double d = context.object->signed_distance(p_W);
+    if (d < g.unplanned_clearance_m) {
+      g.unplanned_clearance_m = d;
+      g.closest_unplanned_link = model.links[sample.link].name;
+    }
+  }
   // 4. the hand against itself (fingers crossing, a finger folded into the palm)
   g.self_collision_m =
       self_collision_depth(model, hand.links, *context.fine, *context.fine_groups, X, &g.self_collision_links);

@@ -22,6 +22,24 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// Per RobotModel link: the hand's links that plan no contact in p: all but the tip links of the fingers with a
+// contact and the palm when it has one, each with the links fixed to it (a pad on a fingertip is part of it).
+std::vector<bool> unplanned_links(const HandChain& hand, const PoseProblem& p) {
+  const RobotModel& model = hand.desc->model;
+  std::vector<bool> planned(model.links.size(), false);
+  for (const FingerTarget& t : p.fingers) planned[static_cast<std::size_t>(hand.desc->fingers[t.finger].tip_link)] = true;
+  if (!p.palm_contacts.empty()) planned[static_cast<std::size_t>(hand.palm)] = true;
+  std::vector<bool> out(model.links.size(), false);
+  for (int link : hand.links) {
+    int rigid = link;  // the link this one is welded to: up through fixed joints
+    while (!planned[static_cast<std::size_t>(rigid)] && model.links[rigid].parent_joint >= 0 &&
+           model.joints[model.links[rigid].parent_joint].type == JointType::fixed)
+      rigid = model.joints[model.links[rigid].parent_joint].parent_link;
+    out[static_cast<std::size_t>(link)] = !planned[static_cast<std::size_t>(rigid)];
+  }
+  return out;
+}
+
 // Pre-grasp: the palm backed off along the approach (the palm normal at the grasp), the fingers opened; and the
 // deepest the opened hand sinks into the object along that line (informative).
 void set_pre_grasp(const CheckContext& context, GraspPose& g) {
@@ -185,7 +203,7 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, GraspType grasp_type, s
   int thumb_contact = -1;
   PoseProblem problem = make_pose_problem(hand, contacts, &thumb_contact);
   problem.weights = {options.normal_weight_m, options.posture_weight_m, options.penetration_weight,
-                     options.max_penetration_m};
+                     options.max_penetration_m, options.unplanned_clearance_m};
   problem.floor_z = options.floor_z_W;
   const PosedObjectDistance geo(object, X_WO);
   problem.object = &geo;
@@ -198,7 +216,8 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, GraspType grasp_type, s
   const std::vector<PalmOrientation> orientations =
       palm_orientations(problem, thumb_contact, grasp_type, options.floor_z_W);
   const std::vector<PoseState> seeds = seed_states(problem, orientations, layout, q_preshape, options.max_seeds);
-  const std::vector<PoseProblem> problems = assign_fingers(problem, seeds, layout);
+  std::vector<PoseProblem> problems = assign_fingers(problem, seeds, layout);
+  for (PoseProblem& p : problems) p.keep_clear = unplanned_links(hand, p);
 
   // ---- stage 1: contacts only
   std::vector<PoseState> solved(seeds.size());

@@ -61,6 +61,10 @@ struct GraspPoseOptions {
   double normal_weight_m = 0.01;      // least-squares weight of a unit normal difference, in metres
   double posture_weight_m = 0.0005;   // pull of the hand joints toward the seed, metres per radian
   double penetration_weight = 3.0;    // stage 2: residual per metre of depth of a link sample inside the object
+  // Stage 2: links that plan no contact (the proximal finger links, the palm of a pinch) are kept this far from
+  // the object (on primitives; meshes give no distance outside), so that they do not reach it first when the
+  // fingers close and take the squeeze meant for the pads.
+  double unplanned_clearance_m = 0.003;
   int max_iterations = 150;           // per seed (stage 1); stage 2 uses a third of it
   int max_seeds = 12;                 // palm orientations x 2 finger starts; refined in order of stage-1 cost until
                                       // one passes every check
@@ -110,6 +114,10 @@ struct GraspPose {
   double self_collision_m = 0.0;      // deepest hand link sample inside another hand link (not parent-child) [m]
   std::string self_collision_links;   // "A inside B" for that sample
   double approach_penetration_m = 0.0;  // same for the opened hand along the full approach line (informative)
+  // Nearest a link planning no contact comes to the object at the grasp [m] (negative: inside; +inf when nothing
+  // is measurable: a mesh object gives only depths), and that link's name.
+  double unplanned_clearance_m = std::numeric_limits<double>::infinity();
+  std::string closest_unplanned_link;
   bool arm_solved = false;            // arm IK converged (always false without an arm or when not asked)
   double arm_position_error_m = 0.0, arm_orientation_error_rad = 0.0;
   double cost = 0.0;                  // final least-squares cost of the chosen seed

@@ -23,15 +23,15 @@ std::vector<int> PoseProblem::active_samples(const Eigen::Isometry3d& X_WP, cons
   std::vector<int> active;
   if (!samples) return active;
   const auto X = hand_poses(*hand, q, X_WP);
-  const double margin = 0.003 - dead_zone();
   for (const SampleGroup& grp : *groups) {
+    const double margin = 0.003 + (kept_clear(grp.link) ? weights.unplanned_clearance_m : -dead_zone());
     const Eigen::Vector3d c = X[grp.link] * grp.center_L;
-    const bool near_object = (c - object->center_W()).norm() <= grp.radius + object->radius() + 0.003;
+    const bool near_object = (c - object->center_W()).norm() <= grp.radius + object->radius() + margin;
     const bool near_floor = c.z() - grp.radius <= floor_z + 0.003;
     if (!near_object && !near_floor) continue;
     for (std::size_t i = grp.begin; i < grp.end; ++i) {
       const Eigen::Vector3d p = X[grp.link] * (*samples)[i].p_L;
-      const bool in_sphere = (p - object->center_W()).squaredNorm() <= std::pow(object->radius() + 0.003, 2);
+      const bool in_sphere = (p - object->center_W()).squaredNorm() <= std::pow(object->radius() + margin, 2);
       if ((in_sphere && object->signed_distance(p) < margin) || p.z() - floor_z < margin)
         active.push_back(static_cast<int>(i));
     }
@@ -39,10 +39,18 @@ std::vector<int> PoseProblem::active_samples(const Eigen::Isometry3d& X_WP, cons
   return active;
 }
 
-double PoseProblem::sample_penalty(const Eigen::Vector3d& p) const {
-  double depth = object->depth(p);
-  depth = std::max(depth, floor_z - p.z());
-  return weights.penetration_weight * std::max(0.0, depth - dead_zone());
+double PoseProblem::sample_penalty(const Eigen::Vector3d& p, int link) const {
+  const double below_floor = floor_z - p.z() - dead_zone();
+  double excess = 0.0;
+  if (kept_clear(link) && weights.unplanned_clearance_m > 0.0) {
+    const bool near = (p - object->center_W()).squaredNorm() <=
+                      std::pow(object->radius() + weights.unplanned_clearance_m, 2);
+    const double distance = near ? object->signed_distance(p) : kInf;  // +inf outside a mesh
+    excess = std::isfinite(distance) ? weights.unplanned_clearance_m - distance : 0.0;
+  } else {
+    excess = object->depth(p) - dead_zone();
+  }
+  return weights.penetration_weight * std::max({0.0, excess, below_floor});
 }
 
 Eigen::VectorXd PoseProblem::residual(const Eigen::Isometry3d& X_WP, const Eigen::VectorXd& q,
@@ -88,16 +96,17 @@ Eigen::VectorXd PoseProblem::residual(const Eigen::Isometry3d& X_WP, const Eigen
   for (std::size_t i = 0; i < hand->free_q.size(); ++i, ++k)
     r[k] = weights.posture_weight_m * (q[hand->free_q[i]] - q_ref[hand->free_q[i]]);
   if (samples && active) {
-    for (int i : *active) r[k++] = sample_penalty(X[(*samples)[i].link] * (*samples)[i].p_L);
+    for (int i : *active) r[k++] = sample_penalty(X[(*samples)[i].link] * (*samples)[i].p_L, (*samples)[i].link);
   } else if (samples) {
     for (const SampleGroup& grp : *groups) {
       const Eigen::Vector3d c = X[grp.link] * grp.center_L;
-      const bool near_object = (c - object->center_W()).norm() <= grp.radius + object->radius();
+      const double reach = kept_clear(grp.link) ? weights.unplanned_clearance_m : 0.0;
+      const bool near_object = (c - object->center_W()).norm() <= grp.radius + object->radius() + reach;
       const bool near_floor = c.z() - grp.radius <= floor_z;
       for (std::size_t i = grp.begin; i < grp.end; ++i, ++k) {
         r[k] = 0.0;
         if (!near_object && !near_floor) continue;
-        r[k] = sample_penalty(X[grp.link] * (*samples)[i].p_L);
+        r[k] = sample_penalty(X[grp.link] * (*samples)[i].p_L, grp.link);
       }
     }
   }

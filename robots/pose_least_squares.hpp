@@ -6,7 +6,9 @@
 // normal_weight_m * (pad outward normal - n_W); with palm contacts 6 rows (the gap of the palm contact highest
 // above the patch plane, the contacts' centroid outside the patch in ex and ey, normal_weight_m * (palm normal -
 // mean contact normal)); per free joint posture_weight_m * (q - q_ref); with link samples (stage 2) one row per
-// sample, penetration_weight * (depth in the object or below floor_z, minus a dead zone of max_penetration_m / 4).
+// sample, penetration_weight * (depth in the object or below floor_z, minus a dead zone of max_penetration_m / 4);
+// a sample of a link that is to stay clear (keep_clear) is penalised from unplanned_clearance_m outside the object
+// on (on a primitive; a mesh gives no distance outside, so there only its depth counts).
 // Frames: W world, P palm link. Contact normals n_W point into the object.
 #include <Eigen/Geometry>
 #include <limits>
@@ -38,6 +40,7 @@ struct LeastSquaresWeights {
   double posture_weight_m = 0.0005;
   double penetration_weight = 3.0;
   double max_penetration_m = 0.002;  // sets the dead zone of the sample rows
+  double unplanned_clearance_m = 0.0;  // see GraspPoseOptions
 };
 
 struct PoseProblem {
@@ -51,6 +54,9 @@ struct PoseProblem {
   double floor_z = -std::numeric_limits<double>::infinity();
   Eigen::VectorXd q_ref;                            // posture reference (the seed)
   LeastSquaresWeights weights;
+  // Per RobotModel link: the link plans no contact (a proximal finger link, the palm of a pinch), so its samples
+  // keep weights.unplanned_clearance_m from the object. Empty: none.
+  std::vector<bool> keep_clear;
 
   // Rows of the residual: all, or with the sample rows restricted to `active`.
   int size(const std::vector<int>* active = nullptr) const;
@@ -60,8 +66,11 @@ struct PoseProblem {
   Eigen::VectorXd residual(const Eigen::Isometry3d& X_WP, const Eigen::VectorXd& q,
                            const std::vector<int>* active = nullptr) const;
 
+  bool kept_clear(int link) const { return !keep_clear.empty() && keep_clear[static_cast<std::size_t>(link)]; }
+
  private:
-  double sample_penalty(const Eigen::Vector3d& p_W) const;
+  double sample_penalty(const Eigen::Vector3d& p_W, int link) const;
+
 };
 
 // Finger targets and palm contacts of the contacts (in order). thumb_contact gets the thumb's contact index (-1:

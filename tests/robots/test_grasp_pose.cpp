@@ -211,6 +211,41 @@ TEST(GraspPose, MostPlannerLikePinchesOfASmallBoxAreFeasible) {
   EXPECT_GE(feasible, n - 1);
 }
 
+TEST(GraspPose, LinksThatPlanNoContactKeepTheirClearanceFromTheObject) {
+  // Pinches of a tall, 7 cm wide box (a cereal box) 4-7 cm below its top, as the planner draws them: the proximal
+  // links pass over the top edge. With the clearance none of them (nor the palm) comes nearer than most of it, as
+  // they would otherwise take the squeeze meant for the pads; without it they are only kept out of the object.
+  const RobotDescription& d = robot();
+  const double half = 0.035, top = 0.1;
+  const ObjectModel box = make_primitive_object(Primitive::box(Eigen::Vector3d(0.08, half, top)), "box");
+  const TablePlacement table;
+  const Eigen::Isometry3d X_WO = place_object_on_table(box, table);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> spacing(0.02, 0.05), depth(0.04, 0.075);
+  double nearest_with = 1.0, nearest_without = 1.0;
+  int compared = 0;
+  for (int i = 0; i < 6; ++i) {
+    const auto contacts = box_pinch(half, spacing(rng), top - depth(rng));
+    GraspPoseOptions with;
+    with.floor_z_W = table.table_top_z;
+    GraspPoseOptions without = with;
+    without.unplanned_clearance_m = 0.0;
+    const GraspPose a = solve_grasp_pose(d, GraspType::pinch, contacts, box, X_WO, with);
+    const GraspPose b = solve_grasp_pose(d, GraspType::pinch, contacts, box, X_WO, without);
+    if (!a.feasible || !b.feasible) continue;
+    ++compared;
+    EXPECT_LE(a.max_residual_m, 0.002);
+    EXPECT_TRUE(std::isfinite(a.unplanned_clearance_m));  // a primitive, links near it: distances are known
+    EXPECT_FALSE(a.closest_unplanned_link.empty());
+    EXPECT_EQ(a.closest_unplanned_link.find("pad"), std::string::npos) << "a pad is part of its fingertip";
+    nearest_with = std::min(nearest_with, a.unplanned_clearance_m);
+    nearest_without = std::min(nearest_without, b.unplanned_clearance_m);
+  }
+  ASSERT_GE(compared, 4);
+  EXPECT_GE(nearest_with, 0.5 * GraspPoseOptions{}.unplanned_clearance_m);
+  EXPECT_LT(nearest_without, nearest_with);
+}
+
 TEST(GraspPose, HandOnlyModeNeedsOnlyThePalmPose) {
   const RobotDescription& d = robot();
   const ObjectModel box = make_primitive_object(Primitive::box(Eigen::Vector3d(0.03, 0.03, 0.03)), "box");
