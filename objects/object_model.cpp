@@ -118,7 +118,7 @@ class ObjectFileReader {
     } else {
       const YAML::Node m = root["mesh"];
       y_.require_map(m, "mesh");
-      y_.allow_keys(m, {"path", "scale", "virtual_primitive", "collision"}, "mesh");
+      y_.allow_keys(m, {"path", "scale", "virtual_primitive", "collision", "pose"}, "mesh");
       const YAML::Node path_node = y_.required(m, "path", "mesh");
       const Vector3d scale = m["scale"] ? this->scale(m["scale"], "mesh.scale") : Vector3d::Ones();
       std::optional<PrimitiveKind> forced;
@@ -129,7 +129,15 @@ class ObjectFileReader {
       }
       CollisionShape collision = CollisionShape::automatic;
       if (const YAML::Node c = m["collision"]) collision = collision_shape(c, "mesh.collision");
-      auto mesh = std::make_shared<const TriangleMesh>(load_mesh(existing_file(path_node, "mesh.path"), scale));
+      // The mesh file's frame in the object frame (a scan's registration): applied to the mesh and the collision mesh.
+      const bool posed = static_cast<bool>(m["pose"]);
+      const Eigen::Isometry3d X_OM = posed ? pose(m["pose"]) : Eigen::Isometry3d::Identity();
+      auto placed = [&](TriangleMesh mesh) {
+        if (posed)
+          for (Vector3d& v : mesh.vertices) v = X_OM * v;
+        return std::make_shared<const TriangleMesh>(std::move(mesh));
+      };
+      auto mesh = placed(load_mesh(existing_file(path_node, "mesh.path"), scale));
       object = make_mesh_object(std::move(mesh), name, forced);
       object.collision = collision;
       // A separate collision mesh (e.g. convex pieces that ship with the object), by default at the mesh's scale.
@@ -137,13 +145,15 @@ class ObjectFileReader {
         y_.require_map(c, "collision");
         y_.allow_keys(c, {"path", "scale", "type"}, "collision");
         const Vector3d collision_scale = c["scale"] ? this->scale(c["scale"], "collision.scale") : scale;
-        object.collision_mesh = std::make_shared<const TriangleMesh>(
-            load_mesh(existing_file(y_.required(c, "path", "collision"), "collision.path"), collision_scale));
+        object.collision_mesh =
+            placed(load_mesh(existing_file(y_.required(c, "path", "collision"), "collision.path"), collision_scale));
         if (c["type"]) object.collision = collision_shape(c["type"], "collision.type");
       }
       if (const YAML::Node v = root["visual"]) {
         y_.require_map(v, "visual");
         y_.allow_keys(v, {"path"}, "visual");
+        // A display mesh is drawn as its file gives it: it would stand apart from a posed mesh.
+        if (posed) y_.fail(v, "'visual' cannot go with 'mesh.pose' (the display mesh is drawn in its file's frame)");
         object.visual_mesh_path = existing_file(y_.required(v, "path", "visual"), "visual.path");
       }
     }

@@ -48,7 +48,10 @@ struct ObjectModel {
 //   mesh: {path: mug.stl, scale: 0.001}   # instead of primitive; path relative to the YAML file; scale scalar
 //                                         # or [sx, sy, sz]; optional virtual_primitive: cylinder;
 //                                         # optional collision: auto | convex_hull | decomposition |
-//                                         # convex_pieces (CollisionShape)
+//                                         # convex_pieces (CollisionShape); optional pose: {xyz, rpy}, the
+//                                         # mesh file's frame in the object frame (a scan's registration, as a
+//                                         # URDF <origin>: p_O = xyz + R(rpy) p_file), applied after the scale
+//                                         # to the mesh and the collision mesh (not allowed with `visual`)
 //   collision: {path: pieces.stl, scale: 0.001, type: convex_pieces}   # mesh objects: a separate collision
 //                                         # mesh (scale: default the mesh's; type: as mesh.collision)
 //   visual: {path: textured.obj}          # mesh objects: a mesh for display only

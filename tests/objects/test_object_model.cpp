@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -152,6 +155,72 @@ TEST(ObjectModel, LoadsASeparateCollisionMeshAndAVisualMesh) {
   const InputError e = load_error(bad);
   EXPECT_NE(e.detail().find("not found"), std::string::npos) << e.what();
   EXPECT_EQ(e.line(), 2);
+}
+
+TEST(ObjectModel, APosedMeshIsRegisteredIntoTheObjectFrame) {
+  // A 4 x 6 x 8 cm box written turned and moved, as a scanner gives it; mesh.pose (the file's frame in the object
+  // frame) turns it back: its faces are level again, its extents along the object axes are the box's.
+  const Eigen::Matrix3d R_file = (Eigen::AngleAxisd(0.4, Vector3d::UnitZ()) * Eigen::AngleAxisd(-0.3, Vector3d::UnitY()) *
+                                  Eigen::AngleAxisd(0.5, Vector3d::UnitX()))
+                                     .toRotationMatrix();
+  const Vector3d offset(0.07, -0.05, 0.03);
+  const TriangleMesh box = primitive_mesh(Primitive::box(Vector3d(0.02, 0.03, 0.04)));
+  std::string obj;
+  char line[128];
+  for (const Vector3d& v : box.vertices) {
+    const Vector3d q = R_file * v + offset;
+    std::snprintf(line, sizeof line, "v %.12f %.12f %.12f\n", q.x(), q.y(), q.z());
+    obj += line;
+  }
+  for (const auto& t : box.triangles)
+    obj += "f " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " + std::to_string(t[2] + 1) + "\n";
+  write_file("posed/scan.obj", obj);
+  write_file("posed/scan_collision.obj", obj);
+  const Vector3d rpy = R_file.transpose().eulerAngles(2, 1, 0).reverse();  // URDF rpy: R = Rz(y) Ry(p) Rx(r)
+  char yaml[256];
+  std::snprintf(yaml, sizeof yaml, "mesh: {path: scan.obj, pose: {rpy: [%.15f, %.15f, %.15f]}}\n"
+                "collision: {path: scan_collision.obj}\n", rpy.x(), rpy.y(), rpy.z());
+  const ObjectModel o = load_object(write_file("posed/scan.yaml", yaml));
+  for (const auto& mesh : {o.mesh, o.collision_mesh}) {
+    ASSERT_TRUE(mesh);
+    Eigen::AlignedBox3d bounds;
+    for (const Vector3d& v : mesh->vertices) bounds.extend(v);
+    // (assimp reads single precision: micrometre-level agreement)
+    EXPECT_LT((bounds.sizes() - Vector3d(0.04, 0.06, 0.08)).norm(), 1e-6) << bounds.sizes().transpose();
+    // Only the rotation is undone: the origin stays off the object's centre, by the offset turned back.
+    EXPECT_LT((bounds.center() - R_file.transpose() * offset).norm(), 1e-6) << bounds.center().transpose();
+  }
+  EXPECT_EQ(o.virtual_primitive.primitive.kind, PrimitiveKind::box);
+  // A display mesh is drawn in its own file's frame, so it cannot go with a pose.
+  const InputError e = load_error(write_file("posed/visual.yaml", "mesh: {path: scan.obj, pose: {xyz: [0, 0, 1]}}\n"
+                                                                  "visual: {path: scan.obj}\n"));
+  EXPECT_NE(e.detail().find("'visual' cannot go with 'mesh.pose'"), std::string::npos) << e.what();
+  EXPECT_EQ(e.line(), 2);
+}
+
+TEST(ObjectModel, TheShippedObjectSetStandsUprightAndFitsTheHand) {
+  // objects/examples/set (tools/objectgen/make_objects.py): tilted, off-centre meshes registered upright by their
+  // pose; each fits the kind its shape suggests, with its axis vertical and no grasped width over 9 cm (the palm).
+  const struct {
+    const char* name;
+    PrimitiveKind kind;
+  } kCases[] = {{"cup", PrimitiveKind::cylinder}, {"mug", PrimitiveKind::box},       {"flask", PrimitiveKind::cone},
+                {"bottle", PrimitiveKind::cylinder}, {"ball", PrimitiveKind::sphere}, {"box", PrimitiveKind::box},
+                {"cone", PrimitiveKind::cone},   {"vase", PrimitiveKind::cylinder},  {"blob", PrimitiveKind::sphere},
+                {"pear", PrimitiveKind::cone}};
+  const fs::path dir = fs::path(GRASPSIM_SOURCE_DIR) / "objects/examples/set";
+  for (const auto& c : kCases) {
+    SCOPED_TRACE(c.name);
+    const ObjectModel o = load_object((dir / (std::string(c.name) + ".yaml")).string());
+    ASSERT_TRUE(o.mesh);
+    EXPECT_EQ(o.virtual_primitive.primitive.kind, c.kind);
+    EXPECT_GT(o.virtual_primitive.primitive.pose.linear().col(2).z(), 1.0 - 1e-6);  // the fitted axis is vertical
+    Eigen::AlignedBox3d bounds;
+    for (const Vector3d& v : o.mesh->vertices) bounds.extend(v);
+    EXPECT_LE(std::min(bounds.sizes().x(), bounds.sizes().y()), 0.09 + 1e-5);
+    EXPECT_GT(bounds.center().head<2>().norm(), 0.005);  // the frame's origin is off the object's centre
+    EXPECT_LT(o.mesh->triangles.size(), 5000u);
+  }
 }
 
 TEST(ObjectModel, BadInputGivesFileLineAndReason) {
