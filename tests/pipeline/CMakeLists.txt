@@ -1,5 +1,6 @@
 # Unit tests of the pipeline library (tools/pipeline/): one file per source file.
 graspsim_add_test(test_pipeline_scenario SOURCES test_scenario.cpp LIBS graspsim::pipeline)
+graspsim_add_test(test_pipeline_contact_sets SOURCES test_contact_sets.cpp LIBS graspsim::pipeline)
 graspsim_add_test(test_pipeline_trial_start SOURCES test_trial_start.cpp LIBS graspsim::pipeline)
 graspsim_add_test(test_pipeline_statistics SOURCES test_statistics.cpp LIBS graspsim::pipeline)
 graspsim_add_test(test_pipeline_default_robot SOURCES test_default_robot.cpp LIBS graspsim::pipeline)

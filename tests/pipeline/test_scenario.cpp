@@ -254,6 +254,39 @@ TEST(Scenario, BadNewKeysNameFileLineAndKey) {
   EXPECT_EQ(error_of("object: box.yaml\nmin_j: .nan\n").substr(0, file.size() + 3), file + ":2:");
 }
 
+TEST(Scenario, ContactSetsAndTheirExpectationsAreRead) {
+  const Scenario s = load_scenario(write(
+      "object: box.yaml\ncontact_sets:\n"
+      "  - name: a\n    contacts: [{position: [0.1, 0, 0], normal: [-2, 0, 0]}, {position: [-0.1, 0, 0], normal: [1, 0, 0]}]\n"
+      "  - name: b\n    contacts: [{position: [0, 0.1, 0], normal: [0, -1, 0]}]\n"
+      "expect: {force_closure: {a: true, b: false}, j_order: [b, a]}\n"));
+  ASSERT_EQ(s.contact_sets.size(), 2u);
+  EXPECT_EQ(s.contact_sets[0].name, "a");
+  ASSERT_EQ(s.contact_sets[0].contacts.size(), 2u);
+  EXPECT_EQ(s.contact_sets[0].contacts[0].position, Eigen::Vector3d(0.1, 0, 0));
+  EXPECT_EQ(s.contact_sets[0].contacts[0].normal, Eigen::Vector3d(-1, 0, 0));  // normalised
+  ASSERT_EQ(s.expect.force_closure.size(), 2u);
+  EXPECT_EQ(s.expect.force_closure[1], std::make_pair(std::string("b"), false));
+  EXPECT_EQ(s.expect.J_order, (std::vector<std::string>{"b", "a"}));
+  EXPECT_FALSE(s.expect.empty());
+}
+
+TEST(Scenario, BadContactSetsNameFileLineAndKey) {
+  const std::string file = (scratch() / "scenario.yaml").string();
+  const std::string one = "contact_sets:\n  - name: a\n    contacts: [{position: [0, 0, 0], normal: [1, 0, 0]}]\n";
+  EXPECT_EQ(error_of("object: box.yaml\ncontact_sets: []\n"), file + ":2: 'contact_sets' must be a non-empty list");
+  EXPECT_EQ(error_of("object: box.yaml\n" + one + "  - name: a\n    contacts: [{position: [0, 0, 0], normal: [1, 0, 0]}]\n"),
+            file + ":5: contact set 'a' is named twice");
+  EXPECT_EQ(error_of("object: box.yaml\ncontact_sets:\n  - name: a\n    contacts: [{position: [0, 0, 0], normal: [0, 0, 0]}]\n"),
+            file + ":4: 'normal' must not be zero");
+  EXPECT_EQ(error_of("object: box.yaml\ncontact_sets:\n  - name: a\n    contacts: [{position: [0, 0, 0], nrm: [1, 0, 0]}]\n"),
+            file + ":4: unknown key 'nrm' in a contact (allowed: position normal)");
+  EXPECT_EQ(error_of("object: box.yaml\n" + one + "expect: {force_closure: {z: true}}\n"),
+            file + ":5: 'expect.force_closure' names no contact set 'z'");
+  EXPECT_EQ(error_of("object: box.yaml\n" + one + "expect: {j_order: [a]}\n"),
+            file + ":5: 'expect.j_order' must list at least two contact-set names");
+}
+
 TEST(Scenario, IsScenarioFile) {
   EXPECT_TRUE(is_scenario_file(write("object: box.yaml\n")));
   EXPECT_FALSE(is_scenario_file(write("primitive: {type: sphere, radius: 0.03}\n", "ball.yaml")));

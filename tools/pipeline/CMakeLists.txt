@@ -5,6 +5,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 add_library(graspsim_pipeline
   json_io.cpp
   scenario.cpp
+  contact_sets.cpp
   default_robot.cpp
   robot_grasp.cpp
   trial_start.cpp

@@ -206,6 +206,8 @@ std::vector<Check> check_expectations(const ValidateRun& run) {
     checks.push_back({"held " + std::string(to_string(type)) + (want_held ? " true" : " false"), passed,
                       std::to_string(held) + " of " + std::to_string(trials) + " force-closure trial(s) held"});
   }
+  for (ContactSetCheck& c : check_contact_sets(e, run.contact_sets))
+    checks.push_back({std::move(c.what), c.passed, std::move(c.detail)});
   if (e.agreement) {
     const std::optional<double> rate = run.statistics.agreement_rate();
     checks.push_back({"agreement " + json(*e.agreement).dump(), rate && *rate >= *e.agreement,
@@ -262,7 +264,7 @@ BatchReport summarize(const std::vector<BatchScenario>& scenarios, const Records
     view.trials_wall_s = r.wall_s;
     view.jobs = jobs;
     std::vector<Check> checks;
-    if (r.planned == 0)
+    if (r.planned == 0 && full.contact_sets.empty())
       r.problems.push_back("no trial ran: the planner gave no grasp the robot can make (" +
                            std::to_string(full.plan.infeasible.size()) + " infeasible, listed in summary.json)");
     else if (!r.complete() && !report.partial)

@@ -1,5 +1,6 @@
 #include "pipeline/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -53,7 +54,7 @@ Scenario load_scenario(const std::string& path) {
   r.require_map(root, "a scenario file");
   r.allow_keys(root, {"name", "object", "robot", "mode", "grasps", "seed", "rejected_fraction", "friction", "types",
                       "grasps_per_type", "placement", "physics", "test", "description", "trials", "min_j", "taxonomy",
-                      "scene", "expect"},
+                      "scene", "expect", "contact_sets"},
                "the scenario");
   if (!root["object"]) throw InputError(path, "the scenario names no 'object'");
   if (root["name"]) s.name = r.string(root["name"], "name");
@@ -115,7 +116,7 @@ Scenario load_scenario(const std::string& path) {
   }
   if (const YAML::Node e = root["expect"]) {
     r.require_map(e, "'expect'");
-    r.allow_keys(e, {"found", "min_j", "held", "agreement"}, "expect");
+    r.allow_keys(e, {"found", "min_j", "held", "agreement", "force_closure", "j_order"}, "expect");
     auto type_of = [&](const YAML::Node& n, const std::string& key) {
       const std::string name = r.string(n, key);
       const std::optional<GraspType> type = grasp_type_from_string(name);
@@ -131,12 +132,53 @@ Scenario load_scenario(const std::string& path) {
       if (!h.IsMap()) r.fail(h, "'expect.held' must map grasp types to true or false");
       for (const auto& kv : h) s.expect.held.emplace_back(type_of(kv.first, "expect.held"), r.boolean(kv.second, "expect.held"));
     }
+    if (const YAML::Node f = e["force_closure"]) {
+      if (!f.IsMap()) r.fail(f, "'expect.force_closure' must map contact-set names to true or false");
+      for (const auto& kv : f)
+        s.expect.force_closure.emplace_back(r.string(kv.first, "expect.force_closure"),
+                                            r.boolean(kv.second, "expect.force_closure"));
+    }
+    if (const YAML::Node o = e["j_order"]) {
+      if (!o.IsSequence() || o.size() < 2) r.fail(o, "'expect.j_order' must list at least two contact-set names");
+      for (const auto& n : o) s.expect.J_order.push_back(r.string(n, "expect.j_order"));
+    }
     if (e["agreement"]) {
       s.expect.agreement = r.number(e["agreement"], "expect.agreement");
       if (!(*s.expect.agreement >= 0.0 && *s.expect.agreement <= 1.0))
         r.fail(e["agreement"], "'expect.agreement' must be in [0, 1]");
     }
   }
+  if (const YAML::Node sets = root["contact_sets"]) {
+    if (!sets.IsSequence() || sets.size() == 0) r.fail(sets, "'contact_sets' must be a non-empty list");
+    for (const auto& set : sets) {
+      r.require_map(set, "a contact set");
+      r.allow_keys(set, {"name", "contacts"}, "contact_sets");
+      ContactSet cs;
+      cs.name = r.string(r.required(set, "name", "a contact set"), "name");
+      for (const ContactSet& other : s.contact_sets)
+        if (other.name == cs.name) r.fail(set["name"], "contact set '" + cs.name + "' is named twice");
+      const YAML::Node contacts = r.required(set, "contacts", "a contact set");
+      if (!contacts.IsSequence() || contacts.size() == 0) r.fail(contacts, "'contacts' must be a non-empty list");
+      for (const auto& c : contacts) {
+        r.require_map(c, "a contact");
+        r.allow_keys(c, {"position", "normal"}, "a contact");
+        Contact contact;
+        contact.position = r.vector<3>(r.required(c, "position", "a contact"), "'position'");
+        const Eigen::Vector3d n = r.vector<3>(r.required(c, "normal", "a contact"), "'normal'");
+        if (!(n.norm() > 1e-12)) r.fail(c["normal"], "'normal' must not be zero");
+        contact.normal = n.normalized();
+        cs.contacts.push_back(contact);
+      }
+      s.contact_sets.push_back(std::move(cs));
+    }
+  }
+  auto names_a_set = [&](const std::string& name) {
+    return std::any_of(s.contact_sets.begin(), s.contact_sets.end(), [&](const ContactSet& c) { return c.name == name; });
+  };
+  for (const auto& [name, fc] : s.expect.force_closure)
+    if (!names_a_set(name)) r.fail(root["expect"]["force_closure"], "'expect.force_closure' names no contact set '" + name + "'");
+  for (const std::string& name : s.expect.J_order)
+    if (!names_a_set(name)) r.fail(root["expect"]["j_order"], "'expect.j_order' names no contact set '" + name + "'");
   if (const YAML::Node p = root["placement"]) {
     r.allow_keys(p, {"object_xy", "table_top_z"}, "placement");
     if (p["object_xy"]) s.object_xy_W = r.vector<2>(p["object_xy"], "'object_xy'");

@@ -21,6 +21,11 @@
 //   min_j: 0.1                    # planner J threshold (plan --min-j)
 //   taxonomy: my_taxonomy.yaml    # default: the built-in one (plan --taxonomy)
 //   expect: {found: [pinch], min_j: 0.5, held: {pinch: true}, agreement: 0.6}   # regression checks
+//   contact_sets:                 # fixed contacts instead of planned grasps (paper Table 1): each set's force
+//     - name: balanced            # closure and J by the planner's functions, no physics, no trials
+//       contacts: [{position: [0.035, 0, 0], normal: [-1, 0, 0]}, ...]   # object frame, normals into the object
+//   expect: {force_closure: {balanced: true}, j_order: [marginal, balanced]}   # checks of the contact sets:
+//                                 # j_order: force closure each, J strictly increasing along the list
 //   physics: {time_step: 0.002, solver_iterations: 20, gravity: 9.81, friction_anchors: true,
 //             lock_spread_joints: true, base_tracking_gain: 0.5,
 //             collider: {max_hull_vertices: 64, max_hulls: 8, decomposition_triangles: 400, concavity: 100}}
@@ -57,7 +62,18 @@ struct Expectations {
   std::vector<std::pair<GraspType, bool>> held;  // true: every compared force-closure trial of the type held;
                                                  // false: none did (either needs one such trial)
   std::optional<double> agreement;  // the agreement rate is at least this
-  bool empty() const { return found.empty() && !min_J && held.empty() && !agreement; }
+  // Of the contact sets (by name): force closure or not; J increasing along j_order (each force closure).
+  std::vector<std::pair<std::string, bool>> force_closure;
+  std::vector<std::string> J_order;
+  bool empty() const {
+    return found.empty() && !min_J && held.empty() && !agreement && force_closure.empty() && J_order.empty();
+  }
+};
+
+// A fixed set of contacts to judge (a scenario's `contact_sets`), in the object frame.
+struct ContactSet {
+  std::string name;
+  std::vector<Contact> contacts;  // friction: the scenario's, else the object's
 };
 
 struct Scenario {
@@ -88,6 +104,7 @@ struct Scenario {
   TrialSettings trial;
   GripPolicy grip;  // test.grip and test.torque_lever
   Expectations expect;
+  std::vector<ContactSet> contact_sets;  // non-empty: a fixed-contact scenario (no planning, no trials)
 };
 
 // Whether a YAML file is a scenario (a top-level map with an `object` key) rather than an object file.

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/contact_sets.hpp"
 #include "pipeline/execution.hpp"
 #include "pipeline/progress.hpp"
 #include "pipeline/scenario.hpp"
@@ -54,6 +55,7 @@ struct ValidateRun {
   TrialSettings test;          // the scenario's
   double pre_grasp_distance_m = 0.0;  // the grasp pose solver's pre-grasp back-off (a grasp's own may be shorter)
   ValidatePlan plan;
+  std::vector<ContactSetQuality> contact_sets;  // a fixed-contact scenario's sets (its plan has no trials)
   ObjectCollider collider;      // how the object's collider was made (no pieces), for the summary
   std::vector<TrialRun> runs;  // one per plan.trials entry, same order
   std::vector<ExecutionReport> execution;  // one per plan.trials entry, same order
@@ -73,7 +75,8 @@ struct ValidateRun {
   std::vector<std::vector<std::string>> snapshots;  // with snapshot_dir: per trial, its files relative to that folder
 };
 
-// Loads, plans, solves and runs. Throws InputError on bad input (before any trial runs). progress (optional)
+// Loads, plans, solves and runs. Throws InputError on bad input (before any trial runs), and for a fixed-contact
+// scenario (nothing to simulate: run_batch judges those). progress (optional)
 // hears of each trial as it ends.
 ValidateRun run_validate(const ValidateRequest& request, Progress* progress = nullptr);
 

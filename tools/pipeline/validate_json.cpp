@@ -216,6 +216,7 @@ json trial_json(const ValidateRun& run, std::size_t i) {
       {"predicted",
        {{"force_closure", fc}, {"J", optional_number(t.quality.J)}, {"J_unbounded", t.quality.J_unbounded},
         {"epsilon", optional_number(t.quality.epsilon)}, {"contacts", contacts_json(t.candidate.contacts)},
+        {"resamples", t.candidate.trials - 1},  // perturbations since the last fresh sample (paper Fig. 10)
         {"min_resisted_scale", number_or_null(t.grip.min_resisted_scale)},
         {"resisted_scale", load_scales_json(t.grip.loads, t.grip.resisted_scale)},
         {"grip_normal_force_n", numbers(t.grip.contact_normal_force_n)},
@@ -358,7 +359,7 @@ json summary_json(const ValidateRun& run, double wall_s) {
   json j_success = bins_json(stats.by_J);
   j_success.push_back({{"J_unbounded", true}, {"trials", stats.J_unbounded.trials}, {"held", stats.J_unbounded.held},
                        {"success_rate", optional_rate(stats.J_unbounded.success_rate())}});
-  return {
+  json summary = {
       {"scenario", sc.name},
       {"scenario_file", sc.file},
       {"object", run.object_name},
@@ -402,6 +403,8 @@ json summary_json(const ValidateRun& run, double wall_s) {
       {"collider", collider_json(run.collider, sc.physics.collider)},
       {"test", trial_settings_json(run.test, run.pre_grasp_distance_m)},
       {"grip", grip_policy_json(run.grip)}};
+  if (!run.contact_sets.empty()) summary["contact_sets"] = contact_sets_json(run.contact_sets);
+  return summary;
 }
 
 }  // namespace graspsim::pipeline
