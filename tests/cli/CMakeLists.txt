@@ -30,6 +30,14 @@ if(GRASPSIM_PYTHON3)
   add_test(NAME force_limited_reference
            COMMAND sh -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \"$0\" \"$1\" generate --count 200 --seed 3 --force-limited --out $d/cases.json; \"$2\" quality $d/cases.json --out $d/ours.json; \"$0\" \"$1\" reference $d/cases.json --out $d/ref.json; \"$0\" \"$1\" compare $d/ours.json $d/ref.json"
                    ${GRASPSIM_PYTHON3} ${reference} $<TARGET_FILE:graspsim>)
+  # The extended YCB suite's fast part (tools/scripts/ycb_suite.py: the whole suite is `make` without --objects):
+  # generated scenarios over two YCB objects, arm and floating hand, through graspsim run; every trial must close
+  # the hand on the object without a physics failure. Skipped (77) when the test data is absent.
+  set(ycb_suite ${PROJECT_SOURCE_DIR}/tools/scripts/ycb_suite.py)
+  add_test(NAME ycb_suite_fast
+           COMMAND sh -c "d=$(mktemp -d); trap 'rm -rf $d' EXIT; \"$0\" \"$1\" make \"$2\" $d/suite --quick --objects 005_tomato_soup_can,056_tennis_ball || exit $?; \"$3\" run $d/suite --out $d/run --jobs 2 && \"$0\" \"$1\" check $d/run"
+                   ${GRASPSIM_PYTHON3} ${ycb_suite} ${GRASPSIM_TESTDATA_DIR} $<TARGET_FILE:graspsim>)
+  set_tests_properties(ycb_suite_fast PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
 # The regression suite (scenarios/regression: short runs with expectations) through graspsim run: a change to the
