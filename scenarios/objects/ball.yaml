@@ -5,3 +5,5 @@ object: ../../objects/examples/set/ball.yaml
 mode: arm
 grasps: 3
 seed: 1
+# Regression checks (graspsim run): the spherical grasp is found and every force-closure one holds.
+expect: {found: [spherical], min_j: 5.0, held: {spherical: true}}

@@ -5,3 +5,4 @@ object: ../../objects/examples/set/bottle.yaml
 mode: arm
 grasps: 3
 seed: 1
+expect: {found: [pinch], min_j: 2.0}   # regression checks (graspsim run)

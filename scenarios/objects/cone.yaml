@@ -5,3 +5,4 @@ object: ../../objects/examples/set/cone.yaml
 mode: arm
 grasps: 3
 seed: 1
+expect: {found: [spherical], min_j: 0.3}   # regression checks (graspsim run)

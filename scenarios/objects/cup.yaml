@@ -5,3 +5,5 @@ object: ../../objects/examples/set/cup.yaml
 mode: arm
 grasps: 3
 seed: 1
+# Regression checks (graspsim run): pinches on the cup's wall are found and hold.
+expect: {found: [pinch], min_j: 1.5, held: {pinch: true}}

@@ -5,3 +5,4 @@ object: ../../objects/examples/set/flask.yaml
 mode: arm
 grasps: 3
 seed: 1
+expect: {found: [spherical], min_j: 30.0}   # regression checks (graspsim run)

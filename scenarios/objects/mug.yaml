@@ -5,3 +5,4 @@ object: ../../objects/examples/set/mug.yaml
 mode: arm
 grasps: 3
 seed: 1
+expect: {found: [pinch], min_j: 2.5}   # regression checks (graspsim run)

@@ -5,3 +5,4 @@ object: ../../objects/examples/set/pear.yaml
 mode: arm
 grasps: 3
 seed: 1
+expect: {found: [spherical], min_j: 4.0}   # regression checks (graspsim run)

@@ -5,3 +5,5 @@ object: ../../objects/examples/set/vase.yaml
 mode: arm
 grasps: 3
 seed: 1
+# Regression checks (graspsim run): spherical and palm-supported grasps are found and hold.
+expect: {found: [spherical, palm_supported_pinch], min_j: 10.0, held: {spherical: true, palm_supported_pinch: true}}

@@ -7,3 +7,5 @@ grasps: 9
 grasps_per_type: true
 seed: 1
 types: [pinch, thumb_supported_pinch]
+# Regression checks (graspsim run): both of Fig. 7's types are found.
+expect: {found: [pinch, thumb_supported_pinch], min_j: 2.0}

@@ -6,3 +6,6 @@ mode: arm
 grasps: 9
 grasps_per_type: true
 seed: 1
+# Regression checks (graspsim run): every type is found; the spherical and palm-supported grasps hold (Fig. 8).
+expect: {found: [pinch, thumb_supported_pinch, spherical, palm_supported_pinch], min_j: 5.0,
+         held: {spherical: true, palm_supported_pinch: true}}

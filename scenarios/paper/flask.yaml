@@ -6,3 +6,5 @@ mode: arm
 grasps: 9
 grasps_per_type: true
 seed: 1
+# Regression checks (graspsim run): spherical grasps are found; on the 20-degree cone at mu 0.5 none holds.
+expect: {found: [spherical], min_j: 0.3, held: {spherical: false}}
