@@ -65,11 +65,16 @@ void write_png(const std::string& path, const Image& image) {
   if (!file) throw InputError(path, "cannot write the PNG: " + std::string(std::strerror(errno)));
   std::string why = encode_png(file, image, rows);
   if (std::fclose(file) != 0 && why.empty()) why = std::strerror(errno);
+  replace_with_temporary(temporary, path, why, "PNG");
+}
+
+void replace_with_temporary(const std::string& temporary, const std::string& path, const std::string& why,
+                            const std::string& what) {
   std::error_code ec;
   if (why.empty()) std::filesystem::rename(temporary, path, ec);
   if (!why.empty() || ec) {
     std::remove(temporary.c_str());
-    throw InputError(path, "cannot write the PNG: " + (why.empty() ? ec.message() : why));
+    throw InputError(path, "cannot write the " + what + ": " + (why.empty() ? ec.message() : why));
   }
 }
 

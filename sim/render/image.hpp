@@ -28,6 +28,11 @@ void check_image_size(int width, int height, const std::string& what = "image si
 // Writes the image as an 8-bit RGBA PNG, atomically (a temporary file renamed into place, so an existing file is
 // replaced only by a complete one). Throws InputError(path, ...) when it cannot be written.
 void write_png(const std::string& path, const Image& image);
+// The last step of an atomic write: renames the finished `temporary` file onto `path`; when `why` is not empty (the
+// write failed) or the rename fails, removes the temporary file and throws InputError(path, "cannot write the
+// <what>: ...").
+void replace_with_temporary(const std::string& temporary, const std::string& path, const std::string& why,
+                            const std::string& what);
 // Reads a PNG (any colour type, converted to 8-bit RGBA). Throws InputError(path, ...) on a missing or bad file.
 Image read_png(const std::string& path);
 

@@ -1,16 +1,23 @@
-// graspsim validate --report: every picture and scene the report references exists and decodes, the page's tags
-// balance, and headless Chromium draws it, the 3-D view included.
+// graspsim validate --report --animate: every picture, scene and animation the report references exists and
+// decodes, the animations last as long as their trials, trials beyond the hand's strength show their planned
+// grasp framed orange, the records do not change with pictures, the page's tags balance, and headless Chromium
+// draws it, the 3-D view included; an unwritable output is refused before any work.
 #include <gtest/gtest.h>
-#include <tiny_gltf.h>
 #include <unistd.h>
 
+#include <array>
+#include <chrono>
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <regex>
-#include <set>
+#include <sstream>
 #include <string>
+#include <vector>
 
+#include "report_checks.hpp"
+#include "sim/render/animation.hpp"
 #include "sim/render/image.hpp"
 #include "support/command.hpp"
 
@@ -18,87 +25,122 @@ namespace {
 
 namespace fs = std::filesystem;
 using graspsim::test::read_file;
+using nlohmann::json;
+
+std::vector<json> records_of(const fs::path& file) {
+  std::vector<json> records;
+  std::istringstream in(read_file(file));
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) records.push_back(json::parse(line));
+  return records;
+}
 
 class ValidateReport : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new fs::path(fs::temp_directory_path() / ("graspsim_validate_report_" + std::to_string(::getpid())));
-    fs::remove_all(*dir_);
+    root_ = new fs::path(fs::temp_directory_path() / ("graspsim_validate_report_" + std::to_string(::getpid())));
+    fs::remove_all(*root_);
     const std::string scenario = std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/regression/box_floating.yaml";
-    status_ = graspsim::test::run_graspsim("validate " + scenario + " --jobs 2 --report --out " + dir_->string(),
-                                           *dir_ / "streams").status;
+    status_ = graspsim::test::run_graspsim("validate " + scenario + " --jobs 2 --report --animate --out " + dir().string(),
+                                           *root_ / "streams").status;
+    plain_status_ = graspsim::test::run_graspsim("validate " + scenario + " --jobs 2 --out " + (*root_ / "plain").string(),
+                                                 *root_ / "streams").status;
   }
   static void TearDownTestSuite() {
-    fs::remove_all(*dir_);
-    delete dir_;
+    fs::remove_all(*root_);
+    delete root_;
   }
-  // The report's data: report/data.js is "window.GRASPSIM_REPORT = {...};".
-  static nlohmann::json data() {
-    const std::string js = read_file(*dir_ / "report" / "data.js");
-    const auto begin = js.find('{'), end = js.rfind('}');
-    return nlohmann::json::parse(js.substr(begin, end - begin + 1));
-  }
-  static fs::path* dir_;
-  static int status_;
+  static fs::path dir() { return *root_ / "report"; }
+  static fs::path* root_;
+  static int status_, plain_status_;
 };
-fs::path* ValidateReport::dir_ = nullptr;
+fs::path* ValidateReport::root_ = nullptr;
 int ValidateReport::status_ = -1;
+int ValidateReport::plain_status_ = -1;
 
-TEST_F(ValidateReport, EveryReferencedPictureAndSceneExistsAndDecodes) {
+TEST_F(ValidateReport, EveryReferencedPictureSceneAndAnimationExistsAndDecodes) {
   ASSERT_EQ(status_, 0);
-  const nlohmann::json d = data();
-  ASSERT_EQ(d["trials"].size(), d["pictures"].size());
-  EXPECT_EQ(d["summary"], nlohmann::json::parse(read_file(*dir_ / "summary.json")));  // the figures are summary.json's
-  int pictures = 0;
-  for (const auto& files : d["pictures"])
-    for (const std::string f : files) {
-      ASSERT_TRUE(fs::exists(*dir_ / f)) << f;
-      if (f.ends_with(".png")) {
-        EXPECT_GT(graspsim::read_png((*dir_ / f).string()).width, 0) << f;
-        ++pictures;
-      } else {
-        tinygltf::Model model;
-        tinygltf::TinyGLTF loader;
-        std::string error, warning;
-        EXPECT_TRUE(loader.LoadBinaryFromFile(&model, &error, &warning, (*dir_ / f).string())) << f << ": " << error;
-        EXPECT_GT(model.meshes.size(), 10u) << f;  // robot links, object, table, contacts
-      }
-    }
-  // Trials beyond the hand's strength are not simulated: they have no key frames.
+  const json d = graspsim::test::report_data(dir());
+  ASSERT_EQ(d["sections"].size(), 1u);
+  EXPECT_EQ(d["sections"][0]["summary"], json::parse(read_file(dir() / "summary.json")));  // summary.json's figures
+  const graspsim::test::ReportCounts n = graspsim::test::check_report_files(dir());
   int simulated = 0;
-  for (const auto& t : d["trials"]) simulated += t["outcome"] != "beyond_hand_strength";
-  EXPECT_GE(pictures, 3 * simulated);
-  for (const auto& scene : d["scenes"]) {
-    if (!scene.is_null()) {
-      EXPECT_TRUE(fs::exists(*dir_ / scene.get<std::string>())) << scene;
+  for (const auto& t : d["sections"][0]["trials"]) simulated += t["outcome"] != "beyond_hand_strength";
+  EXPECT_EQ(n.trials, 3);
+  // Key frames of each simulated trial (pre-grasp, closed and at least the end or drop); one planner view each
+  // for the others.
+  EXPECT_GE(n.pictures, 3 * simulated + (n.trials - simulated));
+  EXPECT_EQ(n.scenes, n.trials);
+  EXPECT_EQ(n.animations, simulated);
+}
+
+TEST_F(ValidateReport, AnimationsLastAsLongAsTheirTrialsAtTwentyFramesPerSecond) {
+  ASSERT_EQ(status_, 0);
+  const std::vector<json> records = records_of(dir() / "results.jsonl");
+  int checked = 0;
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const fs::path file = dir() / "trials" / std::to_string(i) / "animation.webp";
+    if (records[i]["outcome"] == "beyond_hand_strength") {
+      EXPECT_FALSE(fs::exists(file)) << "a trial that was not simulated has no animation";
+      continue;
+    }
+    const graspsim::DecodedAnimation a = graspsim::read_webp_animation(file.string());
+    EXPECT_EQ(a.width, 320);
+    EXPECT_EQ(a.height, 240);
+    const double sim_ms = 1e3 * records[i]["sim_time_s"].get<double>();
+    ASSERT_GT(sim_ms, 500.0);
+    // One frame per 50 ms of simulated time (the encoder merges frames that do not change).
+    EXPECT_LE(a.frames.size(), std::size_t(sim_ms / 50.0) + 1);
+    EXPECT_GE(a.frames.size(), std::size_t(sim_ms / 50.0 / 2.0));
+    EXPECT_NEAR(a.end_times_ms.back(), sim_ms, 60.0);
+    EXPECT_GT(graspsim::differing_pixel_fraction(a.frames.front(), a.frames.back(), 30), 0.01) << "nothing moved";
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
+}
+
+TEST_F(ValidateReport, RecordsAreTheSameWithAndWithoutPicturesWallTimesAside) {
+  ASSERT_EQ(status_, 0);
+  ASSERT_EQ(plain_status_, 0);
+  EXPECT_FALSE(fs::exists(*root_ / "plain" / "trials"));
+  std::vector<json> drawn = records_of(dir() / "results.jsonl"), plain = records_of(*root_ / "plain" / "results.jsonl");
+  ASSERT_EQ(drawn.size(), plain.size());
+  for (std::size_t i = 0; i < drawn.size(); ++i) {
+    drawn[i].erase("wall_time_s");
+    plain[i].erase("wall_time_s");
+    EXPECT_EQ(drawn[i].dump(), plain[i].dump()) << "trial " << i;
+  }
+}
+
+TEST_F(ValidateReport, PicturesAreFramedInTheOutcomeColourAndBeyondStrengthShowsThePlannedGrasp) {
+  ASSERT_EQ(status_, 0);
+  const std::vector<json> records = records_of(dir() / "results.jsonl");
+  // held green, dropped red, beyond the hand's strength orange (sim/render/README.md)
+  const std::map<std::string, std::array<int, 3>> colour{
+      {"held", {26, 179, 51}}, {"dropped", {217, 26, 26}}, {"beyond_hand_strength", {242, 140, 13}}};
+  int beyond = 0;
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const std::string outcome = records[i]["outcome"];
+    const fs::path folder = dir() / "trials" / std::to_string(i);
+    const fs::path first = outcome == "beyond_hand_strength" ? folder / "1_planned.png" : folder / "1_pre_grasp.png";
+    ASSERT_TRUE(fs::exists(first)) << first;
+    if (outcome == "beyond_hand_strength") {
+      ++beyond;
+      EXPECT_TRUE(fs::exists(folder / "planned.glb"));
+    }
+    if (!colour.count(outcome)) continue;
+    const graspsim::Image image = graspsim::read_png(first.string());
+    for (const auto& [x, y] : {std::pair{0, 0}, std::pair{image.width - 1, image.height / 2}}) {
+      const auto p = image.pixel(x, y);
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c], colour.at(outcome)[c], 3) << first << " channel " << c;
     }
   }
-  for (const char* library : {"chart.min.js", "three.min.js", "GLTFLoader.js", "OrbitControls.js"})
-    EXPECT_TRUE(fs::exists(*dir_ / "report" / library)) << library;
-  // Every local file the page itself names exists.
-  const std::string html = read_file(*dir_ / "index.html");
-  const std::regex source("src=\"([^\"]+)\"");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), source); it != std::sregex_iterator(); ++it)
-    EXPECT_TRUE(fs::exists(*dir_ / (*it)[1].str())) << (*it)[1].str();
+  EXPECT_GT(beyond, 0) << "the fixture should have a trial beyond the hand's strength";
 }
 
 TEST_F(ValidateReport, PageIsHtmlWhoseTagsBalance) {
   ASSERT_EQ(status_, 0);
-  std::string html = read_file(*dir_ / "index.html");
-  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
-  // Scripts and styles are not markup.
-  html = std::regex_replace(html, std::regex("<(script|style)[^>]*>[\\s\\S]*?</\\1>"), "");
-  std::map<std::string, int> open;
-  const std::set<std::string> empty{"meta", "img", "br", "link", "input", "!DOCTYPE"};
-  const std::regex tag("<(/?)([A-Za-z!][A-Za-z0-9]*)[^>]*>");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), tag); it != std::sregex_iterator(); ++it) {
-    const std::string name = (*it)[2].str();
-    if (empty.contains(name)) continue;
-    open[name] += (*it)[1].str().empty() ? 1 : -1;
-    EXPECT_GE(open[name], 0) << "closing " << name << " before opening it";
-  }
-  for (const auto& [name, count] : open) EXPECT_EQ(count, 0) << name;
-  EXPECT_EQ(open.count("html"), 1u);
+  graspsim::test::check_page_parses(dir());
 }
 
 TEST_F(ValidateReport, HeadlessChromiumDrawsThePageAndTheThreeDimensionalView) {
@@ -106,35 +148,24 @@ TEST_F(ValidateReport, HeadlessChromiumDrawsThePageAndTheThreeDimensionalView) {
 #ifndef GRASPSIM_CHROMIUM
   GTEST_SKIP() << "chromium not found when configuring (tools/scripts/install-deps.sh installs it)";
 #else
-  const fs::path shot = *dir_ / "screenshot.png";
-  const std::string command = std::string(GRASPSIM_CHROMIUM) +
-                              " --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1000,900"
-                              " --screenshot=" + shot.string() + " file://" + (*dir_ / "index.html").string() +
-                              " >/dev/null 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0);
-  const graspsim::Image image = graspsim::read_png(shot.string());
-  ASSERT_EQ(image.width, 1000);
-  std::set<std::uint32_t> colours;
-  int viewer = 0, x0 = image.width, x1 = -1, y0 = image.height, y1 = -1;
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
-      const auto p = image.pixel(x, y);
-      colours.insert(std::uint32_t(p[0]) << 16 | std::uint32_t(p[1]) << 8 | p[2]);
-      if (p[0] == 0x20 && p[1] == 0x30 && p[2] == 0x40) {  // the viewer's background
-        ++viewer;
-        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
-      }
-    }
-  EXPECT_GT(colours.size(), 100u) << "the page looks blank";
-  ASSERT_GT(viewer, 20000) << "no 3-D view on the page";
-  int drawn = 0;  // pixels inside the view that are not its background: the scene
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) {
-      const auto p = image.pixel(x, y);
-      drawn += std::abs(p[0] - 0x20) + std::abs(p[1] - 0x30) + std::abs(p[2] - 0x40) > 60;
-    }
-  EXPECT_GT(drawn, (x1 - x0 + 1) * (y1 - y0 + 1) / 20) << "the 3-D view drew nothing";
+  graspsim::test::check_chromium_draws(GRASPSIM_CHROMIUM, dir());
 #endif
+}
+
+TEST(ValidateAnimate, AnUnwritableOutputIsRefusedBeforeAnyWork) {
+  const fs::path scratch = fs::temp_directory_path() / ("graspsim_validate_animate_" + std::to_string(::getpid()));
+  fs::create_directories(scratch);
+  std::ofstream(scratch / "a_file") << "not a folder";
+  const std::string scenario = std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/regression/box_floating.yaml";
+  const auto started = std::chrono::steady_clock::now();
+  const auto r = graspsim::test::run_graspsim(
+      "validate " + scenario + " --animate --out " + (scratch / "a_file" / "out").string(), scratch / "streams");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find((scratch / "a_file" / "out").string()), std::string::npos) << r.err;
+  EXPECT_LT(seconds, 5.0) << "the output should be checked before planning";
+  EXPECT_EQ(read_file(scratch / "a_file"), "not a folder");
+  fs::remove_all(scratch);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // The batch commands (pipeline/batch.hpp, pipeline/export.hpp): graspsim run PATH... and graspsim merge DIR...
-// print a table per scenario on standard output and write DIR/summary.json, each failing scenario named on
-// standard error with the reason; graspsim replay DIR --trial ID reruns one trial and compares its record;
+// print a table per scenario on standard output and write DIR/summary.json and the report DIR/index.html, each
+// failing scenario named on standard error with the reason; graspsim replay DIR --trial ID reruns one trial and compares its record;
 // graspsim export DIR --format csv|hdf5 writes the records as a table.
 #include <unistd.h>
 
@@ -33,7 +33,8 @@ int report(const pipeline::BatchReport& r, const std::string& out) {
     if (!s.input_error.empty()) std::cerr << "graspsim: scenario " << s.name << " did not run: " << s.input_error << "\n";
     for (const std::string& p : s.problems) std::cerr << "graspsim: scenario " << s.name << " failed: " << p << "\n";
   }
-  std::cerr << "graspsim: report in " << out << "/summary.json (records in " << out << "/results.jsonl)";
+  std::cerr << "graspsim: report in " << out << "/index.html (open it in a browser; figures in " << out
+            << "/summary.json, records in " << out << "/results.jsonl)";
   if (r.partial) std::cerr << "; a shard: expectations are checked by graspsim merge";
   std::cerr << "\n";
   return r.exit_status();
@@ -42,12 +43,12 @@ int report(const pipeline::BatchReport& r, const std::string& out) {
 struct RunArgs {
   pipeline::BatchRequest request;
   std::string shard;
+  bool no_snapshots = false;
 };
 
 int run_run(RunArgs& a) {
   if (!a.shard.empty()) std::tie(a.request.shard, a.request.shards) = parse_shard(a.shard);
-  if (a.request.animate)
-    std::cerr << "graspsim: warning: --animate: this build has no renderer yet; the trials run without rendering\n";
+  if (a.no_snapshots) a.request.snapshots = false;
   a.request.progress = &std::cerr;
   a.request.progress_terminal = ::isatty(STDERR_FILENO) == 1;
   return report(pipeline::run_batch(a.request), a.request.out);
@@ -64,10 +65,9 @@ struct ReplayArgs {
 };
 
 int run_replay(const ReplayArgs& a) {
-  if (a.animate)
-    std::cerr << "graspsim: warning: --animate: this build has no renderer yet; the trial runs without rendering\n";
-  const pipeline::Replay r = pipeline::replay_trial(a.dir, a.id);
+  const pipeline::Replay r = pipeline::replay_trial(a.dir, a.id, a.animate);
   nlohmann::json out = {{"id", r.id}, {"identical", r.identical}, {"record", r.rerun}};
+  if (a.animate) out["animation"] = r.animation;
   if (!r.identical) out["differences"] = nlohmann::json::diff(r.stored, r.rerun);
   write_json(out, "");
   if (!r.identical) {
@@ -100,7 +100,8 @@ void add_replay_command(CLI::App& app, CommandRunner& runner) {
   CLI::App* cmd = app.add_subcommand("replay", "Rerun one trial of a batch run and compare it with its record");
   cmd->add_option("DIR", args->dir, "the run's --out folder")->required();
   cmd->add_option("--trial", args->id, "trial id, <scenario>/<index> (the record's \"id\")")->required();
-  cmd->add_flag("--animate", args->animate, "render the trial (not available in this build yet)");
+  cmd->add_flag("--animate", args->animate,
+                "also draw the rerun as DIR/trials/<scenario>/<trial>/animation.webp (animated WebP)");
   cmd->callback([args, &runner] { runner = [args] { return run_replay(*args); }; });
 }
 
@@ -124,7 +125,10 @@ void add_run_command(CLI::App& app, CommandRunner& runner) {
   cmd->add_option("--shard", args->shard, "run shard K of N of the suite's trials (K/N, 1 <= K <= N)");
   cmd->add_flag("--resume", r.resume, "continue the run in --out: skip trials already recorded");
   cmd->add_flag("--floating-hand", r.floating_hand, "drive the hand's base directly, no arm (every scenario)");
-  cmd->add_flag("--animate", r.animate, "render each trial (not available in this build yet)");
+  cmd->add_flag("--no-snapshots", args->no_snapshots,
+                "do not draw the trials' key frames and scenes (DIR/trials/); the report is still written");
+  cmd->add_flag("--animate", r.animate,
+                "also draw each trial as DIR/trials/<scenario>/<trial>/animation.webp (animated WebP)");
   cmd->callback([args, &runner] { runner = [args] { return run_run(*args); }; });
 }
 

@@ -21,18 +21,21 @@ struct ValidateArgs {
   std::string out;
   bool snapshots = false;
   bool report = false;
+  bool animate = false;
 };
 
 int run_validate(const ValidateArgs& a) {
   if (a.out.empty()) throw InputError("", "validate needs --out DIR");
   pipeline::check_output_folder(a.out, "--out");  // before minutes of simulation, not after
   pipeline::ValidateRequest request = a.request;
-  if (a.snapshots || a.report) request.snapshot_dir = a.out;
+  if (a.snapshots || a.report || a.animate) request.snapshot_dir = a.out;
+  request.key_frames = a.snapshots || a.report;
+  request.animate = a.animate;
   pipeline::Progress progress(std::cerr, ::isatty(STDERR_FILENO) == 1, "validate");
   const pipeline::ValidateRun run = pipeline::run_validate(request, &progress);
   for (const std::string& w : run.robot_warnings) std::cerr << "graspsim: warning: " << w << "\n";
   pipeline::write_validate_outputs(run, a.out);
-  if (a.report) pipeline::write_validate_report(run, a.out);
+  if (a.report) pipeline::write_validate_report(a.out);
   std::cout << pipeline::validate_summary_text(run);
   // The outputs are written either way; the line makes sure nobody reads a failed simulation as a result.
   if (const std::string failures = pipeline::physics_failure_summary(run); !failures.empty())
@@ -71,6 +74,8 @@ void add_validate_command(CLI::App& app, CommandRunner& runner) {
   cmd->add_option("--out", args->out, "output folder for results.jsonl and summary.json")->required();
   cmd->add_flag("--snapshots", args->snapshots,
                 "also draw every trial's key frames into DIR/trials/<trial>/ (PNG, and end.glb); results unchanged");
+  cmd->add_flag("--animate", args->animate,
+                "also draw every trial's animation as DIR/trials/<trial>/animation.webp (animated WebP); results unchanged");
   cmd->add_flag("--report", args->report,
                 "also write DIR/index.html, a self-contained report with plots, thumbnails and 3-D views (implies --snapshots)");
   cmd->callback([args, &runner] { runner = [args] { return run_validate(*args); }; });

@@ -19,7 +19,9 @@
 #include "pipeline/parallel.hpp"
 #include "pipeline/progress.hpp"
 #include "pipeline/results_file.hpp"
+#include "pipeline/trial_snapshots.hpp"
 #include "pipeline/validate_json.hpp"
+#include "pipeline/validate_report.hpp"
 
 namespace graspsim::pipeline {
 namespace {
@@ -31,6 +33,9 @@ using json = nlohmann::json;
 using TrialKey = std::pair<std::string, std::size_t>;
 
 std::string trial_id(const TrialKey& key) { return key.first + "/" + std::to_string(key.second); }
+
+// A trial's picture folder, relative to the run's folder.
+std::string trial_folder(const TrialKey& key) { return "trials/" + trial_id(key); }
 
 struct StoredRecord {
   json value;
@@ -423,6 +428,18 @@ BatchReport run_batch(const BatchRequest& a) {
     }
   }
   std::erase_if(pending, [&](const auto& p) { return !scenarios[p.first].run; });
+  // The robot's and the object's meshes for the pictures, once per scenario that runs.
+  const bool draw = a.snapshots || a.animate;
+  TrialMediaSettings media;
+  media.key_frames = a.snapshots;
+  media.animation = a.animate;
+  std::map<std::size_t, TrialDrawingContext> drawing;
+  if (draw)
+    for (const auto& p : pending)
+      if (!drawing.count(p.first)) {
+        const ValidateRun& run = *scenarios[p.first].run;
+        drawing.emplace(p.first, trial_drawing_context(*run.robot, *run.object, run.placement, run.X_WO));
+      }
 
   Progress progress(a.progress ? *a.progress : std::cerr, a.progress_terminal, "run");
   if (a.progress) progress.start(selected.size(), done_before, compared_before, agreed_before);
@@ -434,8 +451,24 @@ BatchReport run_batch(const BatchRequest& a) {
     ValidateRun& run = *scenarios[s].run;
     const TrialKey key{run.scenario.name, i};
     try {
-      TrialRun trial = run_one_trial(*run.world, run.plan.trials[i], run.test, i);
+      TrialRecorder recorder;
+      TrialInstrument instrument;
+      if (draw) instrument = [&recorder](std::size_t, TrialSettings& s) { attach_recorder(recorder, s); };
+      TrialRun trial = run_one_trial(*run.world, run.plan.trials[i], run.test, i, instrument);
+      // The pictures before the record: a run killed in between draws them again on resume.
+      std::string drawing_error;
+      if (draw) {
+        try {
+          write_trial_media((dir / trial_folder(key)).string(), run.plan.trials[i], trial, &recorder,
+                            drawing.at(s), media);
+        } catch (const std::exception& e) {
+          drawing_error = e.what();
+        }
+      }
       std::unique_lock lock(mutex);
+      if (!drawing_error.empty() && a.progress)
+        *a.progress << "graspsim: warning: the pictures of " << trial_id(key) << " failed (its record is kept): "
+                    << drawing_error << "\n";
       run.runs[i] = trial;
       const json record = batch_record(run, i);
       StoredRecord stored{record, record.dump()};
@@ -456,6 +489,7 @@ BatchReport run_batch(const BatchRequest& a) {
   BatchReport report = summarize(scenarios, records, times, manifest, jobs, seconds_since(started),
                                  static_cast<int>(pending.size() - errors.size()));
   write_outputs(dir, records, times, report);
+  write_batch_report(dir.string());
   if (!errors.empty()) throw std::runtime_error(std::to_string(errors.size()) + " trial(s) failed: " + errors.front());
   return report;
 }
@@ -486,6 +520,15 @@ BatchReport merge_batches(const std::vector<std::string>& dirs, const std::strin
     }
     for (const auto& [id, seconds] : read_wall_times(dir / "timing.jsonl", false)) times.emplace(id, seconds);
   }
+  // The shards' pictures, so that the merged report shows every trial's.
+  for (const std::string& d : dirs) {
+    std::error_code ec;
+    if (fs::equivalent(fs::path(d), out_dir, ec) || !fs::is_directory(fs::path(d) / "trials")) continue;
+    fs::create_directories(out_dir / "trials", ec);
+    fs::copy(fs::path(d) / "trials", out_dir / "trials",
+             fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
+    if (ec) throw InputError(out, "cannot copy the pictures of " + d + ": " + ec.message());
+  }
   if (!out_is_input && fs::exists(out_dir / "run.json"))
     throw InputError(out, "already holds a batch run; merge into a new folder");
   manifest->shard = manifest->shards = 1;
@@ -504,10 +547,11 @@ BatchReport merge_batches(const std::vector<std::string>& dirs, const std::strin
   if (ec) throw InputError(out, "cannot create the output folder: " + ec.message());
   write_json(manifest->to_json(), (out_dir / "run.json").string());
   write_outputs(out_dir, records, times, report);
+  write_batch_report(out_dir.string());
   return report;
 }
 
-Replay replay_trial(const std::string& dir_text, const std::string& id) {
+Replay replay_trial(const std::string& dir_text, const std::string& id, bool animate) {
   const fs::path dir(dir_text);
   if (!fs::exists(dir / "run.json")) throw InputError(dir_text, "holds no batch run (no run.json)");
   const Manifest manifest = read_manifest(dir / "run.json");
@@ -528,8 +572,22 @@ Replay replay_trial(const std::string& dir_text, const std::string& id) {
   const std::size_t i = it->first.second;
   if (run.scenario.name != it->first.first || i >= run.plan.trials.size())
     throw InputError(request.input, "no longer plans trial '" + id + "' (the scenario changed since the run)");
+  const fs::path folder = dir / trial_folder(it->first);
+  if (animate) check_output_folder(folder.string(), "the animation's folder");
   run.runs.resize(run.plan.trials.size());
-  run.runs[i] = run_one_trial(*run.world, run.plan.trials[i], run.test, i);
+  TrialRecorder recorder;
+  TrialInstrument instrument;
+  if (animate) instrument = [&recorder](std::size_t, TrialSettings& s) { attach_recorder(recorder, s); };
+  run.runs[i] = run_one_trial(*run.world, run.plan.trials[i], run.test, i, instrument);
+  if (animate) {
+    TrialMediaSettings media;
+    media.key_frames = false;
+    media.animation = true;
+    const std::vector<std::string> files =
+        write_trial_media(folder.string(), run.plan.trials[i], run.runs[i], &recorder,
+                          trial_drawing_context(*run.robot, *run.object, run.placement, run.X_WO), media);
+    if (!files.empty()) replay.animation = (folder / files.back()).string();
+  }
   replay.rerun = batch_record(run, i);
   replay.identical = replay.rerun.dump() == it->second.line;
   return replay;

@@ -12,7 +12,8 @@
 // byte-identical to one uninterrupted run; summary.json is identical apart from its `timing` keys.
 //
 // Files in DIR: run.json (the inputs: scenario files, mode, shard; a resume must match it), results.jsonl,
-// timing.jsonl ({"id", "wall_time_s"} per trial), summary.json (written at the end).
+// timing.jsonl ({"id", "wall_time_s"} per trial), summary.json and index.html with report/ (the HTML report,
+// pipeline/validate_report.hpp; both written at the end), trials/<scenario>/<trial>/ (the pictures).
 //
 // Bad input in one scenario (a missing mesh, a NaN, a negative mass, an unknown grasp type or key, a robot file
 // that does not parse) fails that scenario alone: it is reported in the summary and the others run.
@@ -34,11 +35,13 @@ struct BatchRequest {
   int shard = 1, shards = 1;        // run shard K of N
   bool resume = false;
   bool floating_hand = false;
-  // Asked to render each trial. No renderer is wired in yet (the cmd warns that it has no effect); on_trial is
-  // the hook for one: called, from the worker thread, after each trial this invocation ran and recorded, with
-  // its scenario's run (world, plan, test settings; read-only) and the trial index, so that a renderer can rerun
-  // run.plan.trials[i] in *run.world with its own observer. Null: nothing.
+  // Pictures of each trial this invocation runs, recorded from its state (never changing a result) and drawn on
+  // its worker thread into DIR/trials/<scenario>/<trial>/ before its record is appended
+  // (pipeline/trial_snapshots.hpp): the key frames and end.glb (snapshots), the animation.webp (animate).
+  bool snapshots = true;
   bool animate = false;
+  // Called, from the worker thread, after each trial this invocation ran and recorded, with its scenario's run
+  // (world, plan, test settings; read-only) and the trial index. Null: nothing.
   std::function<void(const ValidateRun&, std::size_t)> on_trial;
   std::ostream* progress = nullptr;  // where progress goes (standard error); null: none
   bool progress_terminal = false;    // redraw a bar (the stream is a terminal)
@@ -75,8 +78,8 @@ std::vector<std::string> scenario_files(const std::vector<std::string>& inputs);
 // already holds a run without --resume, or a --resume whose inputs differ from the run's.
 BatchReport run_batch(const BatchRequest& request);
 
-// Joins the shards' folders into `out` (results.jsonl, timing.jsonl, run.json and summary.json as one
-// unsharded run would have written them). Plans the scenarios again (no physics) for their summaries. Throws
+// Joins the shards' folders into `out` (results.jsonl, timing.jsonl, run.json, summary.json, the trials'
+// pictures and the report as one unsharded run would have written them). Plans the scenarios again (no physics) for their summaries. Throws
 // InputError when a folder holds no run, the runs are of different inputs, or two records of a trial differ.
 BatchReport merge_batches(const std::vector<std::string>& dirs, const std::string& out);
 
@@ -87,9 +90,11 @@ struct Replay {
   std::string id;
   nlohmann::json stored, rerun;  // the records
   bool identical = false;        // byte for byte
+  std::string animation;         // with animate: the animation written (DIR/trials/<scenario>/<trial>/animation.webp)
 };
-// Throws InputError for a folder without a run or an id it has no record of.
-Replay replay_trial(const std::string& dir, const std::string& id);
+// With animate, the rerun is also drawn as an animation into the run's folder (checked writable before any
+// work). Throws InputError for a folder without a run, an id it has no record of, or an unwritable folder.
+Replay replay_trial(const std::string& dir, const std::string& id, bool animate = false);
 
 // The per-scenario table printed at the end (scenario, planned, predicted, held, agreement, time, status).
 std::string batch_table(const BatchReport& report);

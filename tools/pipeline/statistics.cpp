@@ -12,6 +12,11 @@ std::vector<SuccessBin> epsilon_bins() {
   return {{0.0, 0.01}, {0.01, 0.03}, {0.03, 0.1}, {0.1, inf}};
 }
 
+std::vector<SuccessBin> scale_bins() {
+  const double inf = std::numeric_limits<double>::infinity();
+  return {{0.0, 0.5}, {0.5, 1.0}, {1.0, 2.0}, {2.0, 4.0}, {4.0, inf}};
+}
+
 void count(Confusion& c, bool fc, bool held) { (fc ? (held ? c.fc_held : c.fc_dropped) : (held ? c.nfc_held : c.nfc_dropped))++; }
 
 namespace {
@@ -44,6 +49,7 @@ ValidateStatistics validate_statistics(std::span<const TrialRecord> records) {
       if (r.execution_scale) a->execution.add(*r.execution_scale >= 1.0, r.held);
     }
     for (const TrialRecord::Phase& p : r.phases) s.force_limited_by_phase[p.name].add(p.predicted_scale >= 1.0, p.held);
+    add_to_bins(s.by_scale, r.predicted_scale, r.held);
     count(s.confusion, r.force_closure, r.held);
     count(s.by_type[r.type], r.force_closure, r.held);
     if (!r.force_closure) continue;

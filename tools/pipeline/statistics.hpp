@@ -69,6 +69,8 @@ struct SuccessBin {
 // The bin edges: J [0, 0.5, 1, 2, inf), epsilon [0, 0.01, 0.03, 0.1, inf).
 std::vector<SuccessBin> j_bins();
 std::vector<SuccessBin> epsilon_bins();
+// The force-limited scale's bins (the predicted min_resisted_scale): [0, 0.5, 1, 2, 4, inf).
+std::vector<SuccessBin> scale_bins();
 
 struct ValidateStatistics {
   int trials = 0;            // every trial, physics failures included
@@ -79,6 +81,8 @@ struct ValidateStatistics {
   std::vector<SuccessBin> by_J = j_bins();
   SuccessBin J_unbounded;
   std::vector<SuccessBin> by_epsilon = epsilon_bins();
+  // Every compared trial by its predicted force-limited scale.
+  std::vector<SuccessBin> by_scale = scale_bins();
   int beyond_hand_strength = 0;  // not simulated: in no matrix, bin or rate
   AgreementSet agreement;
   std::map<GraspType, AgreementSet> agreement_by_type;

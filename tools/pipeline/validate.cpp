@@ -56,8 +56,9 @@ ValidateRun run_validate(const ValidateRequest& a, Progress* progress) {
   for (std::size_t i = 0; i < run.runs.size(); ++i)
     run.execution.push_back(execution_report(run.plan.trials[i], run.runs[i].result, *run.robot, *run.world->model));
   if (!recorders.empty())
-    run.snapshots = draw_trial_snapshots(run.snapshot_dir, run.plan.trials, run.runs, recorders, *run.robot, *run.object,
-                                         run.placement);
+    run.snapshots = draw_trial_snapshots(run.snapshot_dir, run.plan.trials, run.runs, recorders,
+                                         trial_drawing_context(*run.robot, *run.object, run.placement, run.X_WO),
+                                         run.media, run.jobs);
   const std::vector<TrialRecord> records = trial_records(run.plan, run.runs, run.execution);
   run.statistics = validate_statistics(records);
   return run;
@@ -139,6 +140,8 @@ ValidateRun prepare_validate(const ValidateRequest& a, bool build_world) {
   run.object = std::make_shared<const ObjectModel>(object);
   run.placement = placement;
   run.snapshot_dir = a.snapshot_dir;
+  run.media.key_frames = a.key_frames;
+  run.media.animation = a.animate;
   run.grip = sc.grip;
   std::optional<std::filesystem::path> cache;
   if (!a.no_cache) cache = a.cache.empty() ? default_collider_cache_dir() : std::filesystem::path(a.cache);

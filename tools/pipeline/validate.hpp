@@ -18,6 +18,7 @@
 #include "pipeline/scenario.hpp"
 #include "pipeline/statistics.hpp"
 #include "pipeline/trial_runner.hpp"
+#include "pipeline/trial_snapshots.hpp"
 #include "pipeline/validate_plan.hpp"
 
 namespace graspsim::pipeline {
@@ -30,9 +31,12 @@ struct ValidateRequest {
   int jobs = 0;       // parallel worlds; <= 0: every core
   bool floating_hand = false;
   std::optional<double> rejected_fraction;
-  // Non-empty: every trial's key frames are recorded and drawn into <snapshot_dir>/trials/<trial>/ after the
-  // trials (pipeline/trial_snapshots.hpp); the results do not change.
+  // Non-empty: every trial is recorded and drawn into <snapshot_dir>/trials/<trial>/ after the trials
+  // (pipeline/trial_snapshots.hpp): its key frames (key_frames) and its animation (animate); the results do not
+  // change.
   std::string snapshot_dir;
+  bool key_frames = true;
+  bool animate = false;
   // Where object colliders are cached across runs (sim/collider.hpp); empty: default_collider_cache_dir().
   std::string cache;
   bool no_cache = false;  // build the collider, neither reading nor writing a cache
@@ -68,6 +72,7 @@ struct ValidateRun {
   std::shared_ptr<const ObjectModel> object;
   TablePlacement placement;
   std::string snapshot_dir;
+  TrialMediaSettings media;    // what is drawn into snapshot_dir
   double trials_wall_s = 0.0;  // wall-clock time of running the trials
   std::chrono::steady_clock::time_point started;  // when the run began (summary's timing.wall_s)
   std::vector<std::vector<std::string>> snapshots;  // with snapshot_dir: per trial, its files relative to that folder

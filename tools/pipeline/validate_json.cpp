@@ -391,6 +391,7 @@ json summary_json(const ValidateRun& run, double wall_s) {
       {"confusion_by_type", by_type},
       {"success_rate_by_J", j_success},
       {"success_rate_by_epsilon", bins_json(stats.by_epsilon)},
+      {"success_rate_by_force_limited_scale", bins_json(stats.by_scale)},
       {"infeasible", infeasible_json(plan.infeasible)},
       {"grasp_types", robot_types_json(plan.robot_types)},
       {"timing",

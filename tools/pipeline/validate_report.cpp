@@ -2,15 +2,19 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "objects/error.hpp"
 #include "pipeline/json_io.hpp"
+#include "pipeline/trial_snapshots.hpp"
 
 namespace graspsim::pipeline {
 namespace {
 
 namespace fs = std::filesystem;
+using json = nlohmann::json;
 
 std::string base64(const std::string& bytes) {
   static constexpr char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -40,26 +44,25 @@ constexpr const char* kPage = R"HTML(<!DOCTYPE html>
 <html lang="en">
 <head>
 <meta charset="utf-8">
-<title>graspsim validate report</title>
+<title>graspsim report</title>
 <style>
 body{font-family:sans-serif;margin:1.2em;color:#222}
 table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #ccc;padding:3px 7px;text-align:left;vertical-align:top}
 th.sortable{cursor:pointer;background:#eef}img.thumb{width:120px;margin:1px}
 #viewer{width:640px;height:400px;background:#203040;display:block}
-.charts{display:flex;flex-wrap:wrap;gap:2em}.chart{width:420px;height:260px}
-.note{color:#a33}span.frames{white-space:nowrap}
+.charts{display:flex;flex-wrap:wrap;gap:2em}.chart{width:380px;height:240px}
+.note{color:#a33}span.frames{white-space:nowrap}section.scenario{border-top:2px solid #99a;margin-top:1.5em}
+.passed{color:#185}.failed,.input_error{color:#a22}.partial{color:#a60}
+.o-held{background:#dfd}.o-dropped{background:#fdd}.o-beyond_hand_strength{background:#fec}.o-physics_failure{background:#eee}
 </style>
 </head>
 <body>
-<h1 id="title">graspsim validate report</h1>
+<h1 id="title">graspsim report</h1>
 <canvas id="viewer" width="640" height="400"></canvas>
 <p id="viewer-caption"></p>
 <details><summary><b>Settings and timing</b></summary><div id="settings"></div></details>
-<h2>Prediction against outcome</h2><div id="confusion"></div>
-<h2>Per grasp type</h2><div id="by-type"></div>
-<h2>Success against J and epsilon</h2>
-<div class="charts"><div class="chart"><canvas id="chart-J"></canvas></div><div class="chart"><canvas id="chart-epsilon"></canvas></div></div>
-<h2>Trials</h2><div id="trials"></div>
+<div id="overview"></div>
+<div id="sections"></div>
 <script src="report/data.js"></script>
 <script src="report/chart.min.js"></script>
 <script src="report/three.min.js"></script>
@@ -67,14 +70,14 @@ th.sortable{cursor:pointer;background:#eef}img.thumb{width:120px;margin:1px}
 <script src="report/OrbitControls.js"></script>
 <script>
 "use strict";
-const R = window.GRASPSIM_REPORT, S = R.summary;
+const R = window.GRASPSIM_REPORT;
 window.GRASPSIM_SCENES = window.GRASPSIM_SCENES || {};
 const el = (tag, text) => { const e = document.createElement(tag); if (text !== undefined) e.textContent = text; return e; };
 const fmt = v => v === null || v === undefined ? "-" : (typeof v === "number" ? (Number.isInteger(v) ? String(v) : v.toPrecision(3)) : (typeof v === "object" ? JSON.stringify(v) : String(v)));
 function table(rows, head, sortable) {
   const t = el("table");
   if (head) { const tr = el("tr"); head.forEach((h, c) => { const th = el("th", h); if (sortable) { th.className = "sortable"; th.onclick = () => sortBy(t, c); } tr.appendChild(th); }); t.appendChild(tr); }
-  rows.forEach(r => { const tr = el("tr"); r.forEach(v => { const td = el("td"); if (v instanceof Node) td.appendChild(v); else td.textContent = fmt(v); tr.appendChild(td); }); t.appendChild(tr); });
+  rows.forEach(r => { const tr = el("tr"); if (r.className) tr.className = r.className; r.forEach(v => { const td = el("td"); if (v instanceof Node) td.appendChild(v); else td.textContent = fmt(v); tr.appendChild(td); }); t.appendChild(tr); });
   return t;
 }
 function sortBy(t, c) {
@@ -84,58 +87,121 @@ function sortBy(t, c) {
     const d = !isNaN(nx) && !isNaN(ny) ? nx - ny : x.localeCompare(y); return asc ? d : -d; });
   rows.forEach(r => t.appendChild(r));
 }
-document.getElementById("title").textContent = "graspsim validate: " + S.scenario + " (" + S.object + ", " + S.robot + ")";
-const settings = [["scenario", S.scenario], ["scenario file", S.scenario_file], ["object", S.object + " (" + S.object_file + ")"],
-  ["robot", S.robot], ["mode", S.mode], ["seed", S.seed], ["friction", S.friction], ["trials", S.trials],
-  ["trials compared", S.trials_compared], ["physics failures", S.physics_failures], ["agreement rate", S.agreement_rate]];
-for (const [k, v] of Object.entries(S.timing || {})) settings.push(["timing." + k, v]);
-for (const [k, v] of Object.entries(S.physics || {})) settings.push(["physics." + k, v]);
-for (const [k, v] of Object.entries(S.test || {})) settings.push(["test." + k, v]);
-document.getElementById("settings").appendChild(table(settings, ["setting", "value"]));
-const c = S.confusion || {};
-document.getElementById("confusion").appendChild(table([
-  ["predicted force closure", c.predicted_fc_held, c.predicted_fc_dropped],
-  ["predicted not force closure", c.predicted_non_fc_held, c.predicted_non_fc_dropped]], ["", "held after shake", "dropped"]));
-const types = Object.entries(S.confusion_by_type || {}).map(([t, m]) => {
-  const n = m.predicted_fc_held + m.predicted_fc_dropped + m.predicted_non_fc_held + m.predicted_non_fc_dropped;
-  const held = m.predicted_fc_held + m.predicted_non_fc_held;
-  return [t, n, m.predicted_fc_held, m.predicted_fc_dropped, m.predicted_non_fc_held, m.predicted_non_fc_dropped, n ? held / n : null];
-});
-document.getElementById("by-type").appendChild(table(types, ["type", "trials", "FC held", "FC dropped", "non-FC held", "non-FC dropped", "held rate"]));
-function binLabel(b, name) { return b[name + "_unbounded"] ? name + " unbounded" : "[" + fmt(b.min) + ", " + (b.max === null ? "inf" : fmt(b.max)) + ")"; }
-function plot(id, bins, name) {
-  const canvas = document.getElementById(id);
-  if (!window.Chart) { canvas.replaceWith(el("p", "Chart.js not available: install libjs-chart.js")); return; }
-  new Chart(canvas, {type: "bar", data: {labels: bins.map(b => binLabel(b, name)),
-    datasets: [{label: "held after shake (rate) by " + name, data: bins.map(b => b.success_rate), backgroundColor: "#4a7fc0"}]},
-    options: {animation: false, responsive: true, maintainAspectRatio: false, scales: {y: {min: 0, max: 1}}}});
+function heading(parent, level, text) { const h = el("h" + level, text); parent.appendChild(h); return h; }
+function settingsRows(S) {
+  const rows = [["scenario", S.scenario], ["scenario file", S.scenario_file], ["object", S.object + " (" + S.object_file + ")"],
+    ["robot", S.robot], ["mode", S.mode], ["seed", S.seed], ["friction", S.friction], ["trials", S.trials],
+    ["trials compared", S.trials_compared], ["physics failures", S.physics_failures],
+    ["beyond the hand's strength", S.beyond_hand_strength], ["agreement rate", S.agreement_rate]];
+  for (const [k, v] of Object.entries(S.timing || {})) rows.push(["timing." + k, v]);
+  for (const [k, v] of Object.entries(S.physics || {})) rows.push(["physics." + k, v]);
+  for (const [k, v] of Object.entries(S.test || {})) rows.push(["test." + k, v]);
+  for (const [k, v] of Object.entries(S.grip || {})) rows.push(["grip." + k, v]);
+  return rows;
 }
-plot("chart-J", S.success_rate_by_J || [], "J");
-plot("chart-epsilon", S.success_rate_by_epsilon || [], "epsilon");
-const rows = R.trials.map((t, i) => {
-  const o = t.observed || {}, p = t.predicted || {};
-  const pictures = el("span"); pictures.className = "frames";
-  (R.pictures[i] || []).filter(f => f.endsWith(".png")).forEach(f => {
-    const a = el("a"); a.href = f; const img = el("img"); img.src = f; img.className = "thumb"; img.alt = f; img.title = f; a.appendChild(img); pictures.appendChild(a); });
-  const view = el("button", "3-D"); view.onclick = () => showScene(i);
-  const outcome = t.outcome || (o.held_after_shake ? "held" : "dropped");
-  const why = outcome === "held" ? "" : (t.physics_failure ? "physics failure: " + t.physics_failure.reason
-      : t.beyond_hand_strength ? t.beyond_hand_strength.reason
-      : (o.ended_phase ? o.ended_phase + ": " : "") + (o.drop_reason || ""));
-  const made = o.execution ? o.execution.min_resisted_scale : null;
-  return [t.trial, t.grasp_type, p.force_closure, p.J, p.epsilon, p.min_resisted_scale, made, outcome, why, t.agrees, t.agrees_force_closure, o.slip_m, o.rotation_deg, pictures, view];
-});
-document.getElementById("trials").appendChild(table(rows, ["trial", "type", "force closure", "J", "epsilon", "s planned", "s made", "outcome", "why", "agrees (force-limited)", "agrees (force closure)", "slip m", "rotation deg", "key frames", "scene"], true));
+function binLabel(b, name) { return b[name + "_unbounded"] ? name + " unbounded" : "[" + fmt(b.min) + ", " + (b.max === null ? "inf" : fmt(b.max)) + ")"; }
+function plot(parent, bins, name, label) {
+  const box = el("div"); box.className = "chart"; const canvas = el("canvas"); box.appendChild(canvas); parent.appendChild(box);
+  if (!window.Chart) { box.replaceChildren(el("p", "Chart.js not available: install libjs-chart.js")); return; }
+  new Chart(canvas, {type: "bar", data: {labels: bins.map(b => binLabel(b, name)),
+    datasets: [{label: "held after shake (rate) by " + label, data: bins.map(b => b.success_rate), backgroundColor: "#4a7fc0"}]},
+    options: {animation: false, responsive: true, maintainAspectRatio: false, scales: {y: {min: 0, max: 1}},
+      plugins: {tooltip: {callbacks: {afterLabel: c => bins[c.dataIndex].held + " of " + bins[c.dataIndex].trials + " held"}}}}});
+}
+function why(t) {
+  const o = t.observed || {}, outcome = t.outcome || (o.held_after_shake ? "held" : "dropped");
+  if (outcome === "held") return "";
+  if (t.physics_failure) return "physics failure: " + (t.physics_failure.reason || "") + (t.physics_failure.detail ? " (" + t.physics_failure.detail + ")" : "");
+  if (t.beyond_hand_strength) return "beyond the hand's strength: " + t.beyond_hand_strength.reason;
+  return (o.ended_phase ? o.ended_phase + ": " : "") + (o.drop_reason || "");
+}
+function section(sec, s) {
+  const box = el("section"); box.className = "scenario";
+  const S = sec.summary, name = S ? S.scenario : sec.name;
+  const h = heading(box, 2, "Scenario " + name); h.id = "scenario-" + s;
+  if (sec.status) {
+    const st = el("p"); const b = el("b", sec.status.status); b.className = sec.status.status; st.appendChild(el("span", "status: ")); st.appendChild(b);
+    st.appendChild(el("span", " (" + fmt(sec.status.trials_recorded) + " of " + fmt(sec.status.trials_planned) + " trials recorded)")); box.appendChild(st);
+    (sec.status.problems || []).forEach(p => { const e = el("p", p); e.className = "note"; box.appendChild(e); });
+    if ((sec.status.expectations || []).length)
+      box.appendChild(table(sec.status.expectations.map(e => [e.check, e.passed ? "passed" : "FAILED", e.detail]), ["expectation", "result", "detail"]));
+  }
+  if (sec.error) { const e = el("p", "input error: " + sec.error); e.className = "note"; box.appendChild(e); return box; }
+  if (!S) return box;
+  const d = el("details"); d.appendChild(el("summary", "settings and timing")); d.appendChild(table(settingsRows(S), ["setting", "value"])); box.appendChild(d);
+  heading(box, 3, "Prediction (force closure) against outcome");
+  const c = S.confusion || {};
+  box.appendChild(table([
+    ["predicted force closure", c.predicted_fc_held, c.predicted_fc_dropped],
+    ["predicted not force closure", c.predicted_non_fc_held, c.predicted_non_fc_dropped]], ["", "held after shake", "dropped"]));
+  const a = S.agreement || {};
+  box.appendChild(table([["force closure", a.force_closure], ["force-limited (planned contacts)", a.force_limited],
+    ["force-limited, outside the marginal band", a.force_limited_outside_marginal], ["on the contacts made", a.execution]].map(([k, v]) =>
+    [k, v ? v.agreed : null, v ? v.compared : null, v ? v.rate : null]), ["agreement", "agreed", "compared", "rate"]));
+  heading(box, 3, "Per grasp type");
+  const types = Object.entries(S.confusion_by_type || {}).map(([t, m]) => {
+    const n = m.predicted_fc_held + m.predicted_fc_dropped + m.predicted_non_fc_held + m.predicted_non_fc_dropped;
+    const held = m.predicted_fc_held + m.predicted_non_fc_held, ag = (S.agreement_by_type || {})[t] || {};
+    return [t, n, m.predicted_fc_held, m.predicted_fc_dropped, m.predicted_non_fc_held, m.predicted_non_fc_dropped, n ? held / n : null,
+            ag.force_limited ? ag.force_limited.rate : null];
+  });
+  box.appendChild(table(types, ["type", "trials compared", "FC held", "FC dropped", "non-FC held", "non-FC dropped", "held rate", "agreement (force-limited)"]));
+  heading(box, 3, "Held rate against J, epsilon and the force-limited scale");
+  const charts = el("div"); charts.className = "charts"; box.appendChild(charts);
+  plot(charts, S.success_rate_by_J || [], "J", "J (force-closure trials)");
+  plot(charts, S.success_rate_by_epsilon || [], "epsilon", "epsilon (force-closure trials)");
+  plot(charts, S.success_rate_by_force_limited_scale || [], "scale", "predicted force-limited scale");
+  heading(box, 3, "Trials");
+  const rows = sec.trials.map((t, i) => {
+    const o = t.observed || {}, p = t.predicted || {}, m = sec.media[i] || {};
+    const pictures = el("span"); pictures.className = "frames";
+    (m.pictures || []).forEach(f => {
+      const link = el("a"); link.href = f; const img = el("img"); img.src = f; img.className = "thumb"; img.alt = f; img.title = f; link.appendChild(img); pictures.appendChild(link); });
+    let animation = "-";
+    if (m.animation) { animation = el("a", "animation"); animation.href = m.animation; }
+    let view = "-";
+    if (m.scene) { view = el("button", "3-D"); view.onclick = () => { showScene(s, i); document.getElementById("viewer").scrollIntoView(); }; }
+    const outcome = t.outcome || (o.held_after_shake ? "held" : "dropped");
+    const made = o.execution ? o.execution.min_resisted_scale : null;
+    const row = [t.trial, t.grasp_type, p.force_closure, p.J, p.epsilon, p.min_resisted_scale, made, outcome, why(t), t.agrees, t.agrees_force_closure, o.slip_m, o.rotation_deg, pictures, animation, view];
+    row.className = "o-" + outcome;
+    return row;
+  });
+  box.appendChild(table(rows, ["trial", "type", "force closure", "J", "epsilon", "s planned", "s made", "outcome", "why", "agrees (force-limited)", "agrees (force closure)", "slip m", "rotation deg", "key frames", "animation", "scene"], true));
+  return box;
+}
+if (R.run) {
+  const G = R.run;
+  document.getElementById("title").textContent = "graspsim run: " + R.sections.length + " scenario(s), " + fmt(G.trials_recorded) + " trials";
+  const rows = [["status", G.status], ["scenarios passed", G.scenarios_passed], ["scenarios failed", G.scenarios_failed],
+    ["scenarios with input errors", G.scenarios_with_input_errors], ["trials planned", G.trials_planned], ["trials recorded", G.trials_recorded],
+    ["trials compared", G.trials_compared], ["agreement rate", G.agreement_rate], ["floating hand", G.floating_hand]];
+  for (const [k, v] of Object.entries(G.timing || {})) rows.push(["timing." + k, v]);
+  document.getElementById("settings").appendChild(table(rows, ["setting", "value"]));
+  const ov = document.getElementById("overview"); heading(ov, 2, "Scenarios");
+  ov.appendChild(table(R.sections.map((sec, s) => {
+    const link = el("a", sec.summary ? sec.summary.scenario : sec.name); link.href = "#scenario-" + s;
+    const S = sec.summary || {}, st = el("span", sec.status ? sec.status.status : "-"); if (sec.status) st.className = sec.status.status;
+    return [link, st, sec.status ? sec.status.trials_planned : null, S.trials_compared, S.confusion ? S.confusion.predicted_fc_held + S.confusion.predicted_non_fc_held : null,
+            S.beyond_hand_strength, S.physics_failures, S.agreement_rate];
+  }), ["scenario", "status", "planned", "compared", "held", "beyond strength", "physics failures", "agreement (force-limited)"], true));
+} else if (R.sections.length) {
+  const S = R.sections[0].summary;
+  document.getElementById("title").textContent = "graspsim validate: " + S.scenario + " (" + S.object + ", " + S.robot + ")";
+  document.getElementById("settings").appendChild(table(settingsRows(S), ["setting", "value"]));
+}
+const sections = document.getElementById("sections");
+R.sections.forEach((sec, s) => sections.appendChild(section(sec, s)));
 
 let renderer = null, scene3 = null, camera3 = null, controls = null;
-function showScene(i) {
-  const caption = document.getElementById("viewer-caption");
+function showScene(s, i) {
+  const caption = document.getElementById("viewer-caption"), m = R.sections[s].media[i] || {}, key = s + "_" + i;
   if (!window.THREE || !THREE.GLTFLoader) { caption.textContent = "three.js not available: install libjs-three"; caption.className = "note"; return; }
-  if (!R.scenes[i]) { caption.textContent = "trial " + i + " has no scene"; return; }
-  if (!window.GRASPSIM_SCENES[i]) {
-    const s = document.createElement("script"); s.src = R.scenes[i]; s.onload = () => showScene(i); document.body.appendChild(s); return;
+  if (!m.scene) { caption.textContent = "this trial has no scene"; return; }
+  if (!window.GRASPSIM_SCENES[key]) {
+    const script = document.createElement("script"); script.src = m.scene; script.onload = () => showScene(s, i); document.body.appendChild(script); return;
   }
-  const binary = atob(window.GRASPSIM_SCENES[i]), bytes = new Uint8Array(binary.length);
+  const binary = atob(window.GRASPSIM_SCENES[key]), bytes = new Uint8Array(binary.length);
   for (let k = 0; k < binary.length; ++k) bytes[k] = binary.charCodeAt(k);
   new THREE.GLTFLoader().parse(bytes.buffer, "", gltf => {
     const canvas = document.getElementById("viewer");
@@ -156,44 +222,50 @@ function showScene(i) {
     camera3.lookAt(centre);
     if (controls) { controls.target.copy(centre); controls.update(); }
     draw();
-    caption.textContent = "trial " + i + ", end state (" + R.scenes[i] + "): drag to turn, scroll to zoom";
+    const S = R.sections[s].summary;
+    caption.textContent = (S ? S.scenario : "") + " trial " + R.sections[s].trials[i].trial + " (" + m.scene_file + "): drag to turn, scroll to zoom";
   }, e => { caption.textContent = "cannot read the scene: " + e; });
 }
 function draw() { if (renderer && scene3) renderer.render(scene3, camera3); }
-const first = R.scenes.findIndex(s => s);
-if (first >= 0) showScene(first); else document.getElementById("viewer-caption").textContent = "no trial scenes (run validate with --snapshots)";
+let shown = false;
+R.sections.forEach((sec, s) => (sec.media || []).forEach((m, i) => { if (!shown && m.scene) { shown = true; showScene(s, i); } }));
+if (!shown) document.getElementById("viewer-caption").textContent = "no trial scenes (the trials were run without pictures)";
 </script>
 </body>
 </html>
 )HTML";
 
-}  // namespace
-
-void write_validate_report(const ValidateRun& run, const std::string& dir, const std::string& javascript_dir) {
-  const fs::path out(dir), report = out / "report";
-  fs::create_directories(report);
-  nlohmann::json data;
-  data["summary"] = parse_json(read_text((out / "summary.json").string()), (out / "summary.json").string());
-  data["trials"] = nlohmann::json::array();
-  std::istringstream lines(read_text((out / "results.jsonl").string()));
+std::vector<json> read_records(const fs::path& file) {
+  std::vector<json> records;
+  std::istringstream lines(read_text(file.string()));
   for (std::string line; std::getline(lines, line);)
-    if (!line.empty()) data["trials"].push_back(parse_json(line, (out / "results.jsonl").string()));
-  data["pictures"] = nlohmann::json::array();
-  data["scenes"] = nlohmann::json::array();
-  for (std::size_t i = 0; i < data["trials"].size(); ++i) {
-    const std::vector<std::string> files = i < run.snapshots.size() ? run.snapshots[i] : std::vector<std::string>{};
-    data["pictures"].push_back(files);
-    nlohmann::json scene = nullptr;
-    for (const std::string& f : files)
-      if (f.ends_with(".glb")) {
-        const std::string name = "report/scene_" + std::to_string(i) + ".js";
-        write_text_atomically((out / name).string(), "window.GRASPSIM_SCENES = window.GRASPSIM_SCENES || {};\n"
-                                                     "window.GRASPSIM_SCENES[" + std::to_string(i) + "] = \"" +
-                                                         base64(binary_file(out / f)) + "\";\n");
-        scene = name;
-      }
-    data["scenes"].push_back(scene);
+    if (!line.empty()) records.push_back(parse_json(line, file.string()));
+  return records;
+}
+
+// A trial's files for the page: its pictures, its scene (as report/scene_<s>_<t>.js, written here) and its
+// animation.
+json trial_media(const fs::path& dir, const std::string& folder, std::size_t s, std::size_t t) {
+  json media = {{"pictures", json::array()}, {"scene", nullptr}, {"scene_file", nullptr}, {"animation", nullptr}};
+  for (const std::string& f : trial_media_files(dir.string(), folder)) {
+    if (f.ends_with(".png")) {
+      media["pictures"].push_back(f);
+    } else if (f.ends_with(".webp")) {
+      media["animation"] = f;
+    } else if (f.ends_with(".glb") && media["scene"].is_null()) {
+      const std::string key = std::to_string(s) + "_" + std::to_string(t), name = "report/scene_" + key + ".js";
+      write_text_atomically((dir / name).string(), "window.GRASPSIM_SCENES = window.GRASPSIM_SCENES || {};\n"
+                                                   "window.GRASPSIM_SCENES[\"" + key + "\"] = \"" +
+                                                       base64(binary_file(dir / f)) + "\";\n");
+      media["scene"] = name;
+      media["scene_file"] = f;
+    }
   }
+  return media;
+}
+
+void write_page(const fs::path& out, const json& data, const std::string& javascript_dir) {
+  const fs::path report = out / "report";
   write_text_atomically((report / "data.js").string(), "window.GRASPSIM_REPORT = " + data.dump() + ";\n");
   // The libraries, copied so that the report opens offline; a missing one is reported on the page.
   const fs::path js(javascript_dir);
@@ -204,6 +276,62 @@ void write_validate_report(const ValidateRun& run, const std::string& dir, const
     fs::copy_file(js / from, report / to, fs::copy_options::overwrite_existing, ec);
   }
   write_text_atomically((out / "index.html").string(), kPage);
+}
+
+void make_report_folder(const fs::path& out) {
+  std::error_code ec;
+  fs::create_directories(out / "report", ec);
+  if (ec) throw InputError((out / "report").string(), "cannot create the report's folder: " + ec.message());
+}
+
+}  // namespace
+
+void write_validate_report(const std::string& dir, const std::string& javascript_dir) {
+  const fs::path out(dir);
+  make_report_folder(out);
+  json section;
+  section["summary"] = parse_json(read_text((out / "summary.json").string()), (out / "summary.json").string());
+  section["status"] = nullptr;
+  section["error"] = nullptr;
+  section["trials"] = read_records(out / "results.jsonl");
+  section["media"] = json::array();
+  for (std::size_t i = 0; i < section["trials"].size(); ++i)
+    section["media"].push_back(trial_media(out, "trials/" + std::to_string(i), 0, i));
+  write_page(out, {{"run", nullptr}, {"sections", json::array({section})}}, javascript_dir);
+}
+
+void write_batch_report(const std::string& dir, const std::string& javascript_dir) {
+  const fs::path out(dir);
+  make_report_folder(out);
+  json run = parse_json(read_text((out / "summary.json").string()), (out / "summary.json").string());
+  const std::vector<json> records = read_records(out / "results.jsonl");
+  json sections = json::array();
+  for (const json& entry : run.value("scenarios", json::array())) {
+    json section;
+    const std::string name = entry.value("scenario", "");
+    section["name"] = name;
+    section["summary"] = entry.contains("summary") ? entry["summary"] : json(nullptr);
+    section["error"] = entry.contains("error") ? entry["error"] : json(nullptr);
+    section["status"] = {{"status", entry.value("status", "")},
+                         {"problems", entry.value("problems", json::array())},
+                         {"expectations", entry.value("expectations", json::array())},
+                         {"trials_planned", entry.value("trials_planned", json(nullptr))},
+                         {"trials_recorded", entry.value("trials_recorded", json(nullptr))}};
+    section["trials"] = json::array();
+    section["media"] = json::array();
+    const std::size_t s = sections.size();
+    // results.jsonl is in canonical order: scenario name, then trial index.
+    for (const json& record : records)
+      if (record.value("scenario", "") == name) {
+        const std::size_t t = section["trials"].size();
+        section["trials"].push_back(record);
+        section["media"].push_back(
+            trial_media(out, "trials/" + name + "/" + std::to_string(record.value("trial", 0)), s, t));
+      }
+    sections.push_back(std::move(section));
+  }
+  run.erase("scenarios");
+  write_page(out, {{"run", run}, {"sections", sections}}, javascript_dir);
 }
 
 }  // namespace graspsim::pipeline

@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libassimp-dev libembree-dev libtbb-dev libqhull-dev libglpk-dev
   liburdfdom-dev libtinyxml-dev
   libbullet-dev libbullet-extras-dev libmeshoptimizer-dev
-  libosmesa6-dev libpng-dev libtinygltf-dev
+  libosmesa6-dev libpng-dev libwebp-dev libtinygltf-dev
   libjs-chart.js libjs-three chromium
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libhdf5-dev
