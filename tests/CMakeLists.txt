@@ -4,8 +4,9 @@ include(GoogleTest)
 
 # graspsim_add_test(NAME SOURCES... LIBS libs...): one GoogleTest executable, registered with ctest.
 # Tests find third-party data under GRASPSIM_TESTDATA_DIR and the project's own files under GRASPSIM_SOURCE_DIR.
+# With WHOLE, the executable is one ctest test (its fixture, set up once per process, is expensive).
 function(graspsim_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "WHOLE" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE graspsim_warnings GTest::gtest_main ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
@@ -18,7 +19,14 @@ function(graspsim_add_test name)
     # Mesa's OSMesa keeps process-wide state it never frees (lsan_suppressions.txt).
     list(APPEND properties ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan_suppressions.txt")
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties} LABELS "${ARG_LABELS}")
+  if(ARG_WHOLE)
+    add_test(NAME ${name} COMMAND ${name})
+    if(properties)
+      set_tests_properties(${name} PROPERTIES ${properties})
+    endif()
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties} LABELS "${ARG_LABELS}")
+  endif()
 endfunction()
 
 function(graspsim_add_benchmark name)

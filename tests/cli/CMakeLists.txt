@@ -7,16 +7,19 @@ graspsim_add_test(test_cli_validate_ycb SOURCES test_validate_ycb.cpp LIBS nlohm
 graspsim_add_test(test_cli_validate_fidelity SOURCES test_validate_fidelity.cpp LIBS nlohmann_json::nlohmann_json)
 graspsim_add_test(test_cli_render SOURCES test_cli_render.cpp LIBS nlohmann_json::nlohmann_json)
 find_package(TinyGLTF REQUIRED)
-graspsim_add_test(test_cli_validate_report SOURCES test_validate_report.cpp
+graspsim_add_test(test_cli_validate_report WHOLE SOURCES test_validate_report.cpp
+                  LIBS graspsim_render nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
+graspsim_add_test(test_cli_run_report WHOLE SOURCES test_run_report.cpp
                   LIBS graspsim_render nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
 find_program(GRASPSIM_CHROMIUM NAMES chromium chromium-browser)
 if(GRASPSIM_CHROMIUM)
   target_compile_definitions(test_cli_validate_report PRIVATE GRASPSIM_CHROMIUM="${GRASPSIM_CHROMIUM}")
+  target_compile_definitions(test_cli_run_report PRIVATE GRASPSIM_CHROMIUM="${GRASPSIM_CHROMIUM}")
 endif()
 graspsim_add_test(test_cli_validate_ycb_all SOURCES test_validate_ycb_all.cpp LIBS nlohmann_json::nlohmann_json)
 graspsim_add_test(test_cli_run SOURCES test_run.cpp LIBS nlohmann_json::nlohmann_json)
 foreach(test test_cli_plan test_cli_quality test_cmd_robot test_cli_validate test_cli_validate_ycb test_cli_render
-        test_cli_validate_report test_cli_validate_fidelity test_cli_validate_ycb_all test_cli_run)
+        test_cli_validate_report test_cli_validate_fidelity test_cli_validate_ycb_all test_cli_run test_cli_run_report)
   add_dependencies(${test} graspsim)
 endforeach()
 graspsim_add_test(test_cli_errors SOURCES test_cli_errors.cpp)
