@@ -19,11 +19,13 @@
 #include <vector>
 
 #include "support/command.hpp"
+#include "support/run_json.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using graspsim::test::read_file;
+using graspsim::test::without_timing;
 using nlohmann::json;
 
 fs::path scratch_root() {
@@ -40,17 +42,6 @@ std::vector<std::string> lines_of(const std::string& text) {
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) lines.push_back(line);
   return lines;
-}
-
-// summary.json without its wall-clock figures (every `timing` key).
-json without_timing(json j) {
-  if (j.is_object()) {
-    j.erase("timing");
-    for (auto& [key, value] : j.items()) value = without_timing(value);
-  } else if (j.is_array()) {
-    for (auto& value : j) value = without_timing(value);
-  }
-  return j;
 }
 
 // A small hand-only suite: 2 + 3 trials with shortened tests.

@@ -17,11 +17,13 @@
 #include "report_checks.hpp"
 #include "sim/render/animation.hpp"
 #include "support/command.hpp"
+#include "support/run_json.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using graspsim::test::read_file;
+using graspsim::test::without_timing;
 using nlohmann::json;
 
 fs::path scratch_root() {
@@ -31,17 +33,6 @@ fs::path scratch_root() {
 
 graspsim::test::CommandResult graspsim_cmd(const std::string& args) {
   return graspsim::test::run_graspsim(args, scratch_root() / "streams");
-}
-
-// Wall-clock figures (every `timing` key) removed.
-json without_timing(json j) {
-  if (j.is_object()) {
-    j.erase("timing");
-    for (auto& [key, value] : j.items()) value = without_timing(value);
-  } else if (j.is_array()) {
-    for (auto& value : j) value = without_timing(value);
-  }
-  return j;
 }
 
 std::set<std::string> files_under(const fs::path& dir) {

@@ -587,6 +587,7 @@ Replay replay_trial(const std::string& dir_text, const std::string& id, bool ani
         write_trial_media(folder.string(), run.plan.trials[i], run.runs[i], &recorder,
                           trial_drawing_context(*run.robot, *run.object, run.placement, run.X_WO), media);
     if (!files.empty()) replay.animation = (folder / files.back()).string();
+    if (fs::exists(dir / "summary.json")) write_batch_report(dir.string());  // now linking the animation
   }
   replay.rerun = batch_record(run, i);
   replay.identical = replay.rerun.dump() == it->second.line;

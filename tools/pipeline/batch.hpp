@@ -93,7 +93,7 @@ struct Replay {
   std::string animation;         // with animate: the animation written (DIR/trials/<scenario>/<trial>/animation.webp)
 };
 // With animate, the rerun is also drawn as an animation into the run's folder (checked writable before any
-// work). Throws InputError for a folder without a run, an id it has no record of, or an unwritable folder.
+// work) and the run's report rewritten to link it. Throws InputError for a folder without a run, an id it has no record of, or an unwritable folder.
 Replay replay_trial(const std::string& dir, const std::string& id, bool animate = false);
 
 // The per-scenario table printed at the end (scenario, planned, predicted, held, agreement, time, status).
