@@ -306,6 +306,8 @@ PreformedGrasp make_preformed_grasp(GraspType type, const Primitive& virtual_pri
     case GraspType::thumb_supported_pinch: make_thumb_supported(g); break;
     case GraspType::palm_supported_pinch: make_palm_supported(g); break;
   }
+  for (const auto& [unmade, why] : hand.cannot_make)
+    if (unmade == type) g.unfit_reason = "the hand cannot make it: " + why;
   if (!g.fits()) g.parameters.clear();
   return g;
 }

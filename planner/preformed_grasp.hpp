@@ -41,6 +41,7 @@
 #include <random>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "objects/primitive.hpp"
@@ -55,6 +56,10 @@ struct HandGeometry {
   double finger_spacing = 0.05;   // between F1 and F2 side by side [m]: the widest pinch spacing
   double fingertip_width = 0.02;  // [m]: the closest two fingertip contacts can be
   double max_aperture = 0.20;     // widest distance between opposing contacts [m]
+  // Grasp types this hand cannot form at all (its joint ranges cannot set the fingers in the pattern), each with
+  // why: such patterns are unfit on every primitive. Empty for the default hand; measured on a robot by the
+  // caller that knows it.
+  std::vector<std::pair<GraspType, std::string>> cannot_make;
 };
 
 // One named parameter of a pattern and its sampling range.

@@ -4,6 +4,7 @@ add_library(graspsim_robots
   robot_model.cpp
   urdf_loader.cpp
   urdf_object.cpp
+  mount.cpp
   hand_description.cpp
   # kinematics and inverse kinematics
   kinematics.cpp

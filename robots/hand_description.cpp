@@ -13,6 +13,7 @@
 #include "objects/error.hpp"
 #include "objects/yaml_reader.hpp"
 #include "robots/kinematics.hpp"
+#include "robots/mount.hpp"
 
 namespace graspsim {
 
@@ -125,6 +126,73 @@ bool is_ancestor(const RobotModel& model, int ancestor, int link) {
   }
 }
 
+// couplings: {follower: {leader, ratio, offset}}, follower and leader finger joints: installed as mimics.
+void apply_couplings(const Reader& r, const YAML::Node& couplings, const std::set<int>& finger_joints,
+                     RobotModel& model) {
+  if (!couplings.IsMap()) r.fail(couplings, "'couplings' must map follower joints to {leader, ratio, offset}");
+  for (const auto& entry : couplings) {
+    const int f = r.joint(model, entry.first, "couplings");
+    const std::string key = "couplings." + model.joints[f].name;
+    if (!finger_joints.count(f))
+      r.fail(entry.first, "'" + key + "' names joint '" + model.joints[f].name + "', which is in no finger");
+    if (model.joints[f].mimic)
+      r.fail(entry.first, "'" + key + "': joint '" + model.joints[f].name + "' already mimics '" +
+                              model.joints[model.joints[f].mimic->joint].name + "' in the URDF");
+    r.allow_keys(entry.second, {"leader", "ratio", "offset"}, "'" + key + "'");
+    const YAML::Node leader_node = r.required(entry.second, "leader", "'" + key + "'");
+    const int l = r.joint(model, leader_node, key + ".leader");
+    if (!finger_joints.count(l))
+      r.fail(leader_node, "'" + key + ".leader' names joint '" + model.joints[l].name + "', which is in no finger");
+    if (l == f) r.fail(leader_node, "'" + key + ".leader': joint '" + model.joints[f].name + "' cannot follow itself");
+    Mimic coupling{l, 1.0, 0.0, true};
+    if (entry.second["ratio"]) coupling.multiplier = r.number(entry.second["ratio"], key + ".ratio");
+    if (coupling.multiplier == 0.0) r.fail(entry.second["ratio"], "'" + key + ".ratio' must not be 0");
+    if (entry.second["offset"]) coupling.offset = r.number(entry.second["offset"], key + ".offset");
+    model.joints[f].mimic = coupling;
+  }
+  for (const auto& entry : couplings) {
+    const int f = model.joint_index(entry.first.as<std::string>());
+    int steps = 0;
+    for (const Joint* j = &model.joints[f]; j->mimic; j = &model.joints[j->mimic->joint])
+      if (++steps > static_cast<int>(model.joints.size()))
+        r.fail(entry.first, "'couplings': followers form a cycle through joint '" + model.joints[f].name + "'");
+  }
+}
+
+// Every mimic (URDF or coupling) made to follow an independent joint directly, q_f = m q_root + o, and each
+// independent joint's range narrowed to the values that keep its followers within theirs, so that solvers moving
+// leaders within limits never push a follower past its own.
+void resolve_mimic_chains(const Reader& r, const YAML::Node& couplings, RobotModel& model) {
+  for (Joint& joint : model.joints) {
+    if (!joint.mimic) continue;
+    Mimic resolved = *joint.mimic;
+    while (const auto& next = model.joints[resolved.joint].mimic) {
+      resolved.offset += resolved.multiplier * next->offset;
+      resolved.multiplier *= next->multiplier;
+      resolved.joint = next->joint;
+    }
+    joint.mimic = resolved;
+  }
+  for (const Joint& follower : model.joints) {
+    if (!follower.mimic || follower.type == JointType::continuous || !(follower.lower < follower.upper)) continue;
+    Joint& leader = model.joints[follower.mimic->joint];
+    const bool limited = leader.lower < leader.upper;  // as the simulator reads limits
+    const double m = follower.mimic->multiplier, o = follower.mimic->offset;
+    const double a = (follower.lower - o) / m, b = (follower.upper - o) / m;
+    const double lo = std::max(limited ? leader.lower : -INFINITY, std::min(a, b));
+    const double hi = std::min(limited ? leader.upper : INFINITY, std::max(a, b));
+    if (!(lo <= hi + 1e-12)) {
+      const std::string what = "no value of joint '" + leader.name + "' within its limits keeps joint '" +
+                               follower.name + "' within its own";
+      if (follower.mimic->from_description && couplings && couplings[follower.name])
+        r.fail(couplings[follower.name], "'couplings." + follower.name + "': " + what);
+      throw InputError(model.urdf_path, "mimic joint '" + follower.name + "': " + what);
+    }
+    leader.lower = lo;
+    leader.upper = std::max(lo, hi);
+  }
+}
+
 }  // namespace
 
 namespace {
@@ -133,7 +201,8 @@ RobotDescription load_description(const std::string& path, const YAML::Node& roo
                                   const std::vector<std::string>& package_paths, const UrdfLoadOptions& urdf_options) {
   const Reader r(path);
   if (!root.IsMap()) throw InputError(path, "a robot description must be a YAML mapping");
-  static const std::set<std::string> known_keys{"name", "urdf", "arm", "palm", "fingers", "preshapes",
+  static const std::set<std::string> known_keys{"name",          "urdf",          "mount", "arm",      "palm",
+                                                "fingers",       "preshapes",     "couplings",
                                                 "effort_overrides", "package_paths", "ik"};
   for (const auto& entry : root)
     if (!known_keys.count(entry.first.as<std::string>()))
@@ -170,6 +239,35 @@ RobotDescription load_description(const std::string& path, const YAML::Node& roo
   }
   desc.model = load_urdf(urdf_path.string(), options);
   RobotModel& model = desc.model;
+
+  // mount: a hand from a URDF of its own, fixed to a link of `urdf` (the arm) at an offset.
+  if (const YAML::Node mount = root["mount"]) {
+    r.allow_keys(mount, {"urdf", "link", "xyz", "rpy", "joint"}, "'mount'");
+    const std::string hand_urdf = r.path(r.required(mount, "urdf", "'mount'"), "'mount.urdf'");
+    {
+      std::error_code ec;
+      if (!fs::is_regular_file(hand_urdf, ec))
+        r.fail(mount["urdf"], "'mount.urdf' names '" + hand_urdf + "', which does not exist");
+    }
+    const int arm_link = r.link(model, r.required(mount, "link", "'mount'"), "mount.link");
+    Eigen::Isometry3d X_AH = Eigen::Isometry3d::Identity();
+    if (mount["xyz"]) X_AH.translation() = r.vector<3>(mount["xyz"], "mount.xyz");
+    if (mount["rpy"]) {
+      const Eigen::Vector3d rpy = r.vector<3>(mount["rpy"], "mount.rpy");
+      // URDF's convention: fixed axes x, y, z, i.e. R = Rz(yaw) Ry(pitch) Rx(roll).
+      X_AH.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                       Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                       Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                          .toRotationMatrix();
+    }
+    const std::string joint_name = mount["joint"] ? r.string(mount["joint"], "mount.joint") : "hand_mount";
+    const RobotModel hand = load_urdf(hand_urdf, options);
+    try {
+      model = mount_model(model, arm_link, hand, X_AH, joint_name);
+    } catch (const std::invalid_argument& e) {
+      r.fail(mount, std::string("'mount': ") + e.what());
+    }
+  }
 
   // effort_overrides: joint name -> effort limit.
   if (const YAML::Node overrides = root["effort_overrides"]) {
@@ -218,24 +316,27 @@ RobotDescription load_description(const std::string& path, const YAML::Node& roo
     r.fail(arm, "the arm chain from 'arm.base_link' to 'arm.tool_link' has no moving joint (give the same link "
                 "for both to describe a hand without an arm)");
 
-  // palm
-  const YAML::Node palm = r.require(root, "palm", "");
-  desc.palm.link = r.link(model, r.require(palm, "link", "palm"), "palm.link");
-  if (!is_ancestor(model, desc.arm_tool_link, desc.palm.link))
-    r.fail(palm["link"], "'palm.link' " + model.links[desc.palm.link].name + " is not the arm's tool link or below it");
-  desc.palm.normal = r.unit(r.require(palm, "normal", "palm"), "palm.normal");
-  if (palm["approach_offset"]) desc.palm.approach_offset = r.number(palm["approach_offset"], "palm.approach_offset");
-  if (const YAML::Node patch = palm["patch"]) {
-    desc.palm.patch_center = r.vector<3>(r.require(patch, "center", "palm.patch"), "palm.patch.center");
-    desc.palm.patch_half_size = r.vector<2>(r.require(patch, "half_size", "palm.patch"), "palm.patch.half_size");
-    if (!(desc.palm.patch_half_size.minCoeff() >= 0))
-      r.fail(patch["half_size"], "'palm.patch.half_size' must not be negative");
+  // palm (an arm alone may leave it out: its tool link, normal +z)
+  if (!root["palm"] && !root["fingers"]) desc.palm.link = desc.arm_tool_link;
+  const YAML::Node palm = root["palm"] || root["fingers"] ? r.require(root, "palm", "") : YAML::Node(YAML::NodeType::Map);
+  if (desc.palm.link < 0) {
+    desc.palm.link = r.link(model, r.require(palm, "link", "palm"), "palm.link");
+    if (!is_ancestor(model, desc.arm_tool_link, desc.palm.link))
+      r.fail(palm["link"], "'palm.link' " + model.links[desc.palm.link].name + " is not the arm's tool link or below it");
+    desc.palm.normal = r.unit(r.require(palm, "normal", "palm"), "palm.normal");
+    if (palm["approach_offset"]) desc.palm.approach_offset = r.number(palm["approach_offset"], "palm.approach_offset");
+    if (const YAML::Node patch = palm["patch"]) {
+      desc.palm.patch_center = r.vector<3>(r.require(patch, "center", "palm.patch"), "palm.patch.center");
+      desc.palm.patch_half_size = r.vector<2>(r.require(patch, "half_size", "palm.patch"), "palm.patch.half_size");
+      if (!(desc.palm.patch_half_size.minCoeff() >= 0))
+        r.fail(patch["half_size"], "'palm.patch.half_size' must not be negative");
+    }
   }
 
-  // fingers
-  const YAML::Node fingers = r.require(root, "fingers", "");
-  if (!fingers.IsSequence() || fingers.size() != 3)
-    r.fail(fingers, "'fingers' must be a list of exactly three fingers");
+  // fingers (none: an arm alone, for its IK self-test)
+  const YAML::Node fingers = root["fingers"] ? root["fingers"] : YAML::Node(YAML::NodeType::Sequence);
+  if (!fingers.IsSequence() || (fingers.size() != 3 && root["fingers"]))
+    r.fail(fingers, "'fingers' must be a list of exactly three fingers (or absent, for an arm alone)");
   std::set<int> used_joints;
   for (std::size_t f = 0; f < fingers.size(); ++f) {
     const YAML::Node node = fingers[f];
@@ -309,7 +410,11 @@ RobotDescription load_description(const std::string& path, const YAML::Node& roo
   }
   int thumbs = 0;
   for (const auto& finger : desc.fingers) thumbs += finger.role == FingerRole::thumb;
-  if (thumbs != 1) r.fail(fingers, "exactly one finger must have role thumb, found " + std::to_string(thumbs));
+  if (thumbs != 1 && root["fingers"])
+    r.fail(fingers, "exactly one finger must have role thumb, found " + std::to_string(thumbs));
+
+  if (const YAML::Node couplings = root["couplings"]) apply_couplings(r, couplings, used_joints, model);
+  resolve_mimic_chains(r, root["couplings"], model);
 
   // preshapes
   if (const YAML::Node preshapes = root["preshapes"]) {
@@ -364,6 +469,12 @@ void warn_about_massless_links(RobotDescription& desc) {
 }
 
 }  // namespace
+
+void require_hand(const RobotDescription& desc) {
+  if (!desc.has_hand())
+    throw InputError(desc.file, "robot '" + desc.name + "' is an arm without a hand (no 'fingers'): `graspsim robot` "
+                                "runs its IK self-test, but it cannot grasp");
+}
 
 RobotDescription load_robot_description(const std::string& path, const std::vector<std::string>& package_paths,
                                         const UrdfLoadOptions& urdf_options) {

@@ -5,11 +5,18 @@
 // YAML schema (paths relative to the YAML file):
 //   name: graspsim_arm_hand
 //   urdf: graspsim_arm_hand.urdf
+//   mount: {urdf: hand.urdf, link: arm_link7, xyz: [0, 0, 0.02], rpy: [0, 0, 0], joint: hand_mount}
+//                            # optional: a hand from a URDF of its own fixed to link `link` of `urdf` (the arm),
+//                            # its root at xyz / rpy (URDF convention) in that link; the fixed joint is named
+//                            # `joint` (default hand_mount). No combined URDF needed.
 //   arm: {base_link: base_link, tool_link: palm_link}     # the chain the arm IK drives; tool_link = the palm
 //                                                          # (base_link = tool_link: a hand without an arm)
 //   palm: {link: palm_link, normal: [0,0,1], approach_offset: 0.0,  # palm normal (pointing out of the palm
 //          patch: {center: [0,0,0.01], half_size: [0.04, 0.04]}}   # toward the object), patch in the palm link
-//   fingers:                                               # exactly three, one of them role thumb
+//                                                          # (optional for an arm alone: its tool link, +z)
+//   fingers:                                               # exactly three, one of them role thumb; or none
+//                                                          # (absent): an arm alone, for `graspsim robot`'s
+//                                                          # IK self-test, which cannot grasp
 //     - name: F1
 //       role: finger           # finger | thumb
 //       joints: [f1_spread, f1_proximal, f1_distal]      # base to tip
@@ -18,6 +25,8 @@
 //       pad: {offset: [0.03, 0, 0.008], normal: [0, 0, 1]}   # pad point and outward pad normal in tip_link
 //   preshapes:                  # spread joint angles per grasp type (rad); joints not named stay at 0
 //     pinch: {f1_spread: 0.0, f2_spread: 0.0}
+//   couplings:                  # optional: finger joints driven by another finger joint, as URDF <mimic>
+//     f1_distal: {leader: f1_proximal, ratio: 0.8, offset: 0.0}   # q_follower = ratio * q_leader + offset
 //   effort_overrides: {/j01: 1.5}   # optional: N m limits replacing the URDF's (e.g. URDFs declaring 0)
 //   package_paths: [..]              # optional extra package:// roots
 //   ik: {position_tolerance: 0.001, max_restarts: 40}   # optional: the arm IK's grasping tolerance [m] and
@@ -27,6 +36,10 @@
 // grasp_type_from_string in objects/grasp.hpp, so hyphens may stand for underscores).
 // A finger's joints may include mimic joints (the BarrettHand distal joints and its second spread joint).
 // A finger's DOF is the number of its joints that are not mimic followers.
+// Couplings are installed as mimics (Mimic::from_description), so forward kinematics, the solvers (which move
+// leaders only), joint limits and the simulator (a gear between follower and leader) honour both alike. On load
+// every mimic chain is resolved to follow an independent joint directly, and each leader's limits are narrowed
+// to the values that keep all its followers within theirs (none: an error naming the coupling).
 #include <Eigen/Geometry>
 #include <map>
 #include <optional>
@@ -79,6 +92,8 @@ struct RobotDescription {
   std::optional<double> ik_position_tolerance_m;
   std::optional<int> ik_max_restarts;
 
+  // False for an arm alone (no fingers): it has an IK self-test but cannot grasp.
+  bool has_hand() const { return !fingers.empty(); }
   int thumb() const;                                  // index into fingers of the role-thumb finger
   int finger_index(const std::string& finger_name) const;  // -1 if absent
   // The finger a planner's hand part is: thumb = the role-thumb finger; finger1 / finger2 = the first / second
@@ -102,9 +117,14 @@ struct RobotDescription {
 // exists, the arm base is an ancestor of the tool link and the chain has moving joints, the palm link is the
 // tool link or below it, exactly three fingers with unique names and exactly one thumb, each finger has joints
 // that form a connected chain below the palm ending at tip_link, sizes of closing match joints, closing signs
-// are -1/0/+1, normals are non-zero (normalised on load), preshape keys are known grasp types naming joints.
+// are -1/0/+1, normals are non-zero (normalised on load), preshape keys are known grasp types naming joints,
+// couplings name finger joints (a follower no URDF mimic drives, a leader other than itself, a non-zero ratio)
+// and form no cycle, a mount names an existing URDF and arm link and shares no link or joint name with the arm.
 // Throws InputError(yaml file, what, line) naming the key and the offending value; URDF errors come as
 // InputError naming the URDF.
+// InputError(desc.file) unless the description has a hand: for the commands that grasp (plan --robot, validate).
+void require_hand(const RobotDescription& desc);
+
 RobotDescription load_robot_description(const std::string& path,
                                         const std::vector<std::string>& package_paths = {},
                                         const UrdfLoadOptions& urdf_options = {});

@@ -49,6 +49,8 @@ struct Mimic {
   int joint = -1;           // the joint followed (index into RobotModel::joints)
   double multiplier = 1.0;  // q = multiplier * q_followed + offset
   double offset = 0.0;
+  // A coupling the robot description declares (`couplings`), not a URDF <mimic>: the two behave alike.
+  bool from_description = false;
 };
 
 struct Joint {

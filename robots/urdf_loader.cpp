@@ -182,7 +182,7 @@ class Builder {
                                     "': mimic joints and their leaders must be movable");
       if (leader == static_cast<int>(j))
         throw InputError(file_, "joint '" + joint.name + "' mimics itself");
-      joint.mimic = Mimic{leader, urdf_joint->mimic->multiplier, urdf_joint->mimic->offset};
+      joint.mimic = Mimic{leader, urdf_joint->mimic->multiplier, urdf_joint->mimic->offset, false};
     }
     for (const auto& joint : model.joints) {
       int steps = 0;

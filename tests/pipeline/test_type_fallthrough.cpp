@@ -53,3 +53,48 @@ TEST(TypeFallthrough, EachTypeSaysWhyTheNextWasTried) {
 
 }  // namespace
 }  // namespace graspsim::pipeline
+
+#include <filesystem>
+
+#include "pipeline/robot_grasp.hpp"
+#include "planner/preformed_grasp.hpp"
+
+namespace graspsim::pipeline {
+namespace {
+
+std::vector<GraspType> unmakeable(const std::string& description) {
+  std::vector<GraspType> out;
+  for (const auto& [type, why] : unmakeable_grasp_types(load_robot_description(description))) {
+    EXPECT_FALSE(why.empty());
+    out.push_back(type);
+  }
+  return out;
+}
+
+TEST(UnmakeableTypes, HandsWhoseSpreadReachesEveryPatternMakeEveryType) {
+  const std::string ours = std::string(GRASPSIM_SOURCE_DIR) + "/robots/graspsim_arm_hand/graspsim_arm_hand.yaml";
+  EXPECT_TRUE(unmakeable(ours).empty());
+  EXPECT_TRUE(unmakeable(std::string(GRASPSIM_SOURCE_DIR) + "/tests/data/robots/arm6_graspsim_hand.yaml").empty());
+  const std::string wam = std::string(GRASPSIM_TESTDATA_DIR) + "/robots/barrett_wam_bh282/wam_bh282.urdf";
+  if (std::filesystem::exists(wam)) {
+    EXPECT_TRUE(unmakeable(std::string(GRASPSIM_SOURCE_DIR) + "/tests/data/robots/wam_bh282.yaml").empty());
+  }
+}
+
+TEST(UnmakeableTypes, ANarrowScissorSpreadCannotMakeSphericalOrThumbSupportedPinches) {
+  const RobotDescription hand =
+      load_robot_description(std::string(GRASPSIM_SOURCE_DIR) + "/tests/data/robots/wild_hand.yaml");
+  const std::vector<GraspType> expected = {GraspType::spherical, GraspType::thumb_supported_pinch};
+  EXPECT_EQ(unmakeable(hand.file), expected);
+  // The planner skips them on every primitive, with the reason.
+  const HandGeometry geometry = hand_geometry(hand);
+  const PreformedGrasp spherical =
+      make_preformed_grasp(GraspType::spherical, Primitive::sphere(0.04), geometry);
+  EXPECT_FALSE(spherical.fits());
+  EXPECT_NE(spherical.unfit_reason.find("the hand cannot make it"), std::string::npos) << spherical.unfit_reason;
+  EXPECT_NE(spherical.unfit_reason.find("f1_spread"), std::string::npos) << spherical.unfit_reason;
+  EXPECT_TRUE(make_preformed_grasp(GraspType::pinch, Primitive::box(Eigen::Vector3d(0.035, 0.08, 0.1)), geometry).fits());
+}
+
+}  // namespace
+}  // namespace graspsim::pipeline

@@ -209,3 +209,166 @@ TEST(HandDescription, UrdfErrorsNameTheUrdf) {
 
 }  // namespace
 }  // namespace graspsim
+
+namespace graspsim {
+namespace {
+
+std::string with_couplings(const std::string& couplings, const std::string& name) {
+  return variant("preshapes:", "couplings:\n" + couplings + "preshapes:", name);
+}
+
+TEST(HandDescriptionCouplings, AFollowerIsDrivenByItsLeaderInForwardKinematics) {
+  const RobotDescription d =
+      load_robot_description(with_couplings("  f1_distal_joint: {leader: f1_proximal_joint, ratio: 0.5, offset: 0.1}\n",
+                                            "coupled.yaml"));
+  const RobotModel& m = d.model;
+  const Joint& distal = m.joints[m.joint_index("f1_distal_joint")];
+  ASSERT_TRUE(distal.mimic);
+  EXPECT_TRUE(distal.mimic->from_description);
+  EXPECT_EQ(distal.mimic->joint, m.joint_index("f1_proximal_joint"));
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(m.nq);
+  q[m.joints[m.joint_index("f1_proximal_joint")].q_index] = 0.8;
+  q[distal.q_index] = -5.0;  // ignored: a follower's value comes from its leader
+  EXPECT_NEAR(expand_mimic(m, q)[distal.q_index], 0.5 * 0.8 + 0.1, 1e-15);
+  // The distal link turns by the coupled value relative to the proximal link.
+  const auto X = forward_kinematics(m, q);
+  const Eigen::Isometry3d X_PD = X[distal.parent_link].inverse() * X[distal.child_link];
+  const Eigen::Isometry3d expected = distal.X_PJ * joint_motion(distal, 0.5);
+  EXPECT_TRUE(X_PD.isApprox(expected, 1e-12));
+  // The solvers see one DOF fewer: the follower is no free coordinate of F1.
+  EXPECT_EQ(finger_free_q_indices(d, d.finger_index("F1"), false).size(), 2u);
+}
+
+TEST(HandDescriptionCouplings, ChainsResolveToTheIndependentJoint) {
+  const RobotDescription d = load_robot_description(
+      with_couplings("  f2_distal_joint: {leader: f2_proximal_joint, ratio: 0.5}\n"
+                     "  f2_proximal_joint: {leader: f1_proximal_joint, ratio: 1.0, offset: 0.2}\n",
+                     "chain.yaml"));
+  const RobotModel& m = d.model;
+  const Joint& distal = m.joints[m.joint_index("f2_distal_joint")];
+  ASSERT_TRUE(distal.mimic);
+  EXPECT_EQ(distal.mimic->joint, m.joint_index("f1_proximal_joint"));
+  EXPECT_NEAR(distal.mimic->multiplier, 0.5, 1e-15);
+  EXPECT_NEAR(distal.mimic->offset, 0.1, 1e-15);  // 0.5 * 0.2
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(m.nq);
+  q[m.joints[m.joint_index("f1_proximal_joint")].q_index] = 0.6;
+  EXPECT_NEAR(expand_mimic(m, q)[distal.q_index], 0.5 * (0.6 + 0.2), 1e-15);
+}
+
+TEST(HandDescriptionCouplings, TheLeadersRangeKeepsItsFollowersWithinTheirLimits) {
+  // f1_distal_joint in [-0.3, 1.8] and f1_proximal_joint in [-0.3, 2.0]: at ratio 1.5 the leader may only span
+  // [-0.2, 1.2].
+  const RobotDescription d = load_robot_description(
+      with_couplings("  f1_distal_joint: {leader: f1_proximal_joint, ratio: 1.5}\n", "narrow.yaml"));
+  const Joint& leader = d.model.joints[d.model.joint_index("f1_proximal_joint")];
+  EXPECT_NEAR(leader.lower, -0.2, 1e-12);
+  EXPECT_NEAR(leader.upper, 1.2, 1e-12);
+  std::mt19937_64 rng(3);
+  for (int i = 0; i < 200; ++i) EXPECT_TRUE(within_limits(d.model, random_configuration(d.model, rng), 1e-12));
+  // A ratio with no leader value keeping the follower within its limits is an error naming the coupling.
+  const std::string msg =
+      error_of(with_couplings("  f1_distal_joint: {leader: f1_proximal_joint, offset: 3.0}\n", "empty.yaml"));
+  EXPECT_NE(msg.find("'couplings.f1_distal_joint'"), std::string::npos) << msg;
+}
+
+TEST(HandDescriptionCouplings, BadCouplingsAreInputErrorsNamingTheKey) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"  f1_nowhere: {leader: f1_proximal_joint}\n", "names joint 'f1_nowhere'"},
+      {"  f1_distal_joint: {leader: f1_nowhere}\n", "'couplings.f1_distal_joint.leader' names joint 'f1_nowhere'"},
+      {"  f1_distal_joint: {leader: j1}\n", "which is in no finger"},
+      {"  f1_distal_joint: {leader: f1_distal_joint}\n", "cannot follow itself"},
+      {"  f1_distal_joint: {leader: f1_proximal_joint, ratio: 0}\n", "must not be 0"},
+      {"  f1_distal_joint: {leader: f1_proximal_joint, gain: 2}\n", "unknown key 'gain'"},
+      {"  t_distal_joint: {leader: f1_proximal_joint}\n", "already mimics 't_proximal_joint' in the URDF"},
+      {"  f1_distal_joint: {leader: f2_distal_joint}\n  f2_distal_joint: {leader: f1_distal_joint}\n", "cycle"},
+  };
+  int i = 0;
+  for (const auto& [yaml, expected] : cases) {
+    const std::string msg = error_of(with_couplings(yaml, "bad" + std::to_string(i++) + ".yaml"));
+    EXPECT_NE(msg.find(expected), std::string::npos) << yaml << " -> " << msg;
+  }
+}
+
+TEST(HandDescriptionCouplings, TheWildHandCouplesItsUrdfWithoutMimicTags) {
+  const RobotDescription d = load_robot_description(test::robots_data("wild_hand.yaml"));
+  const RobotModel& m = d.model;
+  EXPECT_EQ(m.nq, 11);
+  int followers = 0;
+  for (const Joint& j : m.joints) followers += j.mimic.has_value();
+  EXPECT_EQ(followers, 4);
+  // The scissor spread: F2 swings by minus F1's spread.
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(m.nq);
+  q[m.joints[m.joint_index("f1_spread")].q_index] = 0.15;
+  EXPECT_NEAR(expand_mimic(m, q)[m.joints[m.joint_index("f2_spread")].q_index], -0.15, 1e-15);
+  EXPECT_TRUE(d.warnings.empty()) << d.warnings.front();
+}
+
+TEST(HandDescriptionMount, AHandFromItsOwnUrdfMountsOnAnArmLink) {
+  const RobotDescription mounted = load_robot_description(test::robots_data("arm6_wild_hand.yaml"));
+  const RobotDescription hand = load_robot_description(test::robots_data("wild_hand.yaml"));
+  const RobotModel& m = mounted.model;
+  EXPECT_EQ(m.nq, 6 + 11);
+  EXPECT_EQ(mounted.arm_joints.size(), 6u);
+  const int flange = m.link_index("arm6_flange"), palm = m.link_index("wh_palm");
+  ASSERT_GE(flange, 0);
+  ASSERT_GE(palm, 0);
+  std::mt19937_64 rng(5);
+  const Eigen::VectorXd q = random_configuration(m, rng);
+  const auto X = forward_kinematics(m, q);
+  // The palm sits 0.035 m along the flange's z axis.
+  const Eigen::Isometry3d X_FP = X[flange].inverse() * X[palm];
+  EXPECT_TRUE(X_FP.isApprox(Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.035)), 1e-12));
+  // Below the palm, the mounted hand moves as the hand alone does with the same hand joint values.
+  Eigen::VectorXd q_hand = Eigen::VectorXd::Zero(hand.model.nq);
+  for (const Joint& j : hand.model.joints)
+    if (j.q_index >= 0) q_hand[j.q_index] = q[m.joints[m.joint_index(j.name)].q_index];
+  const auto X_hand = forward_kinematics(hand.model, q_hand);
+  for (const FingerDescription& f : hand.fingers) {
+    const int tip = m.link_index(hand.model.links[f.tip_link].name);
+    EXPECT_TRUE((X[palm].inverse() * X[tip]).isApprox(X_hand[hand.palm.link].inverse() * X_hand[f.tip_link], 1e-12))
+        << f.name;
+  }
+  // The couplings apply to the composed model's joints.
+  EXPECT_TRUE(m.joints[m.joint_index("f2_spread")].mimic);
+}
+
+TEST(HandDescriptionMount, BadMountsAreInputErrors) {
+  const std::string dir = test::robots_data("");
+  auto mount_error = [&](const std::string& mount, const std::string& name) {
+    std::string text = read(test::robots_data("arm6_wild_hand.yaml"));
+    const auto a = text.find("mount: "), b = text.find('\n', a);
+    text.replace(a, b - a, "mount: " + mount);
+    text.replace(text.find("urdf: arm6.urdf"), 15, "urdf: " + dir + "arm6.urdf");
+    return error_of(test::write_file(test::temp_dir() / name, text));
+  };
+  std::string msg = mount_error("{urdf: " + dir + "wild_hand.urdf, link: nowhere}", "link.yaml");
+  EXPECT_NE(msg.find("'mount.link' names link 'nowhere'"), std::string::npos) << msg;
+  msg = mount_error("{urdf: " + dir + "none.urdf, link: arm6_flange}", "file.yaml");
+  EXPECT_NE(msg.find("does not exist"), std::string::npos) << msg;
+  msg = mount_error("{urdf: " + dir + "arm6.urdf, link: arm6_flange}", "clash.yaml");
+  EXPECT_NE(msg.find("in both the arm's and the hand's URDF"), std::string::npos) << msg;
+  msg = mount_error("{urdf: " + dir + "wild_hand.urdf, link: arm6_flange, offset: [0, 0, 1]}", "key.yaml");
+  EXPECT_NE(msg.find("unknown key 'offset'"), std::string::npos) << msg;
+}
+
+TEST(HandDescriptionMount, AnArmAloneHasNoHandAndCannotGrasp) {
+  const RobotDescription d = load_robot_description(test::robots_data("arm6.yaml"));
+  EXPECT_FALSE(d.has_hand());
+  EXPECT_EQ(d.arm_joints.size(), 6u);
+  EXPECT_EQ(d.palm.link, d.arm_tool_link);
+  try {
+    require_hand(d);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), d.file);
+    EXPECT_NE(e.detail().find("arm without a hand"), std::string::npos) << e.detail();
+  }
+  // Fingers given must still be three.
+  std::string text = read(test::robots_data("arm6.yaml")) + "palm: {link: arm6_flange, normal: [0, 0, 1]}\nfingers: []\n";
+  text.replace(text.find("urdf: arm6.urdf"), 15, "urdf: " + test::robots_data("arm6.urdf"));
+  EXPECT_NE(error_of(test::write_file(test::temp_dir() / "fingers.yaml", text)).find("exactly three fingers"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace graspsim

@@ -107,6 +107,26 @@ TEST(Robots, WamAndBarrettHandStandStillUnderTheirOwnMotors) {
   RecordProperty("drift_with_urdf_efforts_m", std::to_string(palm_drift(d, q, 1.0, 1.0)));
 }
 
+// The 11-joint test hand mounted on the 6-DOF test arm by composition: the couplings only its description declares
+// (a mirrored scissor spread, middle phalanges at 0.6 x their proximal ones) hold in Bullet as URDF mimics do.
+TEST(Robots, CoupledFollowersOfAComposedRobotFollowTheirLeaders) {
+  const RobotDescription d =
+      load_robot_description(std::string(GRASPSIM_SOURCE_DIR) + "/tests/data/robots/arm6_wild_hand.yaml");
+  EXPECT_LT(max_fk_mismatch(d), 1e-9);
+  std::map<int, double> q;
+  const double arm[6] = {0.0, 0.5, 1.2, 0.0, 0.8, 0.0};
+  for (int i = 0; i < 6; ++i) q[d.arm_joints[i]] = arm[i];
+  q[d.model.joint_index("f1_spread")] = 0.15;
+  q[d.model.joint_index("f1_proximal")] = 0.8;
+  q[d.model.joint_index("f2_proximal")] = 0.6;
+  q[d.model.joint_index("t_proximal")] = 0.4;
+  double follower = 0.0;
+  const double drift = palm_drift(d, q, 2.0, 1.0, &follower);
+  EXPECT_LT(drift, 2e-3);
+  EXPECT_LT(follower, 0.02);  // over every step, the arm settling under gravity included (about 1 degree)
+  RecordProperty("follower_error_rad", std::to_string(follower));
+}
+
 TEST(Robots, GraspsimArmAndHandStandStillUnderTheirOwnMotors) {
   const RobotDescription d = load_robot_description(kOurs);
   std::map<int, double> q;

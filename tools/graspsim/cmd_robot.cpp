@@ -92,7 +92,8 @@ int run_robot(const RobotArgs& args) {
     }
     j["mimic"] = joint.mimic ? nlohmann::json{{"joint", m.joints[joint.mimic->joint].name},
                                               {"multiplier", joint.mimic->multiplier},
-                                              {"offset", joint.mimic->offset}}
+                                              {"offset", joint.mimic->offset},
+                                              {"from", joint.mimic->from_description ? "description" : "urdf"}}
                              : nlohmann::json(nullptr);
     joints.push_back(j);
   }
@@ -110,9 +111,11 @@ int run_robot(const RobotArgs& args) {
                  {"patch", {{"center", vec(d.palm.patch_center)}, {"half_size", vec(d.palm.patch_half_size)}}}};
 
   const HandGeometry hand = pipeline::hand_geometry(d);
-  out["planner_hand"] = {{"finger_length_m", hand.finger_length}, {"max_aperture_m", hand.max_aperture},
-                         {"finger_spacing_m", hand.finger_spacing}, {"palm_width_m", hand.palm_width},
-                         {"fingertip_width_m", hand.fingertip_width}};
+  out["planner_hand"] = nullptr;  // an arm alone
+  if (d.has_hand())
+    out["planner_hand"] = {{"finger_length_m", hand.finger_length}, {"max_aperture_m", hand.max_aperture},
+                           {"finger_spacing_m", hand.finger_spacing}, {"palm_width_m", hand.palm_width},
+                           {"fingertip_width_m", hand.fingertip_width}};
 
   nlohmann::json fingers = nlohmann::json::array();
   int hand_dof = 0, hand_joint_count = 0;

@@ -78,6 +78,7 @@ PlanRun run_plan(const PlanRequest& a) {
 
   if (!a.robot.empty()) {
     run.robot = load_robot_description(a.robot, a.package_paths);
+    require_hand(*run.robot);
     options.grasps = 3 * a.grasps;  // spares: some planned grasps are out of the robot's reach
     options.hand = hand_geometry(*run.robot);
   }

@@ -1,6 +1,8 @@
 #include "pipeline/robot_grasp.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -127,7 +129,93 @@ HandGeometry hand_geometry(const RobotDescription& robot) {
     });
     hand.fingertip_width = std::max(hand.fingertip_width, std::min(closest, hand.finger_spacing));
   }
+  hand.cannot_make = unmakeable_grasp_types(robot);
   return hand;
+}
+
+std::vector<std::pair<GraspType, std::string>> unmakeable_grasp_types(const RobotDescription& robot) {
+  constexpr int kSteps = 13;                    // grid values per spread joint
+  constexpr double kToleranceDeg = 30.0;        // how far from the pattern's angles a hand may set its fingers
+  const RobotModel& model = robot.model;
+  const int t = robot.finger_of(HandPart::thumb), f1 = robot.finger_of(HandPart::finger1),
+            f2 = robot.finger_of(HandPart::finger2);
+  if (t < 0 || f1 < 0 || f2 < 0) return {};
+  const Eigen::Vector3d up = robot.palm.normal.normalized();
+  // Independent joints: spread (closing sign 0) swept, closing ones a quarter into their closing range.
+  Eigen::VectorXd q0 = robot.apply_preshape(GraspType::pinch, Eigen::VectorXd::Zero(model.nq));
+  std::vector<int> spreads;
+  for (const FingerDescription& f : robot.fingers)
+    for (std::size_t k = 0; k < f.joints.size(); ++k) {
+      const Joint& j = model.joints[f.joints[k]];
+      if (j.mimic || !(j.lower < j.upper)) continue;
+      if (f.closing_sign[k] == 0) {
+        if (std::find(spreads.begin(), spreads.end(), f.joints[k]) == spreads.end()) spreads.push_back(f.joints[k]);
+      } else {
+        q0[j.q_index] = f.closing_sign[k] > 0 ? j.lower + 0.25 * (j.upper - j.lower) : j.upper - 0.25 * (j.upper - j.lower);
+      }
+    }
+  // The angle [deg] between two fingers' closing directions (their pads' outward normals in the palm plane).
+  auto angles = [&](const Eigen::VectorXd& q) {
+    const std::vector<Eigen::Isometry3d> X = forward_kinematics(model, q);
+    const Eigen::Matrix3d R_PW = X[robot.palm.link].linear().transpose();
+    std::array<Eigen::Vector3d, 3> d;
+    const std::array<int, 3> fingers{t, f1, f2};
+    for (int i = 0; i < 3; ++i) {
+      const FingerDescription& f = robot.fingers[fingers[i]];
+      d[i] = R_PW * X[f.tip_link].linear() * f.pad_normal;
+      d[i] -= d[i].dot(up) * up;
+    }
+    auto angle = [&](int a, int b) {
+      return std::atan2(d[a].cross(d[b]).norm(), d[a].dot(d[b])) * 180.0 / std::numbers::pi;
+    };
+    return std::array<double, 3>{angle(0, 1), angle(0, 2), angle(1, 2)};  // T-F1, T-F2, F1-F2
+  };
+  struct Pattern {
+    GraspType type;
+    std::array<double, 3> deg;  // T-F1, T-F2, F1-F2; negative: free
+    const char* what;
+  };
+  const Pattern patterns[] = {
+      {GraspType::pinch, {180, 180, -1}, "F1 and F2 opposite the thumb"},
+      {GraspType::spherical, {120, 120, 120}, "the thumb, F1 and F2 120 degrees apart"},
+      {GraspType::thumb_supported_pinch, {90, 90, 180}, "F1 and F2 facing each other, the thumb at 90 degrees"},
+      {GraspType::palm_supported_pinch, {180, 180, -1}, "F1 and F2 opposite the thumb"},
+  };
+  std::array<double, 4> best;
+  best.fill(std::numeric_limits<double>::infinity());
+  std::vector<int> index(spreads.size(), 0);
+  while (true) {
+    Eigen::VectorXd q = q0;
+    for (std::size_t i = 0; i < spreads.size(); ++i) {
+      const Joint& j = model.joints[spreads[i]];
+      q[j.q_index] = j.lower + (j.upper - j.lower) * index[i] / (kSteps - 1);
+    }
+    const std::array<double, 3> a = angles(expand_mimic(model, q));
+    for (std::size_t p = 0; p < 4; ++p) {
+      double error = 0.0;
+      for (int k = 0; k < 3; ++k)
+        if (patterns[p].deg[k] >= 0) error = std::max(error, std::abs(a[k] - patterns[p].deg[k]));
+      best[p] = std::min(best[p], error);
+    }
+    std::size_t i = 0;
+    while (i < index.size() && ++index[i] == kSteps) index[i++] = 0;
+    if (i == index.size()) break;
+  }
+  std::string joints;
+  for (int j : spreads) joints += (joints.empty() ? "" : ", ") + model.joints[j].name;
+  std::vector<std::pair<GraspType, std::string>> out;
+  for (std::size_t p = 0; p < 4; ++p) {
+    if (best[p] <= kToleranceDeg) continue;
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.0f", best[p]);
+    out.emplace_back(patterns[p].type,
+                     std::string("the pattern needs ") + patterns[p].what + ", and " +
+                         (spreads.empty() ? std::string("the fingers, without spread joints,")
+                                          : "its spread joints (" + joints + ") over their range") +
+                         " set the fingers' closing directions " + buffer + " degrees from it at best (at most " +
+                         std::to_string(static_cast<int>(kToleranceDeg)) + " allowed)");
+  }
+  return out;
 }
 
 }  // namespace graspsim::pipeline

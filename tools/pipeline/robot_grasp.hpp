@@ -25,6 +25,15 @@ GraspPose solve_planned_grasp(const RobotDescription& robot, const GraspCandidat
 //   palm_width     twice the largest distance of a finger's base from the palm patch centre, across the palm;
 //   fingertip_width the closest the two fingers' pads come over their spread range (at least the default).
 // Deterministic.
+//   cannot_make    unmakeable_grasp_types(robot).
 HandGeometry hand_geometry(const RobotDescription& robot);
+
+// The grasp types whose finger pattern the hand's joint ranges (couplings included) cannot set, with why. A
+// pattern is the angles between the thumb's, F1's and F2's closing directions (each pad's outward normal in the
+// palm plane, closing joints a quarter into their range): pinch and palm-supported pinch F1 and F2 at 180 degrees
+// from the thumb; spherical all three 120 degrees apart; thumb-supported pinch F1 and F2 at 180 degrees, the
+// thumb at 90 from each. A type whose best angle error over a grid of the spread joints' range exceeds 30
+// degrees cannot be made. Deterministic.
+std::vector<std::pair<GraspType, std::string>> unmakeable_grasp_types(const RobotDescription& robot);
 
 }  // namespace graspsim::pipeline

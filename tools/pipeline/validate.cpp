@@ -106,6 +106,7 @@ ValidateRun prepare_validate(const ValidateRequest& a, bool build_world) {
   const ObjectModel object = load_object_file(sc.object_path);
   warn_about_object_size(object);  // pipeline/plan.hpp
   const RobotDescription desc = load_robot_description(sc.robot_path);
+  require_hand(desc);
   run.robot_warnings = desc.warnings;
   run.object_name = object.name;
   run.robot_name = desc.name;
