@@ -83,11 +83,28 @@ void held_or_stated_reason(const test::CommandResult& r, const fs::path& out) {
   held_or_reasons(out);
 }
 
+// Every finger force measured while gripping is at most the grip policy's max_normal_force_n (summary.json).
+void expect_finger_forces_within_the_policy_bound(const fs::path& out) {
+  const nlohmann::json summary = nlohmann::json::parse(test::read_file(out / "summary.json"));
+  const double bound = summary["grip"]["max_normal_force_n"].get<double>();
+  std::istringstream lines(test::read_file(out / "results.jsonl"));
+  int measured = 0;
+  for (std::string line; std::getline(lines, line);) {
+    const nlohmann::json record = nlohmann::json::parse(line);
+    for (const auto& f : record["observed"]["grip_finger_normal_force_n"])
+      if (f.is_number()) {
+        EXPECT_LE(f.get<double>(), bound);
+        ++measured;
+      }
+  }
+  EXPECT_GT(measured, 0) << "no finger force measured";
+}
+
 std::string validate_scenario(const fs::path& dir, const std::string& object_file, const std::string& robot,
-                              const std::string& extra = "") {
+                              const std::string& extra = "", const std::string& grip = "") {
   std::ofstream(dir / "scenario.yaml") << "object: " << object_file << "\nrobot: " << robot
                                        << "\nmode: arm\ngrasps: 2\nrejected_fraction: 0\nseed: 1\n"
-                                       << "test: {hold: 0.3, gravity_test: false}\n"
+                                       << "test: {hold: 0.3, gravity_test: false" << grip << "}\n"
                                        << extra;
   return (dir / "scenario.yaml").string();
 }
@@ -168,15 +185,19 @@ TEST(WildRobots, TheWildHandOnAnotherArmPlansAndValidates) {
       dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_GE(held_or_reasons(dir / "out"), 1);
-  // The spring grip of a hand with 100 N m joints stays below the policy's sane bound per finger.
-  const nlohmann::json summary = nlohmann::json::parse(test::read_file(dir / "out" / "summary.json"));
-  const double bound = summary["grip"]["max_normal_force_n"].get<double>();
-  std::istringstream lines(test::read_file(dir / "out" / "results.jsonl"));
-  for (std::string line; std::getline(lines, line);)
-    for (const auto& f : nlohmann::json::parse(line)["observed"]["grip_finger_normal_force_n"])
-      if (f.is_number()) {
-        EXPECT_LE(f.get<double>(), bound);
-      }
+  expect_finger_forces_within_the_policy_bound(dir / "out");  // the spring grip
+}
+
+// A hand with 100 N m joints (0.5 x its limit would be 50 N m, hundreds of newtons at the pads) grips a 0.4 kg box
+// below the grip policy's sane bound per finger, force-controlled to the targets as with the spring grip above.
+TEST(WildRobots, ForceControlledGripOfAHandWithStrongJointsStaysBounded) {
+  const fs::path dir = scratch("wild_force_control");
+  const std::string scenario = validate_scenario(dir, object("box.yaml"), test::robots_data("arm6_wild_hand.yaml"),
+                                                 "", ", grip: {force_control: true}");
+  const test::CommandResult r =
+      test::run_graspsim("validate " + scenario + " --jobs 2 --out " + (dir / "out").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  expect_finger_forces_within_the_policy_bound(dir / "out");
 }
 
 TEST(WildRobots, TheWamWithBarrettHandPlansAndValidates) {
