@@ -162,7 +162,8 @@ void apply_couplings(const Reader& r, const YAML::Node& couplings, const std::se
 // Every mimic (URDF or coupling) made to follow an independent joint directly, q_f = m q_root + o, and each
 // independent joint's range narrowed to the values that keep its followers within theirs, so that solvers moving
 // leaders within limits never push a follower past its own.
-void resolve_mimic_chains(const Reader& r, const YAML::Node& couplings, RobotModel& model) {
+void resolve_mimic_chains(const Reader& r, const YAML::Node& couplings, RobotModel& model,
+                          std::vector<std::string>& warnings) {
   for (Joint& joint : model.joints) {
     if (!joint.mimic) continue;
     Mimic resolved = *joint.mimic;
@@ -186,7 +187,9 @@ void resolve_mimic_chains(const Reader& r, const YAML::Node& couplings, RobotMod
                                follower.name + "' within its own";
       if (follower.mimic->from_description && couplings && couplings[follower.name])
         r.fail(couplings[follower.name], "'couplings." + follower.name + "': " + what);
-      throw InputError(model.urdf_path, "mimic joint '" + follower.name + "': " + what);
+      // A URDF as shipped: said, and left as it is.
+      warnings.push_back(model.urdf_path + ": mimic joint '" + follower.name + "': " + what + "; limits left as given");
+      continue;
     }
     leader.lower = lo;
     leader.upper = std::max(lo, hi);
@@ -414,7 +417,7 @@ RobotDescription load_description(const std::string& path, const YAML::Node& roo
     r.fail(fingers, "exactly one finger must have role thumb, found " + std::to_string(thumbs));
 
   if (const YAML::Node couplings = root["couplings"]) apply_couplings(r, couplings, used_joints, model);
-  resolve_mimic_chains(r, root["couplings"], model);
+  resolve_mimic_chains(r, root["couplings"], model, desc.warnings);
 
   // preshapes
   if (const YAML::Node preshapes = root["preshapes"]) {

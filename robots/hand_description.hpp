@@ -39,7 +39,8 @@
 // Couplings are installed as mimics (Mimic::from_description), so forward kinematics, the solvers (which move
 // leaders only), joint limits and the simulator (a gear between follower and leader) honour both alike. On load
 // every mimic chain is resolved to follow an independent joint directly, and each leader's limits are narrowed
-// to the values that keep all its followers within theirs (none: an error naming the coupling).
+// to the values that keep all its followers within theirs (none: an error naming the coupling; for a URDF
+// <mimic>, a warning, the limits left as given).
 #include <Eigen/Geometry>
 #include <map>
 #include <optional>

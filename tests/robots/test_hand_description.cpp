@@ -271,6 +271,21 @@ TEST(HandDescriptionCouplings, TheLeadersRangeKeepsItsFollowersWithinTheirLimits
   EXPECT_NE(msg.find("'couplings.f1_distal_joint'"), std::string::npos) << msg;
 }
 
+TEST(HandDescriptionCouplings, AUrdfMimicNoLeaderValueCanKeepWithinItsLimitsIsAWarning) {
+  const std::string path = variant("urdf: test_arm_hand.urdf", "urdf: far_mimic.urdf", "far_mimic.yaml");
+  std::string urdf = read(test::robots_data("test_arm_hand.urdf"));
+  const std::string from = "<mimic joint=\"t_proximal_joint\" multiplier=\"0.5\" offset=\"0\"/>";
+  ASSERT_NE(urdf.find(from), std::string::npos);
+  urdf.replace(urdf.find(from), from.size(), "<mimic joint=\"t_proximal_joint\" multiplier=\"0.5\" offset=\"3\"/>");
+  test::write_file(std::filesystem::path(path).parent_path() / "far_mimic.urdf", urdf);
+  const RobotDescription d = load_robot_description(path);
+  ASSERT_EQ(d.warnings.size(), 1u);
+  EXPECT_NE(d.warnings[0].find("mimic joint 't_distal_joint'"), std::string::npos) << d.warnings[0];
+  const Joint& leader = d.model.joints[d.model.joint_index("t_proximal_joint")];
+  EXPECT_EQ(leader.lower, -0.3);  // left as given
+  EXPECT_EQ(leader.upper, 2.0);
+}
+
 TEST(HandDescriptionCouplings, BadCouplingsAreInputErrorsNamingTheKey) {
   const std::pair<std::string, std::string> cases[] = {
       {"  f1_nowhere: {leader: f1_proximal_joint}\n", "names joint 'f1_nowhere'"},
