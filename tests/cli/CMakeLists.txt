@@ -18,8 +18,10 @@ if(GRASPSIM_CHROMIUM)
 endif()
 graspsim_add_test(test_cli_validate_ycb_all SOURCES test_validate_ycb_all.cpp LIBS nlohmann_json::nlohmann_json)
 graspsim_add_test(test_cli_run SOURCES test_run.cpp LIBS nlohmann_json::nlohmann_json)
+graspsim_add_test(test_cli_wild_robots SOURCES test_wild_robots.cpp LIBS nlohmann_json::nlohmann_json)
 foreach(test test_cli_plan test_cli_quality test_cmd_robot test_cli_validate test_cli_validate_ycb test_cli_render
-        test_cli_validate_report test_cli_validate_fidelity test_cli_validate_ycb_all test_cli_run test_cli_run_report)
+        test_cli_validate_report test_cli_validate_fidelity test_cli_validate_ycb_all test_cli_run test_cli_run_report
+        test_cli_wild_robots)
   add_dependencies(${test} graspsim)
 endforeach()
 graspsim_add_test(test_cli_errors SOURCES test_cli_errors.cpp)
