@@ -10,6 +10,7 @@
 //   robot/     graspsim robot FILE         (robot description YAML; files point at the shipped URDF)
 //   urdf/      graspsim robot DESC         (DESC: the shipped description with its 'urdf' key set to FILE)
 //   scenario/  graspsim validate FILE --out DIR
+//   results/   graspsim export RUN --format csv   (RUN: a folder named after FILE, FILE as its results.jsonl)
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -55,6 +56,13 @@ class BadInput : public ::testing::TestWithParam<fs::path> {
     if (format == "object" || format == "mesh") return "plan" + quoted;
     if (format == "robot") return "robot" + quoted;
     if (format == "scenario") return "validate" + quoted + "--out" + graspsim::test::shell_quote((dir_ / "out").string());
+    if (format == "results") {
+      const fs::path run = dir_ / file.filename();
+      fs::create_directories(run);
+      fs::copy_file(file, run / "results.jsonl");
+      return "export" + graspsim::test::shell_quote(run.string()) + "--format csv --out" +
+             graspsim::test::shell_quote((dir_ / "table.csv").string());
+    }
     if (format == "urdf") {
       const fs::path shipped = fs::path(GRASPSIM_SOURCE_DIR) / "robots/graspsim_arm_hand/graspsim_arm_hand.yaml";
       std::string description = graspsim::test::read_file(shipped);
@@ -75,7 +83,7 @@ class BadInput : public ::testing::TestWithParam<fs::path> {
 TEST(BadInputBattery, HoldsAtLeastFiftyFilesInEveryFormat) {
   const std::vector<fs::path> files = battery_files();
   EXPECT_GE(files.size(), 50u);
-  for (const std::string format : {"quality", "object", "mesh", "robot", "urdf", "scenario"}) {
+  for (const std::string format : {"quality", "object", "mesh", "robot", "urdf", "scenario", "results"}) {
     const auto count = std::count_if(files.begin(), files.end(),
                                      [&](const fs::path& f) { return f.parent_path().filename() == format; });
     EXPECT_GE(count, 5) << format;
@@ -94,6 +102,28 @@ TEST_P(BadInput, EndsWithStatusTwoAndAMessageNamingTheFile) {
   EXPECT_FALSE(has(r.err, "ERROR: AddressSanitizer")) << r.err;
   EXPECT_FALSE(has(r.err, "runtime error:")) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "out")) << "bad input, yet an output folder was made";
+}
+
+// merge and replay read results files as export does: a bad record fails them before any planning, naming the
+// file and the line.
+TEST(BadResultsFile, FailsMergeAndReplayNamingTheLine) {
+  const fs::path dir = fs::temp_directory_path() / ("graspsim_bad_results_" + std::to_string(::getpid()));
+  const fs::path run = dir / "shard";
+  fs::create_directories(run);
+  std::ofstream(run / "run.json") << R"({"floating_hand":false,"scenario_files":[],"shard":"1/1"})";
+  fs::copy_file(kBattery / "results/second_line_cut_short.jsonl", run / "results.jsonl");
+  const std::string results = (run / "results.jsonl").string();
+  const CommandResult merged = graspsim::test::run_graspsim(
+      "merge" + graspsim::test::shell_quote(run.string()) + "--out" + graspsim::test::shell_quote((dir / "merged").string()),
+      dir / "cwd");
+  EXPECT_EQ(merged.status, 2) << merged.err;
+  EXPECT_TRUE(has(merged.err, results + ":2: not a trial record")) << merged.err;
+  EXPECT_FALSE(fs::exists(dir / "merged"));
+  const CommandResult replayed =
+      graspsim::test::run_graspsim("replay" + graspsim::test::shell_quote(run.string()) + "--trial s/0", dir / "cwd");
+  EXPECT_EQ(replayed.status, 2) << replayed.err;
+  EXPECT_TRUE(has(replayed.err, results + ":2: not a trial record")) << replayed.err;
+  fs::remove_all(dir);
 }
 
 std::string test_name(const ::testing::TestParamInfo<fs::path>& info) {

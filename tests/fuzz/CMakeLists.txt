@@ -1,7 +1,14 @@
 # Fuzz targets, one per parser (see tests/README.md). With GRASPSIM_FUZZ=ON (clang only) each is a libFuzzer
 # executable; otherwise each is a corpus replay (fuzz_replay.cpp feeds every file of corpus/<target>/ to the same
 # entry point, and the bad-input battery's files of its format), registered with ctest as fuzz_replay_<target>.
-set(GRASPSIM_FUZZ_TARGETS quality_json object_yaml mesh_obj mesh_stl mesh_ply robot_yaml urdf scenario_yaml)
+set(GRASPSIM_FUZZ_TARGETS quality_json object_yaml mesh_obj mesh_stl mesh_ply robot_yaml urdf scenario_yaml
+    results_jsonl)
+if(NOT GRASPSIM_FUZZ)
+  # The replay driver, compiled once for every target.
+  add_library(graspsim_fuzz_replay OBJECT fuzz_replay.cpp)
+  target_link_libraries(graspsim_fuzz_replay PRIVATE graspsim_warnings graspsim_objects)
+  target_include_directories(graspsim_fuzz_replay PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
 foreach(target IN LISTS GRASPSIM_FUZZ_TARGETS)
   set(source fuzz_${target}.cpp)
   if(target MATCHES "^mesh_(.*)$")
@@ -12,9 +19,9 @@ foreach(target IN LISTS GRASPSIM_FUZZ_TARGETS)
     add_executable(fuzz_${target} ${source})
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   else()
-    add_executable(fuzz_${target} ${source} fuzz_replay.cpp)
+    add_executable(fuzz_${target} ${source} $<TARGET_OBJECTS:graspsim_fuzz_replay>)
     # The seeds and crash regressions, and the bad-input battery's files of the same format.
-    string(REGEX REPLACE "_(json|yaml|obj|stl|ply)$" "" format ${target})
+    string(REGEX REPLACE "_(json|jsonl|yaml|obj|stl|ply)$" "" format ${target})
     add_test(NAME fuzz_replay_${target}
              COMMAND fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}
                      ${PROJECT_SOURCE_DIR}/tests/cli/bad_inputs/${format})
@@ -29,6 +36,13 @@ foreach(target IN LISTS GRASPSIM_FUZZ_TARGETS)
     set(library graspsim_objects)
   elseif(target MATCHES "^(urdf|robot_)")
     set(library graspsim_robots)
+  elseif(GRASPSIM_FUZZ AND target STREQUAL "results_jsonl")
+    # The records reader and export alone (headers of the other layers, none of their code).
+    find_package(HDF5 REQUIRED COMPONENTS C)
+    set(library nlohmann_json::nlohmann_json Eigen3::Eigen HDF5::HDF5)
+    target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tools)
+    target_sources(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR}/tools/pipeline/results_file.cpp
+                   ${PROJECT_SOURCE_DIR}/tools/pipeline/export.cpp ${PROJECT_SOURCE_DIR}/tools/pipeline/json_io.cpp)
   elseif(GRASPSIM_FUZZ)
     # The pipeline's readers alone: the fuzz build then need not compile the simulator.
     set(library graspsim_planner nlohmann_json::nlohmann_json yaml-cpp Threads::Threads)

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "objects/error.hpp"
 #include "pipeline/results_file.hpp"
@@ -56,6 +57,54 @@ TEST(ResultsFile, APartialLastLineIsDroppedAndCutOffOnRequest) {
 TEST(ResultsFile, AMissingFileHasNoLinesAndAnUnwritableOneIsBadInput) {
   EXPECT_TRUE(read_whole_lines(scratch_file("absent.jsonl").string(), true).empty());
   EXPECT_THROW(LineAppender("/nonexistent-folder/results.jsonl"), InputError);
+}
+
+// The keys merge, replay, summaries and export read back, and nothing else.
+const std::string kMinimalRecord =
+    R"({"agrees":null,"observed":{"drop_reason":null,"drop_time_s":null,"held_after_gravity":true,)"
+    R"("held_after_lift":true,"held_after_shake":false,"max_penetration_m":null,"object_lift_m":0.1,)"
+    R"("rotation_deg":null,"slip_m":null},"scenario":"box","scenario_file":"box.yaml","sim_time_s":2.5,)"
+    R"("steps":2500,"trial":3})";
+
+TEST(ResultsFile, RecordsAreReadBackWithTheirKeyAndLineAsWritten) {
+  const fs::path path = scratch_file("records.jsonl");
+  std::ofstream(path, std::ios::binary) << "\n" << kMinimalRecord << "\n";
+  const std::vector<ResultsRecord> records = read_results_records(path.string(), false);
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_EQ(records[0].scenario, "box");
+  EXPECT_EQ(records[0].trial, 3u);
+  EXPECT_EQ(records[0].line, kMinimalRecord);
+  EXPECT_EQ(records[0].line_number, 2);
+}
+
+// Each wrong record names its line counted in the file, blank lines included.
+TEST(ResultsFile, ABadRecordIsBadInputAtItsLine) {
+  const fs::path path = scratch_file("bad_records.jsonl");
+  auto line_of_error = [&](const std::string& second_line) {
+    std::ofstream(path, std::ios::binary) << kMinimalRecord << "\n\n" << second_line << "\n";
+    try {
+      read_results_records(path.string(), false);
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), path.string());
+      return e.line();
+    }
+    return 0;
+  };
+  auto replaced = [](const std::string& from, const std::string& to) {
+    std::string record = kMinimalRecord;
+    record.replace(record.find(from), from.size(), to);
+    return record;
+  };
+  EXPECT_EQ(line_of_error("not json"), 3);
+  EXPECT_EQ(line_of_error("[1]"), 3);
+  EXPECT_EQ(line_of_error(replaced(R"("trial":3)", R"("trial":-3)")), 3);
+  EXPECT_EQ(line_of_error(replaced(R"("trial":3)", R"("trial":1e300)")), 3);
+  EXPECT_EQ(line_of_error(replaced(R"("steps":2500)", R"("steps":2.5e30)")), 3);
+  EXPECT_EQ(line_of_error(replaced(R"("agrees":null)", R"("agrees":"yes")")), 3);
+  EXPECT_EQ(line_of_error(replaced(R"("scenario":"box")", R"("scenario":1)")), 3);
+  EXPECT_EQ(line_of_error(replaced(R"("held_after_shake":false)", R"("held_after_shake":0)")), 3);
+  EXPECT_EQ(line_of_error(replaced(R"("sim_time_s":2.5)", R"("sim_time_s":1e400)")), 3);
+  EXPECT_EQ(line_of_error(kMinimalRecord), 0);
 }
 
 }  // namespace

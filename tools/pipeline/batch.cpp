@@ -70,19 +70,11 @@ Manifest read_manifest(const fs::path& file) {
 Records read_records(const fs::path& file, bool truncate_partial) {
   Records records;
   const std::string path = file.string();
-  int line_number = 0;
-  for (std::string& line : read_whole_lines(path, truncate_partial)) {
-    ++line_number;
-    json value;
-    try {
-      value = json::parse(line);
-      TrialKey key{value.at("scenario").get<std::string>(), value.at("trial").get<std::size_t>()};
-      const auto [it, inserted] = records.try_emplace(key, StoredRecord{value, line});
-      if (!inserted && it->second.line != line)
-        throw InputError(path, "two different records of trial " + trial_id(key), line_number);
-    } catch (const json::exception& e) {
-      throw InputError(path, std::string("not a trial record: ") + e.what(), line_number);
-    }
+  for (ResultsRecord& record : read_results_records(path, truncate_partial)) {
+    const TrialKey key{record.scenario, record.trial};
+    const auto [it, inserted] = records.try_emplace(key, StoredRecord{std::move(record.value), record.line});
+    if (!inserted && it->second.line != record.line)
+      throw InputError(path, "two different records of trial " + trial_id(key), record.line_number);
   }
   return records;
 }

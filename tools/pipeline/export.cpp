@@ -74,20 +74,13 @@ Table read_table(const std::string& dir) {
   std::size_t max_contacts = 0;
   std::set<std::string> params;
   std::vector<std::string> joints;
-  int line_number = 0;
-  for (const std::string& line : read_whole_lines(path, false)) {
-    ++line_number;
-    json r;
-    try {
-      r = json::parse(line);
-    } catch (const json::exception& e) {
-      throw InputError(path, std::string("not a trial record: ") + e.what(), line_number);
-    }
+  for (const ResultsRecord& record : read_results_records(path, false)) {
+    const json& r = record.value;
     Row row;
     for (const char* key : {"scenario", "trial", "grasp_type", "source", "seed", "scenario_file", "outcome", "agrees",
                             "sim_time_s"})
       row[key] = at_or_null(r, key);
-    row["id"] = r.contains("id") ? r["id"] : json(joined(joined(r.value("scenario", ""), "/"), std::to_string(r.value("trial", 0))));
+    row["id"] = r.contains("id") ? r["id"] : json(joined(joined(record.scenario, "/"), std::to_string(record.trial)));
     const json& predicted = at_or_null(r, "predicted");
     for (const char* key : {"force_closure", "J", "J_unbounded", "epsilon"}) row[key] = at_or_null(predicted, key);
     const json& observed = at_or_null(r, "observed");

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -12,6 +13,8 @@
 #include "pipeline/json_io.hpp"
 
 namespace graspsim::pipeline {
+
+using json = nlohmann::json;
 
 LineAppender::LineAppender(std::string path) : path_(std::move(path)) {
   fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
@@ -32,13 +35,21 @@ void LineAppender::append(const std::string& line) {
   ::fdatasync(fd_);
 }
 
-std::vector<std::string> read_whole_lines(const std::string& path, bool truncate_partial) {
-  std::vector<std::string> lines;
+namespace {
+
+struct NumberedLine {
+  int number;
+  std::string text;
+};
+
+std::vector<NumberedLine> whole_lines(const std::string& path, bool truncate_partial) {
+  std::vector<NumberedLine> lines;
   if (!std::filesystem::exists(path)) return lines;
   const std::string text = read_text(path);
   std::size_t begin = 0;
-  for (std::size_t end; (end = text.find('\n', begin)) != std::string::npos; begin = end + 1)
-    if (end > begin) lines.push_back(text.substr(begin, end - begin));
+  int number = 1;
+  for (std::size_t end; (end = text.find('\n', begin)) != std::string::npos; begin = end + 1, ++number)
+    if (end > begin) lines.push_back({number, text.substr(begin, end - begin)});
   if (begin < text.size() && truncate_partial) {
     // The interrupted line's bytes go; the whole lines before it stay as they are.
     std::error_code ec;
@@ -46,6 +57,86 @@ std::vector<std::string> read_whole_lines(const std::string& path, bool truncate
     if (ec) throw InputError(path, "cannot drop the partial last line: " + ec.message());
   }
   return lines;
+}
+
+}  // namespace
+
+TrialRun trial_run_from_json(const json& record) {
+  auto number = [](const json& v) { return v.is_null() ? std::nan("") : v.get<double>(); };
+  TrialRun run;
+  TrialResult& r = run.result;
+  const json& o = record.at("observed");
+  r.held_after_lift = o.at("held_after_lift").get<bool>();
+  r.held_after_gravity = o.at("held_after_gravity").get<bool>();
+  r.held_after_shake = o.at("held_after_shake").get<bool>();
+  r.slip_m = number(o.at("slip_m"));
+  r.rotation_deg = number(o.at("rotation_deg"));
+  r.max_penetration_m = number(o.at("max_penetration_m"));
+  if (!o.at("drop_reason").is_null()) r.drop_reason = o.at("drop_reason").get<std::string>();
+  r.drop_time_s = o.at("drop_time_s").is_null() ? -1.0 : o.at("drop_time_s").get<double>();
+  r.object_lift_m = o.at("object_lift_m").get<double>();
+  r.sim_time_s = record.at("sim_time_s").get<double>();
+  r.steps = record.at("steps").get<long>();
+  if (const auto f = record.find("physics_failure"); f != record.end())
+    r.physics_failure = PhysicsFailure{f->at("reason").get<std::string>(), f->at("phase").get<std::string>(),
+                                       f->at("time_s").get<double>(), number(f->at("value")),
+                                       f->at("limit").get<double>()};
+  if (const auto w = record.find("wall_time_s"); w != record.end()) run.wall_s = w->get<double>();
+  // What the statistics read of the force-limited comparison and the test phases.
+  run.ran = record.value("outcome", "") != "beyond_hand_strength";
+  r.held_after_torque = o.value("held_after_torque", false);
+  r.held_after_weak_probe = o.value("held_after_weak_probe", false);
+  if (const auto e = o.find("ended_phase"); e != o.end() && e->is_string()) r.ended_phase = e->get<std::string>();
+  r.grip_short_of_strength = o.value("grip_short_of_target", false);
+  if (const auto e = o.find("execution"); e != o.end() && e->is_object() && e->at("min_resisted_scale").is_number())
+    run.execution_scale = e->at("min_resisted_scale").get<double>();
+  if (const auto phases = o.find("phases"); phases != o.end())
+    for (const json& p : *phases) {
+      PhaseObservation phase;
+      phase.name = p.at("name").get<std::string>();
+      phase.ran = p.at("ran").get<bool>();
+      phase.held = p.at("held").get<bool>();
+      r.phases.push_back(phase);
+    }
+  return run;
+}
+
+std::vector<std::string> read_whole_lines(const std::string& path, bool truncate_partial) {
+  std::vector<std::string> lines;
+  for (NumberedLine& line : whole_lines(path, truncate_partial)) lines.push_back(std::move(line.text));
+  return lines;
+}
+
+std::vector<ResultsRecord> read_results_records(const std::string& path, bool truncate_partial) {
+  std::vector<ResultsRecord> records;
+  for (NumberedLine& line : whole_lines(path, truncate_partial)) {
+    ResultsRecord record;
+    record.line_number = line.number;
+    const auto bad = [&](const std::string& what) { return InputError(path, "not a trial record: " + what, line.number); };
+    try {
+      record.value = json::parse(line.text);
+      const json& value = record.value;
+      if (!value.is_object()) throw bad("a JSON object per line expected");
+      if (!value.contains("scenario") || !value["scenario"].is_string()) throw bad("'scenario' must be a name");
+      // Unsigned only: a negative or fractional index would wrap or overflow when converted.
+      if (!value.contains("trial") || !value["trial"].is_number_unsigned())
+        throw bad("'trial' must be a whole number >= 0");
+      if (!value.contains("scenario_file") || !value["scenario_file"].is_string())
+        throw bad("'scenario_file' must be a path");
+      if (!value.contains("agrees") || !(value["agrees"].is_boolean() || value["agrees"].is_null()))
+        throw bad("'agrees' must be true, false or null");
+      if (!value.contains("steps") || !value["steps"].is_number_integer())
+        throw bad("'steps' must be a whole number");
+      trial_run_from_json(value);
+      record.scenario = value["scenario"].get<std::string>();
+      record.trial = value["trial"].get<std::size_t>();
+    } catch (const json::exception& e) {
+      throw bad(e.what());
+    }
+    record.line = std::move(line.text);
+    records.push_back(std::move(record));
+  }
+  return records;
 }
 
 }  // namespace graspsim::pipeline

@@ -264,46 +264,6 @@ json trial_json(const ValidateRun& run, std::size_t i) {
   return record;
 }
 
-TrialRun trial_run_from_json(const json& record) {
-  auto number = [](const json& v) { return v.is_null() ? std::nan("") : v.get<double>(); };
-  TrialRun run;
-  TrialResult& r = run.result;
-  const json& o = record.at("observed");
-  r.held_after_lift = o.at("held_after_lift").get<bool>();
-  r.held_after_gravity = o.at("held_after_gravity").get<bool>();
-  r.held_after_shake = o.at("held_after_shake").get<bool>();
-  r.slip_m = number(o.at("slip_m"));
-  r.rotation_deg = number(o.at("rotation_deg"));
-  r.max_penetration_m = number(o.at("max_penetration_m"));
-  if (!o.at("drop_reason").is_null()) r.drop_reason = o.at("drop_reason").get<std::string>();
-  r.drop_time_s = o.at("drop_time_s").is_null() ? -1.0 : o.at("drop_time_s").get<double>();
-  r.object_lift_m = o.at("object_lift_m").get<double>();
-  r.sim_time_s = record.at("sim_time_s").get<double>();
-  r.steps = record.at("steps").get<long>();
-  if (const auto f = record.find("physics_failure"); f != record.end())
-    r.physics_failure = PhysicsFailure{f->at("reason").get<std::string>(), f->at("phase").get<std::string>(),
-                                       f->at("time_s").get<double>(), number(f->at("value")),
-                                       f->at("limit").get<double>()};
-  if (const auto w = record.find("wall_time_s"); w != record.end()) run.wall_s = w->get<double>();
-  // What the statistics read of the force-limited comparison and the test phases.
-  run.ran = record.value("outcome", "") != "beyond_hand_strength";
-  r.held_after_torque = o.value("held_after_torque", false);
-  r.held_after_weak_probe = o.value("held_after_weak_probe", false);
-  if (const auto e = o.find("ended_phase"); e != o.end() && e->is_string()) r.ended_phase = e->get<std::string>();
-  r.grip_short_of_strength = o.value("grip_short_of_target", false);
-  if (const auto e = o.find("execution"); e != o.end() && e->is_object() && e->at("min_resisted_scale").is_number())
-    run.execution_scale = e->at("min_resisted_scale").get<double>();
-  if (const auto phases = o.find("phases"); phases != o.end())
-    for (const json& p : *phases) {
-      PhaseObservation phase;
-      phase.name = p.at("name").get<std::string>();
-      phase.ran = p.at("ran").get<bool>();
-      phase.held = p.at("held").get<bool>();
-      r.phases.push_back(phase);
-    }
-  return run;
-}
-
 std::string results_jsonl(const ValidateRun& run) {
   std::ostringstream lines;
   for (std::size_t i = 0; i < run.plan.trials.size(); ++i) lines << trial_json(run, i).dump() << "\n";

@@ -15,11 +15,6 @@ namespace graspsim::pipeline {
 // The results.jsonl record of trial i.
 nlohmann::json trial_json(const ValidateRun& run, std::size_t i);
 
-// What a summary needs of a trial, read back from its record (trial_json's keys): the held flags, slip and
-// rotation, drop, simulated time and steps, the physics failure, and wall_time_s when the record has it. Throws
-// nlohmann::json::exception on a record without those keys.
-TrialRun trial_run_from_json(const nlohmann::json& record);
-
 // Every record, one per line.
 std::string results_jsonl(const ValidateRun& run);
 

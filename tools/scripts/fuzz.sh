@@ -12,7 +12,7 @@ cd "$(dirname "$0")/../.."
 seconds="${1:-600}"
 shift || true
 runs="${RUNS:-1000000}"
-all=(quality_json object_yaml mesh_obj mesh_stl mesh_ply robot_yaml urdf scenario_yaml)
+all=(quality_json object_yaml mesh_obj mesh_stl mesh_ply robot_yaml urdf scenario_yaml results_jsonl)
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=("${all[@]}")
 
@@ -30,7 +30,7 @@ for target in "${targets[@]}"; do
   crashes="$build/crashes/$target"
   mkdir -p "$corpus" "$crashes"
   log="$build/fuzz_$target.log"
-  format=${target%_json}; format=${format%_yaml}; format=${format%_obj}; format=${format%_stl}; format=${format%_ply}
+  format=${target%_jsonl}; format=${format%_json}; format=${format%_yaml}; format=${format%_obj}; format=${format%_stl}; format=${format%_ply}
   # Seeds: the stored corpus and the bad-input battery of the same format (libFuzzer adds to the first folder
   # only). Leaks inside third-party libraries are suppressed (tests/lsan_suppressions.txt), ours are findings.
   # assimp leaks on most malformed meshes; with leak checks on, libFuzzer then scans the heap after every such
