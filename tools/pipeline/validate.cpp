@@ -37,6 +37,9 @@ void check_named_file(const std::string& scenario, const std::string& key, const
 
 ValidateRun run_validate(const ValidateRequest& a, Progress* progress) {
   ValidateRun run = prepare_validate(a, true);
+  if (!run.contact_sets.empty())
+    throw InputError(run.scenario.file, "gives fixed contact sets, which have no trial to simulate: `graspsim run` "
+                                        "judges them and their expectations");
   TrialFinished on_finished;
   if (progress) {
     progress->start(run.plan.trials.size());
@@ -56,8 +59,9 @@ ValidateRun run_validate(const ValidateRequest& a, Progress* progress) {
   for (std::size_t i = 0; i < run.runs.size(); ++i)
     run.execution.push_back(execution_report(run.plan.trials[i], run.runs[i].result, *run.robot, *run.world->model));
   if (!recorders.empty())
-    run.snapshots = draw_trial_snapshots(run.snapshot_dir, run.plan.trials, run.runs, recorders, *run.robot, *run.object,
-                                         run.placement);
+    run.snapshots = draw_trial_snapshots(run.snapshot_dir, run.plan.trials, run.runs, recorders,
+                                         trial_drawing_context(*run.robot, *run.object, run.placement, run.X_WO),
+                                         run.media, run.jobs);
   const std::vector<TrialRecord> records = trial_records(run.plan, run.runs, run.execution);
   run.statistics = validate_statistics(records);
   return run;
@@ -106,6 +110,7 @@ ValidateRun prepare_validate(const ValidateRequest& a, bool build_world) {
   const ObjectModel object = load_object_file(sc.object_path);
   warn_about_object_size(object);  // pipeline/plan.hpp
   const RobotDescription desc = load_robot_description(sc.robot_path);
+  require_hand(desc);
   run.robot_warnings = desc.warnings;
   run.object_name = object.name;
   run.robot_name = desc.name;
@@ -130,7 +135,9 @@ ValidateRun prepare_validate(const ValidateRequest& a, bool build_world) {
   run.pre_grasp_distance_m = gopt.pre_grasp_distance_m;
   const ValidatePolicy policy{sc.grasps,  sc.rejected_fraction, sc.types, sc.grasps_per_type, sc.seed,
                               run.friction, sc.planner_trials,    sc.min_J, taxonomy};
-  run.plan = plan_validate_trials(object, desc, policy, X_WO, gopt, run.floating_hand);
+  // A fixed-contact scenario judges its given contacts instead of planning (and so runs no trial).
+  if (sc.contact_sets.empty()) run.plan = plan_validate_trials(object, desc, policy, X_WO, gopt, run.floating_hand);
+  else run.contact_sets = evaluate_contact_sets(object, sc.contact_sets, run.friction);
   run.X_WO = X_WO;
   run.joint_names.assign(static_cast<std::size_t>(desc.model.nq), "");
   for (const Joint& joint : desc.model.joints)
@@ -139,6 +146,8 @@ ValidateRun prepare_validate(const ValidateRequest& a, bool build_world) {
   run.object = std::make_shared<const ObjectModel>(object);
   run.placement = placement;
   run.snapshot_dir = a.snapshot_dir;
+  run.media.key_frames = a.key_frames;
+  run.media.animation = a.animate;
   run.grip = sc.grip;
   std::optional<std::filesystem::path> cache;
   if (!a.no_cache) cache = a.cache.empty() ? default_collider_cache_dir() : std::filesystem::path(a.cache);
@@ -146,7 +155,7 @@ ValidateRun prepare_validate(const ValidateRequest& a, bool build_world) {
                      floating = run.floating_hand, cache] {
     return make_trial_world(desc, object, X_WO, placement, physics, friction, floating, cache);
   };
-  if (build_world) build_validate_world(run);
+  if (build_world && sc.contact_sets.empty()) build_validate_world(run);
   return run;
 }
 

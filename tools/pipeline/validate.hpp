@@ -13,11 +13,13 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/contact_sets.hpp"
 #include "pipeline/execution.hpp"
 #include "pipeline/progress.hpp"
 #include "pipeline/scenario.hpp"
 #include "pipeline/statistics.hpp"
 #include "pipeline/trial_runner.hpp"
+#include "pipeline/trial_snapshots.hpp"
 #include "pipeline/validate_plan.hpp"
 
 namespace graspsim::pipeline {
@@ -30,9 +32,12 @@ struct ValidateRequest {
   int jobs = 0;       // parallel worlds; <= 0: every core
   bool floating_hand = false;
   std::optional<double> rejected_fraction;
-  // Non-empty: every trial's key frames are recorded and drawn into <snapshot_dir>/trials/<trial>/ after the
-  // trials (pipeline/trial_snapshots.hpp); the results do not change.
+  // Non-empty: every trial is recorded and drawn into <snapshot_dir>/trials/<trial>/ after the trials
+  // (pipeline/trial_snapshots.hpp): its key frames (key_frames) and its animation (animate); the results do not
+  // change.
   std::string snapshot_dir;
+  bool key_frames = true;
+  bool animate = false;
   // Where object colliders are cached across runs (sim/collider.hpp); empty: default_collider_cache_dir().
   std::string cache;
   bool no_cache = false;  // build the collider, neither reading nor writing a cache
@@ -54,6 +59,7 @@ struct ValidateRun {
   TrialSettings test;          // the scenario's
   double pre_grasp_distance_m = 0.0;  // the grasp pose solver's pre-grasp back-off (a grasp's own may be shorter)
   ValidatePlan plan;
+  std::vector<ContactSetQuality> contact_sets;  // a fixed-contact scenario's sets (its plan has no trials)
   ObjectCollider collider;      // how the object's collider was made (no pieces), for the summary
   std::vector<TrialRun> runs;  // one per plan.trials entry, same order
   std::vector<ExecutionReport> execution;  // one per plan.trials entry, same order
@@ -68,12 +74,14 @@ struct ValidateRun {
   std::shared_ptr<const ObjectModel> object;
   TablePlacement placement;
   std::string snapshot_dir;
+  TrialMediaSettings media;    // what is drawn into snapshot_dir
   double trials_wall_s = 0.0;  // wall-clock time of running the trials
   std::chrono::steady_clock::time_point started;  // when the run began (summary's timing.wall_s)
   std::vector<std::vector<std::string>> snapshots;  // with snapshot_dir: per trial, its files relative to that folder
 };
 
-// Loads, plans, solves and runs. Throws InputError on bad input (before any trial runs). progress (optional)
+// Loads, plans, solves and runs. Throws InputError on bad input (before any trial runs), and for a fixed-contact
+// scenario (nothing to simulate: run_batch judges those). progress (optional)
 // hears of each trial as it ends.
 ValidateRun run_validate(const ValidateRequest& request, Progress* progress = nullptr);
 
