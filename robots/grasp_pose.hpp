@@ -63,8 +63,9 @@ struct GraspPoseOptions {
   double penetration_weight = 3.0;    // stage 2: residual per metre of depth of a link sample inside the object
   // Stage 2: links that plan no contact (the proximal finger links, the palm of a pinch) are kept this far from
   // the object (on primitives; meshes give no distance outside), so that they do not reach it first when the
-  // fingers close and take the squeeze meant for the pads.
-  double unplanned_clearance_m = 0.003;
+  // fingers close and take the squeeze meant for the pads. Off (0) by default: on our hand, 3 mm makes the
+  // proximal links stay off, and the spring grip alone on the fingertips then holds fewer box pinches.
+  double unplanned_clearance_m = 0.0;
   int max_iterations = 150;           // per seed (stage 1); stage 2 uses a third of it
   int max_seeds = 12;                 // palm orientations x 2 finger starts; refined in order of stage-1 cost until
                                       // one passes every check

@@ -24,7 +24,7 @@ std::vector<int> PoseProblem::active_samples(const Eigen::Isometry3d& X_WP, cons
   if (!samples) return active;
   const auto X = hand_poses(*hand, q, X_WP);
   for (const SampleGroup& grp : *groups) {
-    const double margin = 0.003 + (kept_clear(grp.link) ? weights.unplanned_clearance_m : -dead_zone());
+    const double margin = 0.003 + (clears(grp.link) ? weights.unplanned_clearance_m : -dead_zone());
     const Eigen::Vector3d c = X[grp.link] * grp.center_L;
     const bool near_object = (c - object->center_W()).norm() <= grp.radius + object->radius() + margin;
     const bool near_floor = c.z() - grp.radius <= floor_z + 0.003;
@@ -42,7 +42,7 @@ std::vector<int> PoseProblem::active_samples(const Eigen::Isometry3d& X_WP, cons
 double PoseProblem::sample_penalty(const Eigen::Vector3d& p, int link) const {
   const double below_floor = floor_z - p.z() - dead_zone();
   double excess = 0.0;
-  if (kept_clear(link) && weights.unplanned_clearance_m > 0.0) {
+  if (clears(link)) {
     const bool near = (p - object->center_W()).squaredNorm() <=
                       std::pow(object->radius() + weights.unplanned_clearance_m, 2);
     const double distance = near ? object->signed_distance(p) : kInf;  // +inf outside a mesh
@@ -100,7 +100,7 @@ Eigen::VectorXd PoseProblem::residual(const Eigen::Isometry3d& X_WP, const Eigen
   } else if (samples) {
     for (const SampleGroup& grp : *groups) {
       const Eigen::Vector3d c = X[grp.link] * grp.center_L;
-      const double reach = kept_clear(grp.link) ? weights.unplanned_clearance_m : 0.0;
+      const double reach = clears(grp.link) ? weights.unplanned_clearance_m : 0.0;
       const bool near_object = (c - object->center_W()).norm() <= grp.radius + object->radius() + reach;
       const bool near_floor = c.z() - grp.radius <= floor_z;
       for (std::size_t i = grp.begin; i < grp.end; ++i, ++k) {

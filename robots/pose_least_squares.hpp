@@ -67,6 +67,8 @@ struct PoseProblem {
                            const std::vector<int>* active = nullptr) const;
 
   bool kept_clear(int link) const { return !keep_clear.empty() && keep_clear[static_cast<std::size_t>(link)]; }
+  // A sample of this link is penalised from weights.unplanned_clearance_m outside the object on.
+  bool clears(int link) const { return kept_clear(link) && weights.unplanned_clearance_m > 0.0; }
 
  private:
   double sample_penalty(const Eigen::Vector3d& p_W, int link) const;

@@ -502,7 +502,7 @@
   <joint name="f1_pad_joint" type="fixed">
     <parent link="f1_distal_link"/>
     <child link="f1_pad"/>
-    <origin xyz="0.009 0 0.046" rpy="0 1.570796327 0"/>
+    <origin xyz="0.009 0 0.042" rpy="0 1.570796327 0"/>
   </joint>
   <joint name="f2_spread" type="revolute">
     <parent link="palm_link"/>
@@ -531,7 +531,7 @@
   <joint name="f2_pad_joint" type="fixed">
     <parent link="f2_distal_link"/>
     <child link="f2_pad"/>
-    <origin xyz="0.009 0 0.046" rpy="0 1.570796327 0"/>
+    <origin xyz="0.009 0 0.042" rpy="0 1.570796327 0"/>
   </joint>
   <joint name="thumb_base_joint" type="fixed">
     <parent link="palm_link"/>
@@ -557,6 +557,6 @@
   <joint name="thumb_pad_joint" type="fixed">
     <parent link="thumb_distal_link"/>
     <child link="thumb_pad"/>
-    <origin xyz="0.009 0 0.046" rpy="0 1.570796327 0"/>
+    <origin xyz="0.009 0 0.042" rpy="0 1.570796327 0"/>
   </joint>
 </robot>

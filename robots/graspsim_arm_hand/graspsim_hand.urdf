@@ -309,7 +309,7 @@
   <joint name="f1_pad_joint" type="fixed">
     <parent link="f1_distal_link"/>
     <child link="f1_pad"/>
-    <origin xyz="0.009 0 0.046" rpy="0 1.570796327 0"/>
+    <origin xyz="0.009 0 0.042" rpy="0 1.570796327 0"/>
   </joint>
   <joint name="f2_spread" type="revolute">
     <parent link="palm_link"/>
@@ -338,7 +338,7 @@
   <joint name="f2_pad_joint" type="fixed">
     <parent link="f2_distal_link"/>
     <child link="f2_pad"/>
-    <origin xyz="0.009 0 0.046" rpy="0 1.570796327 0"/>
+    <origin xyz="0.009 0 0.042" rpy="0 1.570796327 0"/>
   </joint>
   <joint name="thumb_base_joint" type="fixed">
     <parent link="palm_link"/>
@@ -364,6 +364,6 @@
   <joint name="thumb_pad_joint" type="fixed">
     <parent link="thumb_distal_link"/>
     <child link="thumb_pad"/>
-    <origin xyz="0.009 0 0.046" rpy="0 1.570796327 0"/>
+    <origin xyz="0.009 0 0.042" rpy="0 1.570796327 0"/>
   </joint>
 </robot>

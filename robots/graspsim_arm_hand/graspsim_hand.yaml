@@ -14,19 +14,19 @@ fingers:
     joints: [f1_spread, f1_proximal, f1_distal]
     closing: [0, 1, 1]      # positive flexion closes
     tip_link: f1_distal_link
-    pad: {offset: [0.009, 0, 0.046], normal: [1, 0, 0]}   # on the inner face near the tip; normal points out of the finger
+    pad: {offset: [0.009, 0, 0.042], normal: [1, 0, 0]}   # on the inner face near the tip; normal points out of the finger
   - name: F2
     role: finger
     joints: [f2_spread, f2_proximal, f2_distal]
     closing: [0, 1, 1]
     tip_link: f2_distal_link
-    pad: {offset: [0.009, 0, 0.046], normal: [1, 0, 0]}
+    pad: {offset: [0.009, 0, 0.042], normal: [1, 0, 0]}
   - name: thumb
     role: thumb
     joints: [thumb_proximal, thumb_distal]
     closing: [1, 1]
     tip_link: thumb_distal_link
-    pad: {offset: [0.009, 0, 0.046], normal: [1, 0, 0]}
+    pad: {offset: [0.009, 0, 0.042], normal: [1, 0, 0]}
 # Spread angles (rad). Positive spread swings F1 and F2 toward each other about the palm normal.
 #   pinch: F1, F2 side by side opposing the thumb;  spherical: closing directions 120 deg apart;
 #   thumb_supported_pinch: F1 and F2 face each other, the thumb presses on a third side;

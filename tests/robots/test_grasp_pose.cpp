@@ -216,7 +216,7 @@ TEST(GraspPose, LinksThatPlanNoContactKeepTheirClearanceFromTheObject) {
   // links pass over the top edge. With the clearance none of them (nor the palm) comes nearer than most of it, as
   // they would otherwise take the squeeze meant for the pads; without it they are only kept out of the object.
   const RobotDescription& d = robot();
-  const double half = 0.035, top = 0.1;
+  const double half = 0.035, top = 0.1, kClearance_m = 0.003;
   const ObjectModel box = make_primitive_object(Primitive::box(Eigen::Vector3d(0.08, half, top)), "box");
   const TablePlacement table;
   const Eigen::Isometry3d X_WO = place_object_on_table(box, table);
@@ -226,10 +226,10 @@ TEST(GraspPose, LinksThatPlanNoContactKeepTheirClearanceFromTheObject) {
   int compared = 0;
   for (int i = 0; i < 6; ++i) {
     const auto contacts = box_pinch(half, spacing(rng), top - depth(rng));
-    GraspPoseOptions with;
-    with.floor_z_W = table.table_top_z;
-    GraspPoseOptions without = with;
-    without.unplanned_clearance_m = 0.0;
+    GraspPoseOptions without;
+    without.floor_z_W = table.table_top_z;
+    GraspPoseOptions with = without;
+    with.unplanned_clearance_m = kClearance_m;
     const GraspPose a = solve_grasp_pose(d, GraspType::pinch, contacts, box, X_WO, with);
     const GraspPose b = solve_grasp_pose(d, GraspType::pinch, contacts, box, X_WO, without);
     if (!a.feasible || !b.feasible) continue;
@@ -242,7 +242,7 @@ TEST(GraspPose, LinksThatPlanNoContactKeepTheirClearanceFromTheObject) {
     nearest_without = std::min(nearest_without, b.unplanned_clearance_m);
   }
   ASSERT_GE(compared, 4);
-  EXPECT_GE(nearest_with, 0.5 * GraspPoseOptions{}.unplanned_clearance_m);
+  EXPECT_GE(nearest_with, 0.5 * kClearance_m);
   EXPECT_LT(nearest_without, nearest_with);
 }
 

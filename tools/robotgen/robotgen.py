@@ -46,9 +46,7 @@ PROXIMAL_LENGTH = 0.070      # proximal axis to distal axis
 PROXIMAL_THICK = 0.020      # diameter
 DISTAL_LENGTH = 0.055        # distal axis to the fingertip end
 DISTAL_THICK = 0.018        # diameter
-# Pad point along the distal link: level with the centre of the fingertip's sphere, where the round tip touches a
-# face whichever way the finger leans (a pad lower on the cylinder is missed by a tip leaning in).
-PAD_HEIGHT = DISTAL_LENGTH - DISTAL_THICK / 2
+PAD_HEIGHT = 0.042           # pad point along the distal link
 
 ARM_DENSITY = 1300.0         # effective density of the arm links (shells + motors) [kg/m^3]
 HAND_DENSITY = 1600.0        # effective density of palm and fingers [kg/m^3]
