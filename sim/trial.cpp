@@ -237,6 +237,8 @@ class TrialRunner {
   void grip() {
     if (g_.grip_normal_force_n.empty()) {
       apply_grip();
+    } else if (g_.grip_control == GripControl::spring) {
+      apply_target_spring_grip();
     } else {
       apply_force_grip();
       const double T = std::max(ts_.grip_ramp_s, dt_);
@@ -485,15 +487,23 @@ class TrialRunner {
   // proximal joint curling in while the object pushes the distal one open, and roll its tip off the contact.
   void hold_spring(int j, double share) {
     const double stiffness = grip_effort(j) / ts_.squeeze_rad;
-    springs_[j] = {world_.joint_position(j) + sign(j) * share * ts_.squeeze_rad, stiffness};
+    const double q = world_.joint_position(j);
+    springs_[j] = {q + sign(j) * share * ts_.squeeze_rad, stiffness, q, stiffness};
   }
   void update_springs() {
     for (const auto& [j, spring] : springs_) {
-      const double dq = spring.target - world_.joint_position(j);
+      const double q = world_.joint_position(j);
+      const double dq = spring.target - q;
+      // Short of the anchor or past it toward the target: stiffness x the distance to the target. Pushed back past
+      // the anchor: the preload there plus back_stiffness per radian further.
+      const double pushed_back = std::max(0.0, sign(j) * (spring.anchor - q));
+      const double force = pushed_back > 0.0
+                               ? spring.stiffness * std::abs(spring.target - spring.anchor) + spring.back_stiffness * pushed_back
+                               : spring.stiffness * std::abs(dq);
       // An implicit spring: the motor asks for the speed that closes the gap in grip_time_constant_s and may
       // spend at most the spring's force doing so (it stalls at exactly that force against the object).
       const double speed = std::clamp(dq / ts_.grip_time_constant_s, -ts_.close_speed_rad_s, ts_.close_speed_rad_s);
-      world_.set_velocity_target(j, speed, std::min(spring.stiffness * std::abs(dq), model_->joint_effort[j]));
+      world_.set_velocity_target(j, speed, std::min(force, model_->joint_effort[j]));
     }
   }
 
@@ -590,22 +600,16 @@ class TrialRunner {
     int finger = -1;           // index into g_.fingers
   };
 
-  // The force-controlled grip: each finger's target normal force, spread over the contact points it made and
-  // along their normals, mapped to joint torques through the finger's contact Jacobians (J^T f; a mimic
-  // follower's share goes to its leader through the gear). Each such joint becomes a stiff spring that reaches
-  // its torque after grip_preload_travel_rad and cannot push harder (so a finger gives way, as the force-limited
-  // analysis assumes, rather than squeeze beyond its target), and whose anchor follows the joint when it advances
-  // (so the squeeze is kept when the object moves, instead of running out of travel). The torques ramp in from
-  // the touch effort. A finger that touches nothing keeps its touch spring. Torques above a joint's effort limit
-  // are clamped, and the ratio recorded.
-  void apply_force_grip() {
+  // J^T f of each finger's target normal force, spread over the contact points it made and along their normals,
+  // per driven closing joint (closing direction positive; a mimic follower's share goes to its leader through the
+  // gear). Fingers that touch nothing or have no target are left out.
+  std::map<int, double> target_torques() const {
     if (g_.grip_normal_force_n.size() != g_.fingers.size())
       throw std::invalid_argument("run_trial: grip_normal_force_n needs one force per finger");
-    const std::vector<int>& finger_of_body = finger_of_body_;
     std::vector<std::vector<World::ContactPoint>> points(g_.fingers.size());
     for (const World::ContactPoint& c : world_.object_contact_points())
-      if (finger_of_body[c.body] >= 0) points[finger_of_body[c.body]].push_back(c);
-    std::map<int, double> torque;  // driven closing joint -> torque, closing direction positive
+      if (finger_of_body_[c.body] >= 0) points[finger_of_body_[c.body]].push_back(c);
+    std::map<int, double> torque;
     for (std::size_t f = 0; f < g_.fingers.size(); ++f) {
       if (points[f].empty() || !(g_.grip_normal_force_n[f] > 0.0)) continue;
       for (int j : g_.fingers[f])
@@ -628,13 +632,58 @@ class TrialRunner {
         }
       }
     }
+    return torque;
+  }
+
+  int finger_of_joint(int j) const {
+    for (std::size_t f = 0; f < g_.fingers.size(); ++f)
+      if (std::find(g_.fingers[f].begin(), g_.fingers[f].end(), j) != g_.fingers[f].end()) return static_cast<int>(f);
+    return -1;
+  }
+
+  // The spring grip sized to the targets: each closing joint of a touching finger becomes a spring preloaded to
+  // the finger's J^T f (target_torques), the finger's torques scaled down together where a joint would pass its
+  // effort limit. Pushed back past where it gripped, the spring stiffens to the hand's own stiffness (up to the
+  // limit), so the finger does not give way. A joint the targets do not load closes with the least grip share.
+  void apply_target_spring_grip() {
+    const std::map<int, double> torque = target_torques();
+    std::vector<double> finger_scale(g_.fingers.size(), 1.0);
+    for (const auto& [j, tau] : torque) {
+      const int f = finger_of_joint(j);
+      if (f >= 0 && std::abs(tau) > 0.0)
+        finger_scale[f] = std::min(finger_scale[f], model_->joint_effort[j] / std::abs(tau));
+    }
+    for (int j = 0; j < static_cast<int>(robot_.joints.size()); ++j) {
+      if (!world_.simulated(j) || robot_.joints[j].mimic || sign(j) == 0) continue;
+      const auto it = torque.find(j);
+      const int f = finger_of_joint(j);
+      double closing = it == torque.end() ? 0.0 : it->second * (f >= 0 ? finger_scale[f] : 1.0);
+      if (std::abs(closing) < ts_.min_grip_share * grip_effort(j)) closing = ts_.min_grip_share * grip_effort(j);
+      // The spring reaches its torque squeeze_rad past the joint: a light squeeze keeps its force when the
+      // object moves a few millimetres, instead of a stiff spring's fraction of a millimetre.
+      const double q = world_.joint_position(j);
+      springs_[j] = {q + sign(j) * ts_.squeeze_rad, std::abs(closing) / ts_.squeeze_rad, q,
+                     std::max(std::abs(closing), grip_effort(j)) / ts_.squeeze_rad};
+      result_.grip_torque[j] = closing;
+      result_.grip_strength_ratio = std::max(result_.grip_strength_ratio,
+                                             std::abs(it == torque.end() ? 0.0 : it->second) / model_->joint_effort[j]);
+    }
+  }
+
+  // The force-controlled grip: each finger's targets as J^T f (target_torques). Each such joint becomes a stiff
+  // spring that reaches its torque after grip_preload_travel_rad and cannot push harder (so a finger gives way, as
+  // the force-limited analysis assumes, rather than squeeze beyond its target), and whose anchor follows the
+  // joint when it advances (so the squeeze is kept when the object moves, instead of running out of travel). The
+  // torques ramp in from the touch effort. A finger that touches nothing keeps its touch spring. Torques above a
+  // joint's effort limit are clamped, and the ratio recorded.
+  void apply_force_grip() {
+    const std::map<int, double> torque = target_torques();
     for (const auto& [j, tau] : torque) {
       springs_.erase(j);
       ForceJoint fj;
       fj.base_torque = tau;
       fj.anchor = world_.joint_position(j);
-      for (std::size_t f = 0; f < g_.fingers.size(); ++f)
-        if (std::find(g_.fingers[f].begin(), g_.fingers[f].end(), j) != g_.fingers[f].end()) fj.finger = static_cast<int>(f);
+      fj.finger = finger_of_joint(j);
       force_joints_[j] = fj;
     }
     finger_force_scale_.assign(g_.fingers.size(), 1.0);
@@ -896,8 +945,10 @@ class TrialRunner {
   std::vector<bool> finger_joint_;  // per RobotModel joint: in one of the grasp's fingers
   Eigen::Isometry3d X_PB_ = Eigen::Isometry3d::Identity();
   Eigen::VectorXd q_cmd_;
+  // A torsion spring about `target`; pushed back past `anchor` (toward opening) it stiffens to back_stiffness.
   struct Spring {
     double target = 0.0, stiffness = 0.0;
+    double anchor = 0.0, back_stiffness = 0.0;
   };
   std::map<int, Spring> springs_;  // gripping joints
   std::map<int, ForceJoint> force_joints_;  // force-controlled joints

@@ -17,6 +17,16 @@
 
 namespace graspsim {
 
+// How the fingers hold their grip torques (TrialGrasp::grip_normal_force_n).
+enum class GripControl {
+  // Each closing joint is a spring preloaded to its torque that pushes harder when pushed back (up to its
+  // effort limit) and less when it advances: the finger does not give way.
+  spring,
+  // Each finger is force-controlled: its torques ramp in, are rescaled until its measured normal force is its
+  // target, and are kept (the spring's anchor follows an advancing joint) wherever the finger goes.
+  force,
+};
+
 // What to execute. Joint indices are RobotModel joints; configurations are RobotModel::nq vectors by
 // Joint::q_index, as in robots/.
 struct TrialGrasp {
@@ -37,11 +47,11 @@ struct TrialGrasp {
   // Fixed base (arm) only: the arm joints, base to tool, and their values at home and at the pre-grasp.
   std::vector<int> arm_joints;
   Eigen::VectorXd q_arm_home, q_arm_pregrasp;
-  // Force-controlled grip: per finger (as `fingers`), the normal force [N] it is to press its contact with.
-  // Each closing joint then applies J^T f of its finger's contacts (f: the target along the contact normals
-  // made), ramped in, and keeps that torque wherever the finger goes. Empty: the spring grip of
-  // TrialSettings::balanced_grip.
+  // Per finger (as `fingers`), the normal force [N] it is to press its contacts with; each closing joint's grip
+  // torque is then J^T f of its finger's contacts (f: the target along the contact normals made), as grip_control
+  // says. Empty: the spring grip of TrialSettings::balanced_grip at grip_effort_fraction of the joints' limits.
   std::vector<double> grip_normal_force_n;
+  GripControl grip_control = GripControl::spring;
   // A load [N, N m; object frame O, torque about the centre of mass] the grasp is predicted not to resist at all
   // (the weak direction of a grasp that is not force closure, scaled to the object's weight): applied, gravity
   // off, in its own phase. Zero: no such phase.
@@ -60,12 +70,14 @@ struct TrialSettings {
   // Closing ends (after close_min_s) once every closing joint has been slower than this for close_still_s.
   double close_still_speed_rad_s = 0.02, close_still_s = 0.1;
   double touch_effort_fraction = 0.2;  // of each closing joint's effort limit, while closing until contact
-  double squeeze_rad = 0.1;         // gripping joints are springs: this far from their target they push with the
-                                    // grip effort
+  double squeeze_rad = 0.1;         // gripping joints are springs: this far from their target they push with
+                                    // their grip torque
   double grip_time_constant_s = 0.02;  // how fast a gripping joint follows its spring when nothing resists
-  // The grip, from the end of closing on: the most loaded closing joint pushes with this fraction of its effort
-  // limit, the others with their share of a squeeze that cancels on the object (balanced_grip; see sim/grip.hpp),
-  // or every closing joint with this fraction (balanced_grip false).
+  // The grip without targets (TrialGrasp::grip_normal_force_n empty), from the end of closing on: the most loaded
+  // closing joint pushes with this fraction of its effort limit, the others with their share of a squeeze that
+  // cancels on the object (balanced_grip; see sim/grip.hpp), or every closing joint with this fraction
+  // (balanced_grip false). With targets, the springs' stiffness when pushed back is this fraction of the effort
+  // limit per squeeze_rad.
   double grip_effort_fraction = 0.5;
   bool balanced_grip = true;
   double min_grip_share = 0.1;      // of the grip effort: the least any closing joint pushes

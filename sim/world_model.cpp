@@ -14,6 +14,32 @@
 namespace graspsim {
 namespace {
 
+// A mesh that is a sphere or a cylinder to within kSymmetryTolerance of its radius shows no rotation about its
+// centre (about its axis): every vertex lies on the fitted sphere; every vertex off the cylinder's axis lies on
+// its side (a cap's centre vertex may lie on the axis). Anything else (a lumpy scan, a mug's handle, a cup's
+// inner wall) counts every rotation.
+constexpr double kSymmetryTolerance = 0.02;
+
+WorldModel::Symmetry mesh_symmetry(const TriangleMesh& mesh, const Primitive& fit) {
+  if (mesh.vertices.empty() || !(fit.radius > 0.0)) return WorldModel::Symmetry::none;
+  const double tolerance = kSymmetryTolerance * fit.radius;
+  const Eigen::Vector3d o = fit.origin(), a = fit.axis();
+  if (fit.kind == PrimitiveKind::sphere) {
+    for (const Eigen::Vector3d& v : mesh.vertices)
+      if (std::abs((v - o).norm() - fit.radius) > tolerance) return WorldModel::Symmetry::none;
+    return WorldModel::Symmetry::full;
+  }
+  if (fit.kind == PrimitiveKind::cylinder) {
+    for (const Eigen::Vector3d& v : mesh.vertices) {
+      const Eigen::Vector3d d = v - o;
+      const double r = (d - d.dot(a) * a).norm();
+      if (r > tolerance && std::abs(r - fit.radius) > tolerance) return WorldModel::Symmetry::none;
+    }
+    return WorldModel::Symmetry::axial;
+  }
+  return WorldModel::Symmetry::none;
+}
+
 constexpr double kMinLinkMass = 1e-3;     // kg, for links the URDF gives no inertial
 constexpr double kMinLinkInertia = 1e-7;  // kg m^2
 
@@ -188,6 +214,9 @@ WorldModel make_world_model(std::shared_ptr<const RobotModel> robot_ptr, const O
                         : kind == PrimitiveKind::box  ? WorldModel::Symmetry::none
                                                       : WorldModel::Symmetry::axial;
     w.object_axis_O = object.primitive->axis();
+  } else if (object.mesh) {
+    w.object_symmetry = mesh_symmetry(*object.mesh, object.virtual_primitive.primitive);
+    w.object_axis_O = object.virtual_primitive.primitive.axis();
   }
   w.X_WO0 = options.X_WO;
   w.object_rest_gap_m = object_lowest_z(w, w.X_WO0) - options.table.table_top_z;

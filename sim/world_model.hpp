@@ -115,7 +115,9 @@ struct WorldModel {
   int object_convex_pieces = 0;   // pieces of a concave mesh's decomposition (1 for convex)
   ObjectCollider object_collider;  // how the object's shapes were made (no pieces: they are object_shapes)
   // Symmetry of the object's shape: rotations it does not show are not counted as the object turning in the hand
-  // (a sphere rolling between the fingers is still held). none: meshes and boxes; axial: cylinder, cone.
+  // (a sphere rolling between the fingers is still held). full: sphere; axial: cylinder, cone; a mesh whose
+  // virtual primitive is a sphere or a cylinder and which lies on it to within 2% of its radius counts as that
+  // primitive; none: boxes and every other mesh.
   enum class Symmetry { none, axial, full };
   Symmetry object_symmetry = Symmetry::none;
   Eigen::Vector3d object_axis_O = Eigen::Vector3d::UnitZ();  // unit, object frame (axial symmetry)

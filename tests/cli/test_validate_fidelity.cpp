@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -60,6 +61,43 @@ TEST(ValidateFidelity, ForceControlledGripDeliversItsTargetsOnTheBall) {
     ++checked;
   }
   EXPECT_GT(checked, 0);
+}
+
+// The default spring grip is sized to the targets, which scale with the object's weight: the same can planned
+// the same way at twice the mass gets twice the targets, and on its line contacts the fingers press with their
+// targets' total within 15% (measured at the end of the hold, before the tests).
+TEST(ValidateFidelity, SpringGripPressesWithTargetsThatScaleWithTheWeight) {
+  const std::filesystem::path root = scratch("weight");
+  std::filesystem::create_directories(root);
+  std::vector<std::vector<double>> target_totals, measured_totals;
+  for (const double mass_kg : {0.25, 0.5}) {
+    const std::string name = "can_" + std::to_string(static_cast<int>(mass_kg * 1000));
+    std::ofstream(root / (name + ".yaml")) << "name: " << name << "\nprimitive: {type: cylinder, radius: 0.034, "
+                                           << "height: 0.102}\nmass: " << mass_kg << "\nfriction: 0.5\n";
+    std::ofstream(root / (name + "_scenario.yaml"))
+        << "object: " << name << ".yaml\nmode: arm\ntypes: [pinch]\ngrasps: 2\nrejected_fraction: 0\nseed: 3\n"
+        << "test: {hold: 0.5, gravity_test: false, torque_test: false, shake_test: false}\n";
+    json summary;
+    const auto records = validate_records((root / (name + "_scenario.yaml")).string(), root / name, summary);
+    std::vector<double> targets, measured;
+    for (const json& r : records) {
+      ASSERT_EQ(r["outcome"], "held") << r.dump();
+      double target_total = 0.0, measured_total = 0.0;
+      for (const json& f : r["predicted"]["grip_normal_force_n"]) target_total += f.get<double>();
+      for (const json& f : r["observed"]["grip_finger_normal_force_n"]) measured_total += f.get<double>();
+      EXPECT_NEAR(measured_total, target_total, 0.15 * target_total) << r.dump();
+      targets.push_back(target_total);
+      measured.push_back(measured_total);
+    }
+    ASSERT_FALSE(targets.empty());
+    target_totals.push_back(targets);
+    measured_totals.push_back(measured);
+  }
+  ASSERT_EQ(target_totals[0].size(), target_totals[1].size());
+  for (std::size_t i = 0; i < target_totals[0].size(); ++i) {
+    EXPECT_NEAR(target_totals[1][i], 2.0 * target_totals[0][i], 1e-6 * target_totals[1][i]);
+    EXPECT_NEAR(measured_totals[1][i] / measured_totals[0][i], 2.0, 0.3);
+  }
 }
 
 // Every record says what the prediction was and how each comparison came out; a held force-closure grasp

@@ -9,11 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "objects/fit.hpp"
 #include "objects/mesh.hpp"
 #include "objects/scene.hpp"
 #include "sim/shapes.hpp"
 #include "sim/world.hpp"
 #include "test_hand.hpp"
+#include "test_meshes.hpp"
 
 namespace graspsim {
 namespace {
@@ -110,6 +112,42 @@ TEST(Placement, ObjectsRestOnTheTableForAnyFrameAndPoseAndSettleInPlace) {
       EXPECT_EQ(world.health().nan_steps, 0);
     }
   }
+}
+
+// A mesh that is a sphere or a cylinder (in any file frame) does not show rotations about its centre or axis, as
+// the primitive would not: the trial does not count them as the object turning in the hand. A sphere with one
+// vertex pushed out by 5% of its radius, a box and a mug-like U block show every rotation.
+TEST(Placement, MeshesThatAreSpheresOrCylindersKeepTheirSymmetry) {
+  auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
+  const Eigen::Isometry3d X_FO = file_frame();
+  const Eigen::Matrix3d upright = X_FO.linear().transpose();
+  auto symmetry_of = [&](ObjectModel o) {
+    o.virtual_primitive = fit_best_primitive(*o.mesh).best;
+    WorldModelOptions opt;
+    opt.base_mode = BaseMode::floating;
+    testing::place_on_test_table(opt, o, Eigen::Vector2d(0.6, 0.0), upright);
+    const WorldModel model = make_world_model(robot, o, opt);
+    return std::make_pair(model.object_symmetry, model.object_axis_O);
+  };
+  const ObjectModel ball = mesh_object(Primitive::sphere(0.04), X_FO, "ball_mesh");
+  EXPECT_EQ(symmetry_of(ball).first, WorldModel::Symmetry::full);
+  const auto [can_symmetry, can_axis_O] = symmetry_of(mesh_object(Primitive::cylinder(0.034, 0.102), X_FO, "can_mesh"));
+  EXPECT_EQ(can_symmetry, WorldModel::Symmetry::axial);
+  EXPECT_GT(std::abs(can_axis_O.dot(X_FO.linear().col(2))), 1.0 - 1e-6);  // the file frame's z, the can's axis
+
+  ObjectModel lumpy = ball;
+  TriangleMesh bumped = *ball.mesh;
+  const Eigen::Vector3d centre = X_FO.translation();
+  bumped.vertices[bumped.vertices.size() / 2] = centre + 1.05 * (bumped.vertices[bumped.vertices.size() / 2] - centre);
+  lumpy.mesh = std::make_shared<const TriangleMesh>(std::move(bumped));
+  EXPECT_EQ(symmetry_of(lumpy).first, WorldModel::Symmetry::none);
+  EXPECT_EQ(symmetry_of(mesh_object(Primitive::box(Eigen::Vector3d(0.03, 0.04, 0.06)), X_FO, "box_mesh")).first,
+            WorldModel::Symmetry::none);
+  ObjectModel u;
+  u.name = "u_block";
+  u.mesh = std::make_shared<const TriangleMesh>(testing::u_block_mesh());
+  u.mass_kg = 0.3;
+  EXPECT_EQ(symmetry_of(u).first, WorldModel::Symmetry::none);
 }
 
 // A pose that leaves the object floating or sunk is reported, not silently corrected.

@@ -31,10 +31,10 @@
 namespace graspsim::pipeline {
 
 struct GripPolicy {
-  // true: the fingers are force-controlled to the targets (sim/README.md). false (default): the balanced spring
-  // grip at grip_effort_fraction of the joints' limits, which on line and face contacts holds more than force
-  // control does today (measured: cup 14 of 20 force-closure grasps held against 7 of 20); the prediction still
-  // assumes the targets, and the execution comparison uses the forces measured.
+  // true: the fingers are force-controlled to the targets (sim/README.md). false (default): each closing joint a
+  // spring preloaded to its share of the targets, which on line and face contacts holds more than force control
+  // does today (measured on the five shipped objects and three paper scenarios: 30 of 48 force-closure grasps
+  // held against 11 of 48); the execution comparison uses the forces measured.
   bool force_control = false;
   double safety_factor = 2.0;        // the targets resist every test load at this multiple...
   double friction_factor = 0.8;      // ...with friction taken as this fraction of mu

@@ -44,7 +44,8 @@ void plan_grips(std::vector<TrialJob>& trials, const RobotDescription& desc, con
     TrialGrasp& g = job.start.grasp;
     g.torque_lever_m = torque_lever(job.candidate.contacts, p_OC, policy);
     if (job.grip.loads.back().name == "weak_direction") g.weak_probe_O = job.grip.loads.back().w_O;
-    if (policy.force_control) g.grip_normal_force_n = job.grip.finger_normal_force_n;
+    g.grip_normal_force_n = job.grip.finger_normal_force_n;
+    g.grip_control = policy.force_control ? GripControl::force : GripControl::spring;
   }
 }
 
