@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <set>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -98,6 +100,35 @@ TEST(ValidateFidelity, SpringGripPressesWithTargetsThatScaleWithTheWeight) {
     EXPECT_NEAR(target_totals[1][i], 2.0 * target_totals[0][i], 1e-6 * target_totals[1][i]);
     EXPECT_NEAR(measured_totals[1][i] / measured_totals[0][i], 2.0, 0.3);
   }
+}
+
+// Fixed pinches on the light box, simulated: the balanced one holds through every phase, the crisscrossed one
+// (not force closure) drops, the marginal one is beyond the hand's strength, never silently dropped.
+TEST(ValidateFidelity, FixedBoxPinchesHaveTheirRegressionOutcomesInPhysics) {
+  json summary;
+  const auto records = validate_records(
+      std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/regression/box_pinches_physics.yaml", scratch("pinches"), summary);
+  std::map<std::string, json> by_set;
+  for (const json& r : records) by_set[r["contact_set"].get<std::string>()] = r;
+  ASSERT_EQ(by_set.size(), 3u);
+  const json& balanced = by_set["balanced"];
+  EXPECT_TRUE(balanced["predicted"]["force_closure"].get<bool>());
+  EXPECT_EQ(balanced["outcome"], "held") << balanced.dump();
+  std::set<std::string> phases;
+  for (const json& p : balanced["observed"]["phases"])
+    if (p["ran"] == true) {
+      EXPECT_TRUE(p["held"].get<bool>()) << p.dump();
+      phases.insert(p["name"].get<std::string>());
+    }
+  EXPECT_EQ(phases, (std::set<std::string>{"close", "lift", "gravity", "torque", "shake"}));
+  const json& crisscrossed = by_set["crisscrossed"];
+  EXPECT_FALSE(crisscrossed["predicted"]["force_closure"].get<bool>());
+  EXPECT_EQ(crisscrossed["outcome"], "dropped") << crisscrossed.dump();
+  EXPECT_TRUE(crisscrossed["agrees"].get<bool>());
+  const json& marginal = by_set["marginal"];
+  EXPECT_TRUE(marginal["predicted"]["force_closure"].get<bool>());
+  EXPECT_EQ(marginal["outcome"], "beyond_hand_strength") << marginal.dump();
+  EXPECT_LT(marginal["predicted"]["J"].get<double>(), balanced["predicted"]["J"].get<double>());
 }
 
 // Every record says what the prediction was and how each comparison came out; a held force-closure grasp

@@ -285,6 +285,10 @@ TEST(Scenario, BadContactSetsNameFileLineAndKey) {
             file + ":5: 'expect.force_closure' names no contact set 'z'");
   EXPECT_EQ(error_of("object: box.yaml\n" + one + "expect: {j_order: [a]}\n"),
             file + ":5: 'expect.j_order' must list at least two contact-set names");
+  EXPECT_EQ(error_of("object: box.yaml\nsimulate_contact_sets: true\n"),
+            file + ":2: 'simulate_contact_sets' needs 'contact_sets'");
+  EXPECT_EQ(error_of("object: box.yaml\n" + one + "simulate_contact_sets: true\n"),
+            file + ":5: contact set 'a' has 1 contacts; a simulated set is a pinch of three (thumb, F1, F2)");
 }
 
 TEST(Scenario, IsScenarioFile) {

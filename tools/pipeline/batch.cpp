@@ -261,7 +261,7 @@ BatchReport summarize(const std::vector<BatchScenario>& scenarios, const Records
     view.trials_wall_s = r.wall_s;
     view.jobs = jobs;
     std::vector<Check> checks;
-    if (r.planned == 0 && full.contact_sets.empty())
+    if (r.planned == 0 && (full.contact_sets.empty() || full.scenario.simulate_contact_sets))
       r.problems.push_back("no trial ran: the planner gave no grasp the robot can make (" +
                            std::to_string(full.plan.infeasible.size()) + " infeasible, listed in summary.json)");
     else if (!r.complete() && !report.partial)

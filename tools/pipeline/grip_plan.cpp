@@ -124,7 +124,10 @@ GripPrediction predict_grip(std::span<const Contact> contacts, const GraspPose& 
   // is not pose.X_WP: the pads and normals go into that frame through the palm (X_KW, K the kinematics frame).
   const std::vector<Eigen::Isometry3d> X_KL = forward_kinematics(robot.model, pose.q);
   const Eigen::Isometry3d X_KW = X_KL[robot.palm.link] * pose.X_WP.inverse();
-  Eigen::VectorXd tau = Eigen::VectorXd::Zero(robot.model.nq);
+  // A closing finger's pad slides a little along the surface before it stalls, and friction up to mu N resists
+  // that: the torque that guarantees a normal force N is J^T (N n) plus mu N |J_t| (the pad's motion along the
+  // surface per joint), the most the contact's friction can take from it.
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(robot.model.nq), tau_friction = Eigen::VectorXd::Zero(robot.model.nq);
   out.finger_normal_force_n.assign(robot.fingers.size(), 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const int f = robot.finger_of(pose.residuals[i].part);
@@ -133,8 +136,13 @@ GripPrediction predict_grip(std::span<const Contact> contacts, const GraspPose& 
     out.finger_normal_force_n[static_cast<std::size_t>(f)] += out.contact_normal_force_n[i];
     const Eigen::Vector3d p_L = X_KL[finger.tip_link].inverse() * (X_KW * pose.residuals[i].p_W_pad);
     const Eigen::MatrixXd J = geometric_jacobian(robot.model, X_KL, finger.tip_link, p_L);
-    const Eigen::Vector3d f_K = out.contact_normal_force_n[i] * (X_KW.linear() * X_WO.linear() * contacts[i].normal);
-    tau += J.topRows<3>().transpose() * f_K;
+    const Eigen::Vector3d n_K = X_KW.linear() * X_WO.linear() * contacts[i].normal;
+    const double N = out.contact_normal_force_n[i];
+    tau += J.topRows<3>().transpose() * (N * n_K);
+    for (int j = 0; j < robot.model.nq; ++j) {
+      const Eigen::Vector3d column = J.block<3, 1>(0, j);
+      tau_friction[j] += contacts[i].friction * N * (column - column.dot(n_K) * n_K).norm();
+    }
   }
   std::string weakest_joint;
   double weakest_effort = 0.0, weakest_torque = 0.0;
@@ -144,12 +152,13 @@ GripPrediction predict_grip(std::span<const Contact> contacts, const GraspPose& 
       const Joint& joint = robot.model.joints[static_cast<std::size_t>(finger.joints[k])];
       if (joint.mimic) continue;
       const double effort = joint_effort[static_cast<std::size_t>(finger.joints[k])];
-      const double ratio = effort > 0.0 ? std::abs(tau[joint.q_index]) / effort : 0.0;
+      const double torque = std::abs(tau[joint.q_index]) + tau_friction[joint.q_index];
+      const double ratio = effort > 0.0 ? torque / effort : 0.0;
       if (ratio > out.strength_ratio) {
         out.strength_ratio = ratio;
         weakest_joint = joint.name;
         weakest_effort = effort;
-        weakest_torque = std::abs(tau[joint.q_index]);
+        weakest_torque = torque;
       }
     }
   const double largest = *std::max_element(out.finger_normal_force_n.begin(), out.finger_normal_force_n.end());

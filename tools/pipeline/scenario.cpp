@@ -54,7 +54,7 @@ Scenario load_scenario(const std::string& path) {
   r.require_map(root, "a scenario file");
   r.allow_keys(root, {"name", "object", "robot", "mode", "grasps", "seed", "rejected_fraction", "friction", "types",
                       "grasps_per_type", "placement", "physics", "test", "description", "trials", "min_j", "taxonomy",
-                      "scene", "expect", "contact_sets"},
+                      "scene", "expect", "contact_sets", "simulate_contact_sets"},
                "the scenario");
   if (!root["object"]) throw InputError(path, "the scenario names no 'object'");
   if (root["name"]) s.name = r.string(root["name"], "name");
@@ -171,6 +171,14 @@ Scenario load_scenario(const std::string& path) {
       }
       s.contact_sets.push_back(std::move(cs));
     }
+  }
+  if (const YAML::Node sim = root["simulate_contact_sets"]) {
+    s.simulate_contact_sets = r.boolean(sim, "simulate_contact_sets");
+    if (s.contact_sets.empty()) r.fail(sim, "'simulate_contact_sets' needs 'contact_sets'");
+    for (const ContactSet& set : s.contact_sets)
+      if (s.simulate_contact_sets && set.contacts.size() != 3)
+        r.fail(sim, "contact set '" + set.name + "' has " + std::to_string(set.contacts.size()) +
+                        " contacts; a simulated set is a pinch of three (thumb, F1, F2)");
   }
   auto names_a_set = [&](const std::string& name) {
     return std::any_of(s.contact_sets.begin(), s.contact_sets.end(), [&](const ContactSet& c) { return c.name == name; });

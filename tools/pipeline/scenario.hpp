@@ -22,8 +22,10 @@
 //   taxonomy: my_taxonomy.yaml    # default: the built-in one (plan --taxonomy)
 //   expect: {found: [pinch], min_j: 0.5, held: {pinch: true}, agreement: 0.6}   # regression checks
 //   contact_sets:                 # fixed contacts instead of planned grasps (paper Table 1): each set's force
-//     - name: balanced            # closure and J by the planner's functions, no physics, no trials
+//     - name: balanced            # closure and J by the planner's functions, no planning
 //       contacts: [{position: [0.035, 0, 0], normal: [-1, 0, 0]}, ...]   # object frame, normals into the object
+//   simulate_contact_sets: true   # also run each set of three contacts (thumb, F1, F2) as a pinch trial in
+//                                 # physics (default false: no trials); its records carry `contact_set`
 //   expect: {force_closure: {balanced: true}, j_order: [marginal, balanced]}   # checks of the contact sets:
 //                                 # j_order: force closure each, J strictly increasing along the list
 //   physics: {time_step: 0.002, solver_iterations: 20, gravity: 9.81, friction_anchors: true,
@@ -104,7 +106,8 @@ struct Scenario {
   TrialSettings trial;
   GripPolicy grip;  // test.grip and test.torque_lever
   Expectations expect;
-  std::vector<ContactSet> contact_sets;  // non-empty: a fixed-contact scenario (no planning, no trials)
+  std::vector<ContactSet> contact_sets;  // non-empty: a fixed-contact scenario (no planning)
+  bool simulate_contact_sets = false;    // the contact sets as pinch trials (else no trials)
 };
 
 // Whether a YAML file is a scenario (a top-level map with an `object` key) rather than an object file.

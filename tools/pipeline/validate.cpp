@@ -37,9 +37,9 @@ void check_named_file(const std::string& scenario, const std::string& key, const
 
 ValidateRun run_validate(const ValidateRequest& a, Progress* progress) {
   ValidateRun run = prepare_validate(a, true);
-  if (!run.contact_sets.empty())
-    throw InputError(run.scenario.file, "gives fixed contact sets, which have no trial to simulate: `graspsim run` "
-                                        "judges them and their expectations");
+  if (!run.contact_sets.empty() && !run.scenario.simulate_contact_sets)
+    throw InputError(run.scenario.file, "gives fixed contact sets, which have no trial to simulate (without "
+                                        "simulate_contact_sets: true): `graspsim run` judges them and their expectations");
   TrialFinished on_finished;
   if (progress) {
     progress->start(run.plan.trials.size());
@@ -136,8 +136,13 @@ ValidateRun prepare_validate(const ValidateRequest& a, bool build_world) {
   const ValidatePolicy policy{sc.grasps,  sc.rejected_fraction, sc.types, sc.grasps_per_type, sc.seed,
                               run.friction, sc.planner_trials,    sc.min_J, taxonomy};
   // A fixed-contact scenario judges its given contacts instead of planning (and so runs no trial).
-  if (sc.contact_sets.empty()) run.plan = plan_validate_trials(object, desc, policy, X_WO, gopt, run.floating_hand);
-  else run.contact_sets = evaluate_contact_sets(object, sc.contact_sets, run.friction);
+  if (sc.contact_sets.empty()) {
+    run.plan = plan_validate_trials(object, desc, policy, X_WO, gopt, run.floating_hand);
+  } else {
+    run.contact_sets = evaluate_contact_sets(object, sc.contact_sets, run.friction);
+    if (sc.simulate_contact_sets)
+      run.plan = plan_contact_set_trials(object, desc, sc.contact_sets, run.friction, X_WO, gopt, run.floating_hand, sc.seed);
+  }
   run.X_WO = X_WO;
   run.joint_names.assign(static_cast<std::size_t>(desc.model.nq), "");
   for (const Joint& joint : desc.model.joints)
@@ -155,7 +160,7 @@ ValidateRun prepare_validate(const ValidateRequest& a, bool build_world) {
                      floating = run.floating_hand, cache] {
     return make_trial_world(desc, object, X_WO, placement, physics, friction, floating, cache);
   };
-  if (build_world && sc.contact_sets.empty()) build_validate_world(run);
+  if (build_world && (sc.contact_sets.empty() || sc.simulate_contact_sets)) build_validate_world(run);
   return run;
 }
 

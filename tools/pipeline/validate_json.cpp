@@ -265,6 +265,7 @@ json trial_json(const ValidateRun& run, std::size_t i) {
   }
   record["scenario_file"] = run.scenario.file;
   record["rerun"] = rerun_json(run, t);
+  if (!t.contact_set.empty()) record["contact_set"] = t.contact_set;
   return record;
 }
 

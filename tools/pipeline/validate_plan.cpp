@@ -4,7 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <stdexcept>
 
+#include "pipeline/contact_sets.hpp"
 #include "pipeline/robot_grasp.hpp"
 #include "pipeline/type_fallthrough.hpp"
 #include "planner/taxonomy.hpp"
@@ -124,6 +126,45 @@ ValidatePlan plan_validate_trials(const ObjectModel& object, const RobotDescript
     out.rejected_used += rejected_here;
   }
   for (std::size_t i = 0; i < out.trials.size(); ++i) out.trials[i].seed = policy.seed * 1000003ULL + i;
+  return out;
+}
+
+ValidatePlan plan_contact_set_trials(const ObjectModel& object, const RobotDescription& desc,
+                                     const std::vector<ContactSet>& sets, double friction, const Eigen::Isometry3d& X_WO,
+                                     const GraspPoseOptions& gopt, bool floating, unsigned long long seed) {
+  ValidatePlan out;
+  out.groups = 1;
+  const std::vector<ContactSetQuality> qualities = evaluate_contact_sets(object, sets, friction);
+  const Eigen::VectorXd q_home = default_arm_posture(desc);
+  const HandPart parts[] = {HandPart::thumb, HandPart::finger1, HandPart::finger2};
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    if (sets[k].contacts.size() != 3) throw std::invalid_argument("plan_contact_set_trials: a set of three contacts");
+    GraspCandidate cand;
+    cand.type = GraspType::pinch;
+    cand.contacts = sets[k].contacts;
+    for (std::size_t c = 0; c < 3; ++c) {
+      cand.contacts[c].part = parts[c];
+      cand.contacts[c].friction = friction;
+    }
+    cand.settings = planning_wrench_settings(object.virtual_primitive.primitive, 8);
+    cand.trials = 1;
+    const Quality& q = qualities[k].quality;
+    const GraspPose pose = solve_planned_grasp(desc, cand, object, X_WO, gopt);
+    ++out.accepted_wanted;
+    if (!pose.feasible) {
+      out.infeasible.push_back({CandidateSource::accepted, cand, q, "contact set '" + sets[k].name + "': " + pose.reason});
+      continue;
+    }
+    TrialJob job;
+    job.candidate = cand;
+    job.quality = q;
+    job.start = make_trial_start(desc, pose, X_WO, floating, q_home, gopt.pre_grasp_opening_rad);
+    job.pose = pose;
+    job.contact_set = sets[k].name;
+    out.trials.push_back(std::move(job));
+    ++out.accepted_used;
+  }
+  for (std::size_t i = 0; i < out.trials.size(); ++i) out.trials[i].seed = seed * 1000003ULL + i;
   return out;
 }
 

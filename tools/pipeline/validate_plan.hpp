@@ -22,6 +22,7 @@
 #include "objects/grasp.hpp"
 #include "objects/object_model.hpp"
 #include "pipeline/grip_plan.hpp"
+#include "pipeline/scenario.hpp"
 #include "pipeline/trial_start.hpp"
 #include "pipeline/type_fallthrough.hpp"
 #include "planner/planning.hpp"
@@ -55,6 +56,7 @@ struct TrialJob {
   unsigned long long seed = 0;
   GraspPose pose;       // the solved pose the start was made from
   GripPrediction grip;  // the commanded grip and its prediction (plan_grips, once the world is built)
+  std::string contact_set;  // the scenario's contact set it was made from (plan_contact_set_trials); else empty
 };
 
 // A candidate the grasp pose solver found infeasible.
@@ -85,5 +87,12 @@ GraspPoseOptions validate_grasp_pose_options(double table_top_z, bool floating_h
 ValidatePlan plan_validate_trials(const ObjectModel& object, const RobotDescription& robot,
                                   const ValidatePolicy& policy, const Eigen::Isometry3d& X_WO,
                                   const GraspPoseOptions& pose_options, bool floating_hand);
+
+// A scenario's fixed contact sets as pinch trials, in order: each set's three contacts taken as thumb, F1 and F2
+// (object frame), with its quality (evaluate_contact_sets' settings) and the pose the solver finds; an infeasible
+// set is listed with its reason. Trial i runs with seed x 1000003 + i. Deterministic.
+ValidatePlan plan_contact_set_trials(const ObjectModel& object, const RobotDescription& desc,
+                                     const std::vector<ContactSet>& sets, double friction, const Eigen::Isometry3d& X_WO,
+                                     const GraspPoseOptions& gopt, bool floating, unsigned long long seed);
 
 }  // namespace graspsim::pipeline
