@@ -46,12 +46,13 @@ if(GRASPSIM_PYTHON3)
 endif()
 
 # The regression suite (scenarios/regression: short runs with expectations, and Table 1's fixed contact sets,
-# which cost nothing) through graspsim run: a change to the planner or the physics that breaks a known outcome
+# scored and simulated) through graspsim run: a change to the planner or the physics that breaks a known outcome
 # fails here (status 1 names the scenario and expectation).
 add_test(NAME regression_suite
-         COMMAND sh -c "d=$(mktemp -d); \"$0\" run \"$1\" \"$2\" --out $d/run; s=$?; rm -rf $d; exit $s"
+         COMMAND sh -c "d=$(mktemp -d); \"$0\" run \"$1\" \"$2\" \"$3\" --out $d/run; s=$?; rm -rf $d; exit $s"
                  $<TARGET_FILE:graspsim> ${PROJECT_SOURCE_DIR}/scenarios/regression
-                 ${PROJECT_SOURCE_DIR}/scenarios/paper/table1_pinches.yaml)
+                 ${PROJECT_SOURCE_DIR}/scenarios/paper/table1_pinches.yaml
+                 ${PROJECT_SOURCE_DIR}/scenarios/paper/table1_pinches_physics.yaml)
 # The bad-input battery (tests/cli/bad_inputs/<format>/): one test per file, status 2 and the file named.
 graspsim_add_test(test_cli_bad_inputs SOURCES test_cli_bad_inputs.cpp)
 add_dependencies(test_cli_bad_inputs graspsim)

@@ -107,7 +107,7 @@ TEST(ValidateFidelity, SpringGripPressesWithTargetsThatScaleWithTheWeight) {
 TEST(ValidateFidelity, FixedBoxPinchesHaveTheirRegressionOutcomesInPhysics) {
   json summary;
   const auto records = validate_records(
-      std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/regression/box_pinches_physics.yaml", scratch("pinches"), summary);
+      std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/paper/table1_pinches_physics.yaml", scratch("pinches"), summary);
   std::map<std::string, json> by_set;
   for (const json& r : records) by_set[r["contact_set"].get<std::string>()] = r;
   ASSERT_EQ(by_set.size(), 3u);

@@ -71,8 +71,9 @@ struct GripPrediction {
   double min_resisted_scale = 0.0;
   bool squeeze_cancels = false;  // the targets cancel on the object (false: no internal squeeze exists; every
                                  // finger gets the same force)
-  double strength_ratio = 0.0;   // largest |J^T f| / effort limit over the closing joints at the grasp, for the
-                                 // targets with the safety margin
+  double strength_ratio = 0.0;   // largest (|J^T f| + mu N |J_t|) / effort limit over the closing joints at the
+                                 // grasp (J_t: the pad's motion along the surface), for the targets with the
+                                 // safety margin
   // Targets the hand cannot give (strength_ratio > 1, or a finger above max_normal_force_n) are scaled down to
   // its limits, and the prediction above is made for them. A force-closure grasp whose scaled grip then resists
   // some load at s < 1 is beyond the hand's strength: not simulated, and not compared.

@@ -128,6 +128,23 @@ def main(argv):
         rows.append(("Table 1: the marginal pinch is force closure with a small J (0.1154), the balanced one the "
                      "largest (3.0)", show("marginal") + " (its contacts placed to be marginal), " + show("balanced"),
                      bool(mg and bl and mg["force_closure"] and bl["force_closure"] and J(mg) < J(bl))))
+    simulated = need("paper_table1_pinches_physics")
+    if simulated is not None:
+        by_set = {t.get("contact_set"): t for t in simulated}
+
+        def outcome(name):
+            t = by_set.get(name)
+            if t is None:
+                return name + " -"
+            if t["outcome"] == "dropped":
+                return "%s dropped (%s)" % (name, t["observed"]["ended_phase"])
+            return "%s %s" % (name, t["outcome"].replace("_", " "))
+
+        bl, cc = by_set.get("balanced"), by_set.get("crisscrossed")
+        rows.append(("Table 1: the balanced pinch (the largest J) is the one that holds (our physics: the three kinds "
+                     "of pinch on a box, where the hand reaches)",
+                     ", ".join(outcome(n) for n in ("balanced", "marginal", "crisscrossed")),
+                     bool(bl and cc and bl["outcome"] == "held" and cc["outcome"] == "dropped")))
     print("| the paper's claim | our figure | agree |")
     print("|---|---|---|")
     for claim, figure, ok in rows:

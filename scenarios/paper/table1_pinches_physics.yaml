@@ -3,8 +3,9 @@
 # crisscrossed pinch (the thumb opposite a point outside the fingers' span, the fingers side by side) is not force
 # closure and drops; the marginal one (the thumb 1.5 cm past F1) is force closure but asks more of F2's proximal
 # joint than it has, so it is reported beyond the hand's strength; the balanced one holds through every phase.
-# tests/cli/test_validate_fidelity.cpp checks those outcomes. With the arm.
-name: regression_box_pinches_physics
+# tests/cli/test_validate_fidelity.cpp checks those outcomes; tools/scripts/paper_claims.py reports them. With the
+# arm.
+name: paper_table1_pinches_physics
 object: ../../objects/examples/light_box.yaml
 mode: arm
 friction: 0.5
