@@ -81,8 +81,6 @@ ValidateRun prepare_validate(const ValidateRequest& a, bool build_world) {
     sc = load_scenario(a.input);
     check_named_file(a.input, "object", sc.object_path);
     if (!sc.robot_path.empty()) check_named_file(a.input, "robot", sc.robot_path);
-    check_named_file(a.input, "object", sc.object_path);
-    if (!sc.robot_path.empty()) check_named_file(a.input, "robot", sc.robot_path);
   } else {
     if (!std::filesystem::exists(a.input)) throw InputError(a.input, "no such file");
     sc.object_path = a.input;
