@@ -3,15 +3,21 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
 #include <array>
 #include <assimp/Importer.hpp>
 #include <cctype>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
+#include <sstream>
 #include <unordered_map>
+#include <vector>
 
 #include "objects/error.hpp"
 
@@ -93,10 +99,52 @@ double signed_volume(const TriangleMesh& mesh) {
   return six_v / 6.0;
 }
 
+// The fewest bytes one value of a PLY property type takes in a binary file; 0 for a type assimp does not know
+// (it rejects the header itself).
+std::size_t ply_binary_value_bytes(const std::string& type) {
+  static const std::unordered_map<std::string, std::size_t> bytes = {
+      {"char", 1},   {"uchar", 1},  {"int8", 1},   {"uint8", 1},  {"short", 2},   {"ushort", 2},
+      {"int16", 2},  {"uint16", 2}, {"int", 4},    {"uint", 4},   {"int32", 4},   {"uint32", 4},
+      {"float", 4},  {"float32", 4}, {"double", 8}, {"float64", 8}};
+  const auto it = bytes.find(type);
+  return it == bytes.end() ? 0 : it->second;
+}
+
+// One "element NAME COUNT" of a PLY header and the fewest bytes one entry of it takes after the header.
+struct PlyElement {
+  std::string name;
+  std::string count_text;
+  unsigned long long count = 0;  // ULLONG_MAX when the count does not fit
+  int line = 0;
+  std::size_t binary_bytes = 0;  // the sum of its properties' smallest binary sizes (a list: its length field)
+  std::size_t ascii_bytes = 0;   // one character per property: every value is written as at least one
+};
+
+// Every entry of an element takes at least its smallest size (one byte when it has no properties, so that a
+// count no file holds is rejected all the same); the entries of all elements together must fit in the bytes after
+// the header.
+void check_ply_element_counts(const std::string& path, const std::vector<PlyElement>& elements, bool binary,
+                              std::uintmax_t data_bytes) {
+  std::uintmax_t left = data_bytes;
+  for (const PlyElement& element : elements) {
+    const std::uintmax_t entry_bytes =
+        std::max<std::uintmax_t>(1, binary ? element.binary_bytes : element.ascii_bytes);
+    if (element.count > left / entry_bytes)
+      throw InputError(path,
+                       "malformed PLY: element '" + element.name + "' declares " + element.count_text +
+                           " entries of at least " + std::to_string(entry_bytes) +
+                           " bytes each, but the file has only " + std::to_string(data_bytes) +
+                           " bytes after its header",
+                       element.line);
+    left -= element.count * entry_bytes;
+  }
+}
+
 // assimp 5.2's PLY reader never returns on some malformed headers (without "end_header", or after a first line
-// that only starts with "ply": it waits for more input at the end of the file). It reads files named .ply and
-// files whose text starts with "ply"; those must open with the line "ply" and show "end_header" within their
-// first megabyte.
+// that only starts with "ply": it waits for more input at the end of the file), and it allocates every element a
+// header declares before reading any (a count of 10^31 asks for terabytes). It reads files named .ply and files
+// whose text starts with "ply"; those must open with the line "ply", show "end_header" within their first
+// megabyte, and be long enough for the element counts they declare.
 void check_ply_header(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
@@ -106,11 +154,45 @@ void check_ply_header(const std::string& path) {
   if (extension != ".ply" && !line.starts_with("ply")) return;  // not PLY: assimp decides
   if (!line.empty() && line.back() == '\r') line.pop_back();
   if (line != "ply") throw InputError(path, "malformed PLY: the first line must be 'ply'", 1);
-  std::size_t read = line.size();
+  std::size_t read = line.size() + 1;
+  int line_number = 1;
+  bool binary = false;
+  std::vector<PlyElement> elements;
   while (read < (1u << 20) && std::getline(in, line)) {
     read += line.size() + 1;
+    ++line_number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line == "end_header") return;
+    if (line == "end_header") {
+      const std::uintmax_t size = std::filesystem::file_size(path);
+      check_ply_element_counts(path, elements, binary, size - std::min<std::uintmax_t>(read, size));
+      return;
+    }
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "format") {
+      std::string format;
+      words >> format;
+      binary = format.starts_with("binary");
+    } else if (keyword == "element") {
+      PlyElement element;
+      element.line = line_number;
+      words >> element.name >> element.count_text;
+      if (element.count_text.empty()) continue;  // assimp decides
+      const char* end = element.count_text.data() + element.count_text.size();
+      const auto [stop, error] = std::from_chars(element.count_text.data(), end, element.count);
+      if (stop != end || (error != std::errc() && error != std::errc::result_out_of_range))
+        throw InputError(path, "malformed PLY: element '" + element.name + "' has the count '" +
+                                   element.count_text + "', not a whole number", line_number);
+      if (error == std::errc::result_out_of_range) element.count = std::numeric_limits<unsigned long long>::max();
+      elements.push_back(std::move(element));
+    } else if (keyword == "property" && !elements.empty()) {
+      std::string type;
+      words >> type;
+      if (type == "list") words >> type;  // the length field's type; a list may be empty
+      elements.back().binary_bytes += ply_binary_value_bytes(type);
+      elements.back().ascii_bytes += 1;
+    }
   }
   throw InputError(path, "malformed PLY: the header has no 'end_header' line");
 }

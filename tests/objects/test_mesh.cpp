@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -178,6 +179,69 @@ end_header
   const TriangleMesh mesh = load_mesh(write_file("tet.ply", ply));
   EXPECT_EQ(mesh.triangles.size(), 4u);
   EXPECT_NEAR(signed_volume(mesh), 8.0 / 6, 1e-12);
+}
+
+// A binary little-endian PLY tetrahedron (legs of 2 m) with the given vertex count in its header.
+std::string binary_ply_tetrahedron(const std::string& vertex_count) {
+  std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex " + vertex_count +
+                    "\nproperty float x\nproperty float y\nproperty float z\nelement face 4\n"
+                    "property list uchar int vertex_indices\nend_header\n";
+  const float corners[4][3] = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {0, 0, 2}};
+  ply.append(reinterpret_cast<const char*>(corners), sizeof corners);
+  const std::int32_t faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  for (const auto& face : faces) {
+    ply.push_back('\3');
+    ply.append(reinterpret_cast<const char*>(face), sizeof face);
+  }
+  return ply;
+}
+
+TEST(Mesh, LoadsBinaryPly) {
+  const TriangleMesh mesh = load_mesh(write_file("tet_binary.ply", binary_ply_tetrahedron("4")));
+  EXPECT_EQ(mesh.triangles.size(), 4u);
+  EXPECT_NEAR(signed_volume(mesh), 8.0 / 6, 1e-12);
+}
+
+// assimp allocates every declared element before reading one: a count the file cannot hold is bad input, found
+// before assimp runs, and named with its element and line.
+TEST(Mesh, RejectsAPlyDeclaringMoreElementsThanTheFileHolds) {
+  // 4 vertices of 12 bytes and 4 faces of 13 follow the header: 100 bytes cannot hold 9 vertices.
+  const std::string nine = write_file("tet_nine_vertices.ply", binary_ply_tetrahedron("9"));
+  try {
+    load_mesh(nine);
+    FAIL() << "no error for a binary PLY declaring 9 vertices of 12 bytes in 100 bytes";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), nine);
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(e.detail().find("element 'vertex' declares 9 entries of at least 12 bytes each, but the file has "
+                              "only 100 bytes after its header"),
+              std::string::npos)
+        << e.what();
+  }
+  const std::string huge = write_file("tet_huge.ply",
+                                      "ply\nformat ascii 1.0\nelement vertex 22222222222222222222222222222222\n"
+                                      "property float x\nproperty float y\nproperty float z\n"
+                                      "element face 1\nproperty list uchar int vertex_indices\n"
+                                      "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  try {
+    load_mesh(huge);
+    FAIL() << "no error for an ASCII PLY declaring 2.2e31 vertices";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), huge);
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(e.detail().find("element 'vertex' declares 22222222222222222222222222222222 entries"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(e.detail().find("only 26 bytes"), std::string::npos) << e.what();
+  }
+  const std::string not_a_number = write_file("tet_count_text.ply", binary_ply_tetrahedron("4x"));
+  try {
+    load_mesh(not_a_number);
+    FAIL() << "no error for the vertex count '4x'";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(e.detail().find("'4x', not a whole number"), std::string::npos) << e.what();
+  }
 }
 
 std::string collada_triangle(const std::string& unit_metres, const std::string& up_axis,
