@@ -170,6 +170,7 @@ void check_ply_header(const std::string& path) {
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
+    for (char& c : keyword) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (keyword == "format") {
       std::string format;
       words >> format;
@@ -178,7 +179,9 @@ void check_ply_header(const std::string& path) {
       PlyElement element;
       element.line = line_number;
       words >> element.name >> element.count_text;
-      if (element.count_text.empty()) continue;  // assimp decides
+      // assimp reads a count from a line without one too (from the name, or the next line)
+      if (element.count_text.empty())
+        throw InputError(path, "malformed PLY: an 'element' line needs a name and a count", line_number);
       const char* end = element.count_text.data() + element.count_text.size();
       const auto [stop, error] = std::from_chars(element.count_text.data(), end, element.count);
       if (stop != end || (error != std::errc() && error != std::errc::result_out_of_range))
