@@ -13,9 +13,11 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <numbers>
-#include <sstream>
+#include <optional>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -99,36 +101,166 @@ double signed_volume(const TriangleMesh& mesh) {
   return six_v / 6.0;
 }
 
-// The fewest bytes one value of a PLY property type takes in a binary file; 0 for a type assimp does not know
-// (it rejects the header itself).
-std::size_t ply_binary_value_bytes(const std::string& type) {
-  static const std::unordered_map<std::string, std::size_t> bytes = {
-      {"char", 1},   {"uchar", 1},  {"int8", 1},   {"uint8", 1},  {"short", 2},   {"ushort", 2},
-      {"int16", 2},  {"uint16", 2}, {"int", 4},    {"uint", 4},   {"int32", 4},   {"uint32", 4},
-      {"float", 4},  {"float32", 4}, {"double", 8}, {"float64", 8}};
-  const auto it = bytes.find(type);
-  return it == bytes.end() ? 0 : it->second;
+// A PLY value type: its size in a binary file, and whether it is a whole number (a list's length must be).
+struct PlyType {
+  std::size_t bytes = 0;
+  bool integer = false;
+  bool is_signed = false;
+};
+
+// The types assimp's PLY reader knows; nullopt for any other name.
+std::optional<PlyType> ply_type(const std::string& name) {
+  static const std::unordered_map<std::string, PlyType> types = {
+      {"char", {1, true, true}},     {"int8", {1, true, true}},     {"uchar", {1, true, false}},
+      {"uint8", {1, true, false}},   {"short", {2, true, true}},    {"int16", {2, true, true}},
+      {"ushort", {2, true, false}},  {"uint16", {2, true, false}},  {"int", {4, true, true}},
+      {"int32", {4, true, true}},    {"uint", {4, true, false}},    {"uint32", {4, true, false}},
+      {"float", {4, false, true}},   {"float32", {4, false, true}}, {"double", {8, false, true}},
+      {"float64", {8, false, true}}};
+  const auto it = types.find(name);
+  if (it == types.end()) return std::nullopt;
+  return it->second;
 }
 
-// One "element NAME COUNT" of a PLY header and the fewest bytes one entry of it takes after the header.
+// One property of a PLY element: a value, or a list (a length, then that many values).
+struct PlyProperty {
+  std::string name;
+  bool list = false;
+  PlyType length;  // a list's length field
+  PlyType value;
+};
+
+// One "element NAME COUNT" of a PLY header.
 struct PlyElement {
   std::string name;
   std::string count_text;
   unsigned long long count = 0;  // ULLONG_MAX when the count does not fit
   int line = 0;
-  std::size_t binary_bytes = 0;  // the sum of its properties' smallest binary sizes (a list: its length field)
-  std::size_t ascii_bytes = 0;   // one character per property: every value is written as at least one
+  std::vector<PlyProperty> properties;
+
+  // The fewest bytes one entry takes after the header: in a binary file its values (a list: its length field),
+  // in an ASCII file one character per value. At least one, so that a count no file holds is rejected however
+  // the element looks.
+  std::uintmax_t fewest_bytes(bool binary) const {
+    std::uintmax_t bytes = 0;
+    for (const PlyProperty& p : properties) bytes += binary ? (p.list ? p.length.bytes : p.value.bytes) : 1;
+    return std::max<std::uintmax_t>(1, bytes);
+  }
 };
 
-// Every entry of an element takes at least its smallest size (one byte when it has no properties, so that a
-// count no file holds is rejected all the same); the entries of all elements together must fit in the bytes after
-// the header.
-void check_ply_element_counts(const std::string& path, const std::vector<PlyElement>& elements, bool binary,
-                              std::uintmax_t data_bytes) {
+enum class PlyFormat { ascii, binary_little_endian, binary_big_endian };
+
+struct PlyHeader {
+  PlyFormat format = PlyFormat::ascii;
+  std::vector<PlyElement> elements;
+  std::size_t data_offset = 0;  // the first byte after the "end_header" line
+  int data_line = 0;            // the line number of that byte
+};
+
+// The words of a header or ASCII data line: assimp splits them at spaces and tabs only.
+std::vector<std::string_view> ply_words(std::string_view line) {
+  std::vector<std::string_view> words;
+  std::size_t start = 0;
+  while (start < line.size()) {
+    if (line[start] == ' ' || line[start] == '\t') {
+      ++start;
+      continue;
+    }
+    std::size_t end = start;
+    while (end < line.size() && line[end] != ' ' && line[end] != '\t') ++end;
+    words.push_back(line.substr(start, end - start));
+    start = end;
+  }
+  return words;
+}
+
+// The line of text starting at pos (without its "\n" or "\r\n"); pos moves past it. Control characters other
+// than tabs are bad input: assimp ends lines at some of them (NUL, form feed) where a reader of the file would
+// not, and no PLY writer puts them in text.
+std::string_view ply_text_line(const std::string& path, const std::string& text, std::size_t& pos, int line_number) {
+  const std::size_t end = std::min(text.find('\n', pos), text.size());
+  std::string_view line(text.data() + pos, end - pos);
+  pos = end + 1;
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  for (char c : line)
+    if (static_cast<unsigned char>(c) < 0x20 && c != '\t')
+      throw InputError(path, "malformed PLY: a control character (byte " +
+                                 std::to_string(static_cast<unsigned char>(c)) + ") in a text line", line_number);
+  return line;
+}
+
+// Reads the header strictly, every line one of the forms the PLY format defines, so that the structure checked
+// here is the one assimp reads.
+PlyHeader parse_ply_header(const std::string& path, const std::string& text) {
+  PlyHeader header;
+  bool has_format = false;
+  std::size_t pos = 0;
+  int line_number = 0;
+  while (pos < text.size() && pos < (1u << 20)) {
+    const std::string_view line = ply_text_line(path, text, pos, ++line_number);
+    const std::vector<std::string_view> words = ply_words(line);
+    if (line_number == 1) {
+      if (line != "ply") throw InputError(path, "malformed PLY: the first line must be 'ply'", 1);
+      continue;
+    }
+    if (words.empty() || words[0] == "comment" || words[0] == "obj_info") continue;
+    const std::string keyword(words[0]);
+    auto bad = [&](const std::string& what) { return InputError(path, "malformed PLY: " + what, line_number); };
+    if (keyword == "end_header") {
+      if (!has_format) throw bad("the header has no 'format' line");
+      header.data_offset = std::min(pos, text.size());
+      header.data_line = line_number + 1;
+      return header;
+    } else if (keyword == "format") {
+      if (words.size() != 3) throw bad("a 'format' line is 'format ascii|binary_little_endian|binary_big_endian 1.0'");
+      if (words[1] == "ascii") header.format = PlyFormat::ascii;
+      else if (words[1] == "binary_little_endian") header.format = PlyFormat::binary_little_endian;
+      else if (words[1] == "binary_big_endian") header.format = PlyFormat::binary_big_endian;
+      else throw bad("unknown format '" + std::string(words[1]) + "' (ascii, binary_little_endian, binary_big_endian)");
+      has_format = true;
+    } else if (keyword == "element") {
+      // assimp reads a count from a line without one too (from the name, or the next line)
+      if (words.size() != 3) throw bad("an 'element' line is 'element NAME COUNT'");
+      PlyElement element;
+      element.name = words[1];
+      element.count_text = words[2];
+      element.line = line_number;
+      const char* end = words[2].data() + words[2].size();
+      const auto [stop, error] = std::from_chars(words[2].data(), end, element.count);
+      if (stop != end || (error != std::errc() && error != std::errc::result_out_of_range))
+        throw bad("element '" + element.name + "' has the count '" + element.count_text + "', not a whole number");
+      if (error == std::errc::result_out_of_range) element.count = std::numeric_limits<unsigned long long>::max();
+      header.elements.push_back(std::move(element));
+    } else if (keyword == "property") {
+      if (header.elements.empty()) throw bad("a 'property' line before any 'element' line");
+      PlyProperty property;
+      const bool list = words.size() > 1 && words[1] == "list";
+      if (words.size() != (list ? 5u : 3u))
+        throw bad("a 'property' line is 'property TYPE NAME' or 'property list LENGTH_TYPE TYPE NAME'");
+      property.list = list;
+      property.name = words.back();
+      const std::optional<PlyType> value = ply_type(std::string(words[list ? 3 : 1]));
+      if (!value) throw bad("property '" + property.name + "' has an unknown type");
+      property.value = *value;
+      if (list) {
+        const std::optional<PlyType> length = ply_type(std::string(words[2]));
+        if (!length || !length->integer)
+          throw bad("list '" + property.name + "' needs a whole-number length type (uchar, int, ...)");
+        property.length = *length;
+      }
+      header.elements.back().properties.push_back(std::move(property));
+    } else {
+      throw bad("unknown header line '" + keyword + "' (format, element, property, comment, end_header)");
+    }
+  }
+  throw InputError(path, "malformed PLY: the header has no 'end_header' line");
+}
+
+// Each element's entries must fit in the bytes after the header (assimp allocates them all before reading one).
+void check_ply_element_counts(const std::string& path, const PlyHeader& header, std::uintmax_t data_bytes) {
   std::uintmax_t left = data_bytes;
-  for (const PlyElement& element : elements) {
-    const std::uintmax_t entry_bytes =
-        std::max<std::uintmax_t>(1, binary ? element.binary_bytes : element.ascii_bytes);
+  for (const PlyElement& element : header.elements) {
+    const std::uintmax_t entry_bytes = element.fewest_bytes(header.format != PlyFormat::ascii);
     if (element.count > left / entry_bytes)
       throw InputError(path,
                        "malformed PLY: element '" + element.name + "' declares " + element.count_text +
@@ -140,64 +272,104 @@ void check_ply_element_counts(const std::string& path, const std::vector<PlyElem
   }
 }
 
-// assimp 5.2's PLY reader never returns on some malformed headers (without "end_header", or after a first line
-// that only starts with "ply": it waits for more input at the end of the file), and it allocates every element a
-// header declares before reading any (a count of 10^31 asks for terabytes). It reads files named .ply and files
-// whose text starts with "ply"; those must open with the line "ply", show "end_header" within their first
-// megabyte, and be long enough for the element counts they declare.
-void check_ply_header(const std::string& path) {
+std::string ply_entry(const PlyElement& element, unsigned long long entry) {
+  return "entry " + std::to_string(entry + 1) + " of element '" + element.name + "'";
+}
+
+// ASCII data: one line per entry (as assimp reads it), holding exactly the values its properties take, so that
+// no list length (which assimp allocates before reading the list) exceeds the values on its line.
+void check_ply_ascii_data(const std::string& path, const PlyHeader& header, const std::string& text) {
+  std::size_t pos = header.data_offset;
+  int line_number = header.data_line - 1;
+  for (const PlyElement& element : header.elements)
+    for (unsigned long long entry = 0; entry < element.count; ++entry) {
+      ++line_number;
+      if (pos >= text.size())
+        throw InputError(path, "malformed PLY: the file ends before " + ply_entry(element, entry) + " (it declares " +
+                                   element.count_text + ")", line_number);
+      const std::vector<std::string_view> words = ply_words(ply_text_line(path, text, pos, line_number));
+      std::size_t used = 0;
+      for (const PlyProperty& property : element.properties) {
+        if (used >= words.size())
+          throw InputError(path, "malformed PLY: " + ply_entry(element, entry) + " has no value for property '" +
+                                     property.name + "'", line_number);
+        if (property.list) {
+          const std::string_view word = words[used];
+          unsigned long long length = 0;
+          const auto [stop, error] = std::from_chars(word.data(), word.data() + word.size(), length);
+          if (stop != word.data() + word.size() || error != std::errc())
+            throw InputError(path, "malformed PLY: list '" + property.name + "' of " + ply_entry(element, entry) +
+                                       " has the length '" + std::string(word) + "', not a whole number", line_number);
+          if (length > words.size() - used - 1)
+            throw InputError(path, "malformed PLY: list '" + property.name + "' of " + ply_entry(element, entry) +
+                                       " declares " + std::to_string(length) + " values, but its line holds only " +
+                                       std::to_string(words.size() - used - 1) + " more", line_number);
+          used += 1 + length;
+        } else {
+          ++used;
+        }
+      }
+      if (used != words.size())
+        throw InputError(path, "malformed PLY: " + ply_entry(element, entry) + " has " + std::to_string(words.size()) +
+                                   " values where its properties take " + std::to_string(used), line_number);
+    }
+}
+
+// Binary data: every value and every list within the file.
+void check_ply_binary_data(const std::string& path, const PlyHeader& header, const std::string& text) {
+  const bool big_endian = header.format == PlyFormat::binary_big_endian;
+  std::size_t pos = header.data_offset;
+  auto ends_within = [&](const PlyElement& element, unsigned long long entry) {
+    return InputError(path, "malformed PLY: the file ends within " + ply_entry(element, entry) + " (it declares " +
+                                element.count_text + ")");
+  };
+  for (const PlyElement& element : header.elements)
+    for (unsigned long long entry = 0; entry < element.count; ++entry)
+      for (const PlyProperty& property : element.properties) {
+        if (!property.list) {
+          if (text.size() - pos < property.value.bytes) throw ends_within(element, entry);
+          pos += property.value.bytes;
+          continue;
+        }
+        if (text.size() - pos < property.length.bytes) throw ends_within(element, entry);
+        std::uint64_t raw = 0;
+        for (std::size_t b = 0; b < property.length.bytes; ++b) {
+          const std::size_t shift = 8 * (big_endian ? property.length.bytes - 1 - b : b);
+          raw |= std::uint64_t{static_cast<unsigned char>(text[pos + b])} << shift;
+        }
+        pos += property.length.bytes;
+        const bool negative = property.length.is_signed && (raw >> (8 * property.length.bytes - 1)) != 0;
+        if (negative || raw > (text.size() - pos) / property.value.bytes) {
+          const std::string declared = negative ? std::string("a negative number of") : std::to_string(raw);
+          throw InputError(path, "malformed PLY: list '" + property.name + "' of " + ply_entry(element, entry) +
+                                     " declares " + declared + " values, more than the " +
+                                     std::to_string(text.size() - pos) + " bytes left in the file hold");
+        }
+        pos += raw * property.value.bytes;
+      }
+}
+
+// assimp 5.2's PLY reader trusts what a file declares: it never returns on some malformed headers (without
+// "end_header", or after a first line that only starts with "ply": it waits for more input at the end of the
+// file), and it allocates every declared element, and every list at its declared length, before reading them (a
+// count of 10^31 asks for terabytes). It reads files named .ply and files whose text starts with "ply"; those are
+// checked here first: a strict header within the first megabyte, and data that holds what it declares.
+void check_ply(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  std::string line;
-  std::getline(in, line);
+  std::string first_line;
+  std::getline(in, first_line);
   std::string extension = std::filesystem::path(path).extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (extension != ".ply" && !line.starts_with("ply")) return;  // not PLY: assimp decides
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != "ply") throw InputError(path, "malformed PLY: the first line must be 'ply'", 1);
-  std::size_t read = line.size() + 1;
-  int line_number = 1;
-  bool binary = false;
-  std::vector<PlyElement> elements;
-  while (read < (1u << 20) && std::getline(in, line)) {
-    read += line.size() + 1;
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line == "end_header") {
-      const std::uintmax_t size = std::filesystem::file_size(path);
-      check_ply_element_counts(path, elements, binary, size - std::min<std::uintmax_t>(read, size));
-      return;
-    }
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
-    for (char& c : keyword) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (keyword == "format") {
-      std::string format;
-      words >> format;
-      binary = format.starts_with("binary");
-    } else if (keyword == "element") {
-      PlyElement element;
-      element.line = line_number;
-      words >> element.name >> element.count_text;
-      // assimp reads a count from a line without one too (from the name, or the next line)
-      if (element.count_text.empty())
-        throw InputError(path, "malformed PLY: an 'element' line needs a name and a count", line_number);
-      const char* end = element.count_text.data() + element.count_text.size();
-      const auto [stop, error] = std::from_chars(element.count_text.data(), end, element.count);
-      if (stop != end || (error != std::errc() && error != std::errc::result_out_of_range))
-        throw InputError(path, "malformed PLY: element '" + element.name + "' has the count '" +
-                                   element.count_text + "', not a whole number", line_number);
-      if (error == std::errc::result_out_of_range) element.count = std::numeric_limits<unsigned long long>::max();
-      elements.push_back(std::move(element));
-    } else if (keyword == "property" && !elements.empty()) {
-      std::string type;
-      words >> type;
-      if (type == "list") words >> type;  // the length field's type; a list may be empty
-      elements.back().binary_bytes += ply_binary_value_bytes(type);
-      elements.back().ascii_bytes += 1;
-    }
-  }
-  throw InputError(path, "malformed PLY: the header has no 'end_header' line");
+  if (extension != ".ply" && !first_line.starts_with("ply")) return;  // not PLY: assimp decides
+  in.clear();
+  in.seekg(0);
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const PlyHeader header = parse_ply_header(path, text);
+  check_ply_element_counts(path, header, text.size() - header.data_offset);
+  if (header.format == PlyFormat::ascii)
+    check_ply_ascii_data(path, header, text);
+  else
+    check_ply_binary_data(path, header, text);
 }
 
 }  // namespace
@@ -209,7 +381,7 @@ TriangleMesh load_mesh(const std::string& path, const Eigen::Vector3d& scale) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "mesh file not found");
 
-  check_ply_header(path);
+  check_ply(path);
 
   Assimp::Importer importer;
   // Only positions matter: drop everything that costs time or splits vertices.

@@ -196,6 +196,38 @@ std::string binary_ply_tetrahedron(const std::string& vertex_count) {
   return ply;
 }
 
+// assimp allocates a list at its declared length before reading it: a list longer than its line (ASCII) or the
+// rest of the file (binary) is bad input, and named.
+TEST(Mesh, RejectsAPlyListLongerThanTheDataHolds) {
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
+  const std::string ascii = write_file("list_too_long.ply", header + "50999999999 0 1 2\n");
+  try {
+    load_mesh(ascii);
+    FAIL() << "no error for an ASCII face list declaring 50999999999 indices on a line of 3";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), ascii);
+    EXPECT_EQ(e.line(), 13);
+    EXPECT_NE(e.detail().find("list 'vertex_indices' of entry 1 of element 'face' declares 50999999999 values, but "
+                              "its line holds only 3 more"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(load_mesh(write_file("list_fits.ply", header + "3 0 1 2\r\n")).triangles.size(), 1u);
+  std::string binary = binary_ply_tetrahedron("4");
+  binary[binary.size() - 13] = '\xff';  // the last face declares 255 indices of 4 bytes in 12 bytes
+  const std::string truncated = write_file("binary_list_too_long.ply", binary);
+  try {
+    load_mesh(truncated);
+    FAIL() << "no error for a binary face list declaring 255 indices in 12 bytes";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.detail().find("of entry 4 of element 'face' declares 255 values, more than the 12 bytes left"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Mesh, LoadsBinaryPly) {
   const TriangleMesh mesh = load_mesh(write_file("tet_binary.ply", binary_ply_tetrahedron("4")));
   EXPECT_EQ(mesh.triangles.size(), 4u);
