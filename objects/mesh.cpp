@@ -230,6 +230,11 @@ PlyHeader parse_ply_header(const std::string& path, const std::string& text) {
       if (stop != end || (error != std::errc() && error != std::errc::result_out_of_range))
         throw bad("element '" + element.name + "' has the count '" + element.count_text + "', not a whole number");
       if (error == std::errc::result_out_of_range) element.count = std::numeric_limits<unsigned long long>::max();
+      // assimp sizes its arrays by the last element of a name and fills them from all: it writes past their end
+      for (const PlyElement& other : header.elements)
+        if (other.name == element.name)
+          throw bad("element '" + element.name + "' is declared twice (first on line " + std::to_string(other.line) +
+                    ")");
       header.elements.push_back(std::move(element));
     } else if (keyword == "property") {
       if (header.elements.empty()) throw bad("a 'property' line before any 'element' line");
@@ -248,6 +253,9 @@ PlyHeader parse_ply_header(const std::string& path, const std::string& text) {
           throw bad("list '" + property.name + "' needs a whole-number length type (uchar, int, ...)");
         property.length = *length;
       }
+      for (const PlyProperty& other : header.elements.back().properties)
+        if (other.name == property.name)
+          throw bad("element '" + header.elements.back().name + "' has property '" + property.name + "' twice");
       header.elements.back().properties.push_back(std::move(property));
     } else {
       throw bad("unknown header line '" + keyword + "' (format, element, property, comment, end_header)");

@@ -228,6 +228,24 @@ TEST(Mesh, RejectsAPlyListLongerThanTheDataHolds) {
   }
 }
 
+// assimp sizes its vertex and face arrays by the last element of each name and fills them from every one: a name
+// declared twice would write past their end.
+TEST(Mesh, RejectsAPlyDeclaringAnElementTwice) {
+  const std::string ply = write_file("vertex_twice.ply",
+                                     "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                                     "property float z\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                     "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                     "end_header\n0 0 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  try {
+    load_mesh(ply);
+    FAIL() << "no error for two 'vertex' elements";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), ply);
+    EXPECT_EQ(e.line(), 7);
+    EXPECT_NE(e.detail().find("element 'vertex' is declared twice (first on line 3)"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Mesh, LoadsBinaryPly) {
   const TriangleMesh mesh = load_mesh(write_file("tet_binary.ply", binary_ply_tetrahedron("4")));
   EXPECT_EQ(mesh.triangles.size(), 4u);
