@@ -137,6 +137,7 @@ struct PlyElement {
   unsigned long long count = 0;  // ULLONG_MAX when the count does not fit
   int line = 0;
   std::vector<PlyProperty> properties;
+  unsigned long long entries_read = 0;  // by assimp: the count, or 0 for an element it does not know
 
   // The fewest bytes one entry takes after the header: in a binary file its values (a list: its length field),
   // in an ASCII file one character per value. At least one, so that a count no file holds is rejected however
@@ -189,6 +190,31 @@ std::string_view ply_text_line(const std::string& path, const std::string& text,
   return line;
 }
 
+// assimp knows a few element names; of any other it reads the count from the name itself (0, or the digits it
+// starts with) and skips no data, so the elements after it would be read from its entries.
+void check_ply_element_names(const std::string& path, std::vector<PlyElement>& elements) {
+  static const std::array<std::string_view, 6> known = {"vertex", "face", "tristrips", "edge", "material",
+                                                        "TextureFile"};
+  for (std::size_t e = 0; e < elements.size(); ++e) {
+    PlyElement& element = elements[e];
+    if (std::find(known.begin(), known.end(), element.name) != known.end()) {
+      element.entries_read = element.count;
+      continue;
+    }
+    if (std::isdigit(static_cast<unsigned char>(element.name[0])))
+      throw InputError(path, "malformed PLY: element name '" + element.name + "' starts with a digit", element.line);
+    for (std::size_t later = e + 1; later < elements.size() && element.count > 0; ++later)
+      if (elements[later].count > 0 &&
+          std::find(known.begin(), known.end(), elements[later].name) != known.end())
+        throw InputError(path,
+                         "PLY: element '" + element.name + "' comes before element '" + elements[later].name +
+                             "': the mesh reader (assimp) skips no entries of elements other than vertex, face, "
+                             "tristrips, edge and material, and would read '" + elements[later].name +
+                             "' from them; write it after the mesh elements",
+                         element.line);
+  }
+}
+
 // Reads the header strictly, every line one of the forms the PLY format defines, so that the structure checked
 // here is the one assimp reads.
 PlyHeader parse_ply_header(const std::string& path, const std::string& text) {
@@ -208,6 +234,7 @@ PlyHeader parse_ply_header(const std::string& path, const std::string& text) {
     auto bad = [&](const std::string& what) { return InputError(path, "malformed PLY: " + what, line_number); };
     if (keyword == "end_header") {
       if (!has_format) throw bad("the header has no 'format' line");
+      check_ply_element_names(path, header.elements);
       header.data_offset = std::min(pos, text.size());
       header.data_line = line_number + 1;
       return header;
@@ -290,7 +317,7 @@ void check_ply_ascii_data(const std::string& path, const PlyHeader& header, cons
   std::size_t pos = header.data_offset;
   int line_number = header.data_line - 1;
   for (const PlyElement& element : header.elements)
-    for (unsigned long long entry = 0; entry < element.count; ++entry) {
+    for (unsigned long long entry = 0; entry < element.entries_read; ++entry) {
       ++line_number;
       if (pos >= text.size())
         throw InputError(path, "malformed PLY: the file ends before " + ply_entry(element, entry) + " (it declares " +
@@ -332,7 +359,7 @@ void check_ply_binary_data(const std::string& path, const PlyHeader& header, con
                                 element.count_text + ")");
   };
   for (const PlyElement& element : header.elements)
-    for (unsigned long long entry = 0; entry < element.count; ++entry)
+    for (unsigned long long entry = 0; entry < element.entries_read; ++entry)
       for (const PlyProperty& property : element.properties) {
         if (!property.list) {
           if (text.size() - pos < property.value.bytes) throw ends_within(element, entry);

@@ -246,6 +246,30 @@ TEST(Mesh, RejectsAPlyDeclaringAnElementTwice) {
   }
 }
 
+// assimp reads no entries of an element it does not know (it takes the count from the name): after the mesh
+// elements such an element is harmless, before them it would shift what assimp reads.
+TEST(Mesh, PlyElementsAssimpDoesNotKnowComeAfterTheMesh) {
+  const std::string mesh_elements =
+      "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\n";
+  const std::string camera = "element camera 1\nproperty float view_px\n";
+  const std::string after = write_file("camera_after.ply", "ply\nformat ascii 1.0\n" + mesh_elements + camera +
+                                                               "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n7\n");
+  EXPECT_EQ(load_mesh(after).triangles.size(), 1u);
+  const std::string before = write_file("camera_before.ply", "ply\nformat ascii 1.0\n" + camera + mesh_elements +
+                                                                 "end_header\n7\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  try {
+    load_mesh(before);
+    FAIL() << "no error for an element assimp does not know before the vertices";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(e.detail().find("element 'camera' comes before element 'vertex'"), std::string::npos) << e.what();
+  }
+  const std::string digits = write_file("digit_name.ply", "ply\nformat ascii 1.0\nelement 88vertex 3\n"
+                                                          "property float x\nend_header\n0\n0\n0\n");
+  EXPECT_THROW(load_mesh(digits), InputError);
+}
+
 TEST(Mesh, LoadsBinaryPly) {
   const TriangleMesh mesh = load_mesh(write_file("tet_binary.ply", binary_ply_tetrahedron("4")));
   EXPECT_EQ(mesh.triangles.size(), 4u);
