@@ -234,11 +234,14 @@ PlyHeader parse_ply_header(const std::string& path, const std::string& text) {
     auto bad = [&](const std::string& what) { return InputError(path, "malformed PLY: " + what, line_number); };
     if (keyword == "end_header") {
       if (!has_format) throw bad("the header has no 'format' line");
+      // assimp's reader can wait forever for the line end
+      if (pos > text.size()) throw bad("the file ends within the 'end_header' line (no line end after it)");
       check_ply_element_names(path, header.elements);
       header.data_offset = std::min(pos, text.size());
       header.data_line = line_number + 1;
       return header;
     } else if (keyword == "format") {
+      if (has_format) throw bad("a second 'format' line");
       if (words.size() != 3) throw bad("a 'format' line is 'format ascii|binary_little_endian|binary_big_endian 1.0'");
       if (words[1] == "ascii") header.format = PlyFormat::ascii;
       else if (words[1] == "binary_little_endian") header.format = PlyFormat::binary_little_endian;

@@ -270,6 +270,28 @@ TEST(Mesh, PlyElementsAssimpDoesNotKnowComeAfterTheMesh) {
   EXPECT_THROW(load_mesh(digits), InputError);
 }
 
+// assimp's PLY reader never returns on a header that ends the file without a line end after a second format
+// line; both are rejected before it runs.
+TEST(Mesh, RejectsAPlyHeaderAssimpWouldWaitForeverOn) {
+  const std::string hang = write_file("header_at_end.ply", "ply\nformat binary_little_endian 1.0\n"
+                                                           "format binary_little_endian 1.0\nend_header");
+  try {
+    load_mesh(hang);
+    FAIL() << "no error for a second format line";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(e.detail().find("a second 'format' line"), std::string::npos) << e.what();
+  }
+  const std::string at_end = write_file("end_header_at_end.ply", "ply\nformat ascii 1.0\nend_header");
+  try {
+    load_mesh(at_end);
+    FAIL() << "no error for a file ending within its end_header line";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(e.detail().find("no line end"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Mesh, LoadsBinaryPly) {
   const TriangleMesh mesh = load_mesh(write_file("tet_binary.ply", binary_ply_tetrahedron("4")));
   EXPECT_EQ(mesh.triangles.size(), 4u);
