@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -178,6 +179,165 @@ end_header
   const TriangleMesh mesh = load_mesh(write_file("tet.ply", ply));
   EXPECT_EQ(mesh.triangles.size(), 4u);
   EXPECT_NEAR(signed_volume(mesh), 8.0 / 6, 1e-12);
+}
+
+// A binary little-endian PLY tetrahedron (legs of 2 m) with the given vertex count in its header.
+std::string binary_ply_tetrahedron(const std::string& vertex_count) {
+  std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex " + vertex_count +
+                    "\nproperty float x\nproperty float y\nproperty float z\nelement face 4\n"
+                    "property list uchar int vertex_indices\nend_header\n";
+  const float corners[4][3] = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {0, 0, 2}};
+  ply.append(reinterpret_cast<const char*>(corners), sizeof corners);
+  const std::int32_t faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  for (const auto& face : faces) {
+    ply.push_back('\3');
+    ply.append(reinterpret_cast<const char*>(face), sizeof face);
+  }
+  return ply;
+}
+
+// assimp allocates a list at its declared length before reading it: a list longer than its line (ASCII) or the
+// rest of the file (binary) is bad input, and named.
+TEST(Mesh, RejectsAPlyListLongerThanTheDataHolds) {
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
+  const std::string ascii = write_file("list_too_long.ply", header + "50999999999 0 1 2\n");
+  try {
+    load_mesh(ascii);
+    FAIL() << "no error for an ASCII face list declaring 50999999999 indices on a line of 3";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), ascii);
+    EXPECT_EQ(e.line(), 13);
+    EXPECT_NE(e.detail().find("list 'vertex_indices' of entry 1 of element 'face' declares 50999999999 values, but "
+                              "its line holds only 3 more"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(load_mesh(write_file("list_fits.ply", header + "3 0 1 2\r\n")).triangles.size(), 1u);
+  std::string binary = binary_ply_tetrahedron("4");
+  binary[binary.size() - 13] = '\xff';  // the last face declares 255 indices of 4 bytes in 12 bytes
+  const std::string truncated = write_file("binary_list_too_long.ply", binary);
+  try {
+    load_mesh(truncated);
+    FAIL() << "no error for a binary face list declaring 255 indices in 12 bytes";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.detail().find("of entry 4 of element 'face' declares 255 values, more than the 12 bytes left"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// assimp sizes its vertex and face arrays by the last element of each name and fills them from every one: a name
+// declared twice would write past their end.
+TEST(Mesh, RejectsAPlyDeclaringAnElementTwice) {
+  const std::string ply = write_file("vertex_twice.ply",
+                                     "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                                     "property float z\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                     "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                     "end_header\n0 0 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  try {
+    load_mesh(ply);
+    FAIL() << "no error for two 'vertex' elements";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), ply);
+    EXPECT_EQ(e.line(), 7);
+    EXPECT_NE(e.detail().find("element 'vertex' is declared twice (first on line 3)"), std::string::npos) << e.what();
+  }
+}
+
+// assimp reads no entries of an element it does not know (it takes the count from the name): after the mesh
+// elements such an element is harmless, before them it would shift what assimp reads.
+TEST(Mesh, PlyElementsAssimpDoesNotKnowComeAfterTheMesh) {
+  const std::string mesh_elements =
+      "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\n";
+  const std::string camera = "element camera 1\nproperty float view_px\n";
+  const std::string after = write_file("camera_after.ply", "ply\nformat ascii 1.0\n" + mesh_elements + camera +
+                                                               "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n7\n");
+  EXPECT_EQ(load_mesh(after).triangles.size(), 1u);
+  const std::string before = write_file("camera_before.ply", "ply\nformat ascii 1.0\n" + camera + mesh_elements +
+                                                                 "end_header\n7\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  try {
+    load_mesh(before);
+    FAIL() << "no error for an element assimp does not know before the vertices";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(e.detail().find("element 'camera' comes before element 'vertex'"), std::string::npos) << e.what();
+  }
+  const std::string digits = write_file("digit_name.ply", "ply\nformat ascii 1.0\nelement 88vertex 3\n"
+                                                          "property float x\nend_header\n0\n0\n0\n");
+  EXPECT_THROW(load_mesh(digits), InputError);
+}
+
+// assimp's PLY reader never returns on a header that ends the file without a line end after a second format
+// line; both are rejected before it runs.
+TEST(Mesh, RejectsAPlyHeaderAssimpWouldWaitForeverOn) {
+  const std::string hang = write_file("header_at_end.ply", "ply\nformat binary_little_endian 1.0\n"
+                                                           "format binary_little_endian 1.0\nend_header");
+  try {
+    load_mesh(hang);
+    FAIL() << "no error for a second format line";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(e.detail().find("a second 'format' line"), std::string::npos) << e.what();
+  }
+  const std::string at_end = write_file("end_header_at_end.ply", "ply\nformat ascii 1.0\nend_header");
+  try {
+    load_mesh(at_end);
+    FAIL() << "no error for a file ending within its end_header line";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(e.detail().find("no line end"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Mesh, LoadsBinaryPly) {
+  const TriangleMesh mesh = load_mesh(write_file("tet_binary.ply", binary_ply_tetrahedron("4")));
+  EXPECT_EQ(mesh.triangles.size(), 4u);
+  EXPECT_NEAR(signed_volume(mesh), 8.0 / 6, 1e-12);
+}
+
+// assimp allocates every declared element before reading one: a count the file cannot hold is bad input, found
+// before assimp runs, and named with its element and line.
+TEST(Mesh, RejectsAPlyDeclaringMoreElementsThanTheFileHolds) {
+  // 4 vertices of 12 bytes and 4 faces of 13 follow the header: 100 bytes cannot hold 9 vertices.
+  const std::string nine = write_file("tet_nine_vertices.ply", binary_ply_tetrahedron("9"));
+  try {
+    load_mesh(nine);
+    FAIL() << "no error for a binary PLY declaring 9 vertices of 12 bytes in 100 bytes";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), nine);
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(e.detail().find("element 'vertex' declares 9 entries of at least 12 bytes each, but the file has "
+                              "only 100 bytes after its header"),
+              std::string::npos)
+        << e.what();
+  }
+  const std::string huge = write_file("tet_huge.ply",
+                                      "ply\nformat ascii 1.0\nelement vertex 22222222222222222222222222222222\n"
+                                      "property float x\nproperty float y\nproperty float z\n"
+                                      "element face 1\nproperty list uchar int vertex_indices\n"
+                                      "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  try {
+    load_mesh(huge);
+    FAIL() << "no error for an ASCII PLY declaring 2.2e31 vertices";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), huge);
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(e.detail().find("element 'vertex' declares 22222222222222222222222222222222 entries"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(e.detail().find("only 26 bytes"), std::string::npos) << e.what();
+  }
+  const std::string not_a_number = write_file("tet_count_text.ply", binary_ply_tetrahedron("4x"));
+  try {
+    load_mesh(not_a_number);
+    FAIL() << "no error for the vertex count '4x'";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(e.detail().find("'4x', not a whole number"), std::string::npos) << e.what();
+  }
 }
 
 std::string collada_triangle(const std::string& unit_metres, const std::string& up_axis,
