@@ -196,6 +196,21 @@ std::string binary_ply_tetrahedron(const std::string& vertex_count) {
   return ply;
 }
 
+// Loads `path`, which must fail with an InputError naming it, at `line` (0: any line), whose detail holds
+// `fragment`.
+void expect_mesh_error(const std::string& path, int line, const std::string& fragment) {
+  try {
+    load_mesh(path);
+    ADD_FAILURE() << "no error for " << path;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path);
+    if (line > 0) {
+      EXPECT_EQ(e.line(), line);
+    }
+    EXPECT_NE(e.detail().find(fragment), std::string::npos) << e.what();
+  }
+}
+
 // assimp allocates a list at its declared length before reading it: a list longer than its line (ASCII) or the
 // rest of the file (binary) is bad input, and named.
 TEST(Mesh, RejectsAPlyListLongerThanTheDataHolds) {
@@ -203,29 +218,14 @@ TEST(Mesh, RejectsAPlyListLongerThanTheDataHolds) {
       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
       "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
   const std::string ascii = write_file("list_too_long.ply", header + "50999999999 0 1 2\n");
-  try {
-    load_mesh(ascii);
-    FAIL() << "no error for an ASCII face list declaring 50999999999 indices on a line of 3";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), ascii);
-    EXPECT_EQ(e.line(), 13);
-    EXPECT_NE(e.detail().find("list 'vertex_indices' of entry 1 of element 'face' declares 50999999999 values, but "
-                              "its line holds only 3 more"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_mesh_error(ascii, 13,
+                    "list 'vertex_indices' of entry 1 of element 'face' declares 50999999999 values, but its line "
+                    "holds only 3 more");
   EXPECT_EQ(load_mesh(write_file("list_fits.ply", header + "3 0 1 2\r\n")).triangles.size(), 1u);
   std::string binary = binary_ply_tetrahedron("4");
   binary[binary.size() - 13] = '\xff';  // the last face declares 255 indices of 4 bytes in 12 bytes
   const std::string truncated = write_file("binary_list_too_long.ply", binary);
-  try {
-    load_mesh(truncated);
-    FAIL() << "no error for a binary face list declaring 255 indices in 12 bytes";
-  } catch (const InputError& e) {
-    EXPECT_NE(e.detail().find("of entry 4 of element 'face' declares 255 values, more than the 12 bytes left"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_mesh_error(truncated, 0, "of entry 4 of element 'face' declares 255 values, more than the 12 bytes left");
 }
 
 // assimp sizes its vertex and face arrays by the last element of each name and fills them from every one: a name
@@ -236,14 +236,7 @@ TEST(Mesh, RejectsAPlyDeclaringAnElementTwice) {
                                      "property float z\nelement vertex 3\nproperty float x\nproperty float y\n"
                                      "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
                                      "end_header\n0 0 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  try {
-    load_mesh(ply);
-    FAIL() << "no error for two 'vertex' elements";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), ply);
-    EXPECT_EQ(e.line(), 7);
-    EXPECT_NE(e.detail().find("element 'vertex' is declared twice (first on line 3)"), std::string::npos) << e.what();
-  }
+  expect_mesh_error(ply, 7, "element 'vertex' is declared twice (first on line 3)");
 }
 
 // assimp reads no entries of an element it does not know (it takes the count from the name): after the mesh
@@ -258,13 +251,7 @@ TEST(Mesh, PlyElementsAssimpDoesNotKnowComeAfterTheMesh) {
   EXPECT_EQ(load_mesh(after).triangles.size(), 1u);
   const std::string before = write_file("camera_before.ply", "ply\nformat ascii 1.0\n" + camera + mesh_elements +
                                                                  "end_header\n7\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  try {
-    load_mesh(before);
-    FAIL() << "no error for an element assimp does not know before the vertices";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 3);
-    EXPECT_NE(e.detail().find("element 'camera' comes before element 'vertex'"), std::string::npos) << e.what();
-  }
+  expect_mesh_error(before, 3, "element 'camera' comes before element 'vertex'");
   const std::string digits = write_file("digit_name.ply", "ply\nformat ascii 1.0\nelement 88vertex 3\n"
                                                           "property float x\nend_header\n0\n0\n0\n");
   EXPECT_THROW(load_mesh(digits), InputError);
@@ -275,21 +262,9 @@ TEST(Mesh, PlyElementsAssimpDoesNotKnowComeAfterTheMesh) {
 TEST(Mesh, RejectsAPlyHeaderAssimpWouldWaitForeverOn) {
   const std::string hang = write_file("header_at_end.ply", "ply\nformat binary_little_endian 1.0\n"
                                                            "format binary_little_endian 1.0\nend_header");
-  try {
-    load_mesh(hang);
-    FAIL() << "no error for a second format line";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 3);
-    EXPECT_NE(e.detail().find("a second 'format' line"), std::string::npos) << e.what();
-  }
+  expect_mesh_error(hang, 3, "a second 'format' line");
   const std::string at_end = write_file("end_header_at_end.ply", "ply\nformat ascii 1.0\nend_header");
-  try {
-    load_mesh(at_end);
-    FAIL() << "no error for a file ending within its end_header line";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 3);
-    EXPECT_NE(e.detail().find("no line end"), std::string::npos) << e.what();
-  }
+  expect_mesh_error(at_end, 3, "no line end");
 }
 
 TEST(Mesh, LoadsBinaryPly) {
@@ -303,41 +278,18 @@ TEST(Mesh, LoadsBinaryPly) {
 TEST(Mesh, RejectsAPlyDeclaringMoreElementsThanTheFileHolds) {
   // 4 vertices of 12 bytes and 4 faces of 13 follow the header: 100 bytes cannot hold 9 vertices.
   const std::string nine = write_file("tet_nine_vertices.ply", binary_ply_tetrahedron("9"));
-  try {
-    load_mesh(nine);
-    FAIL() << "no error for a binary PLY declaring 9 vertices of 12 bytes in 100 bytes";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), nine);
-    EXPECT_EQ(e.line(), 3);
-    EXPECT_NE(e.detail().find("element 'vertex' declares 9 entries of at least 12 bytes each, but the file has "
-                              "only 100 bytes after its header"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_mesh_error(nine, 3,
+                    "element 'vertex' declares 9 entries of at least 12 bytes each, but the file has only 100 bytes "
+                    "after its header");
   const std::string huge = write_file("tet_huge.ply",
                                       "ply\nformat ascii 1.0\nelement vertex 22222222222222222222222222222222\n"
                                       "property float x\nproperty float y\nproperty float z\n"
                                       "element face 1\nproperty list uchar int vertex_indices\n"
                                       "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  try {
-    load_mesh(huge);
-    FAIL() << "no error for an ASCII PLY declaring 2.2e31 vertices";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), huge);
-    EXPECT_EQ(e.line(), 3);
-    EXPECT_NE(e.detail().find("element 'vertex' declares 22222222222222222222222222222222 entries"),
-              std::string::npos)
-        << e.what();
-    EXPECT_NE(e.detail().find("only 26 bytes"), std::string::npos) << e.what();
-  }
+  expect_mesh_error(huge, 3, "element 'vertex' declares 22222222222222222222222222222222 entries");
+  expect_mesh_error(huge, 3, "only 26 bytes");
   const std::string not_a_number = write_file("tet_count_text.ply", binary_ply_tetrahedron("4x"));
-  try {
-    load_mesh(not_a_number);
-    FAIL() << "no error for the vertex count '4x'";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 3);
-    EXPECT_NE(e.detail().find("'4x', not a whole number"), std::string::npos) << e.what();
-  }
+  expect_mesh_error(not_a_number, 3, "'4x', not a whole number");
 }
 
 std::string collada_triangle(const std::string& unit_metres, const std::string& up_axis,
