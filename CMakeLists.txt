@@ -13,7 +13,9 @@ option(GRASPSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(GRASPSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GRASPSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(GRASPSIM_WERROR "Treat compiler warnings as errors (CI)" OFF)
-option(GRASPSIM_FUZZ "Build the parsers' libFuzzer targets (tests/fuzz; clang, implies GRASPSIM_SANITIZE)" OFF)
+option(GRASPSIM_FUZZ "Build the parsers' libFuzzer targets (tests/fuzz; clang, with GRASPSIM_FUZZ_SANITIZERS)" OFF)
+set(GRASPSIM_FUZZ_SANITIZERS "address,undefined" CACHE STRING
+    "Sanitizers of the fuzz build: address,undefined, or undefined alone (several times faster, for long runs)")
 set(GRASPSIM_TESTDATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/testdata"
     CACHE PATH "Third-party test data (robot URDFs, YCB meshes); tests that need it skip when absent")
 
@@ -24,11 +26,14 @@ if(GRASPSIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "GRASPSIM_FUZZ needs clang: -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  set(GRASPSIM_SANITIZE ON)
   # Coverage instrumentation for every library; the fuzz executables alone link libFuzzer's main.
-  add_compile_options(-fsanitize=fuzzer-no-link)
-endif()
-if(GRASPSIM_SANITIZE)
+  add_compile_options(-fsanitize=fuzzer-no-link -fsanitize=${GRASPSIM_FUZZ_SANITIZERS} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=${GRASPSIM_FUZZ_SANITIZERS})
+  if(GRASPSIM_FUZZ_SANITIZERS MATCHES "address")
+    set(GRASPSIM_SANITIZE ON)
+  endif()
+elseif(GRASPSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -4,6 +4,8 @@
 # and libFuzzer) on first use.
 #   tools/scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]      (default 600 s; all targets)
 #   RUNS=N tools/scripts/fuzz.sh ...                            (another execution count)
+#   SANITIZERS=undefined tools/scripts/fuzz.sh ...              (UBSan alone, in build-fuzz-undefined/: several
+#                                                                times faster, for the slow parsers' long runs)
 # New inputs that reach new code go to build-fuzz/corpus/<target>/ (not the stored seed corpus); a crash is
 # written to build-fuzz/crashes/<target>/ and the script ends with status 1: fix it, then add the input to
 # tests/fuzz/corpus/<target>/ as a regression file (the ctest fuzz_replay_<target> replays it in CI).
@@ -17,10 +19,12 @@ targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=("${all[@]}")
 
 tools/scripts/install-deps.sh --fuzz
+sanitizers="${SANITIZERS:-address,undefined}"
 build=build-fuzz
+[ "$sanitizers" = address,undefined ] || build="build-fuzz-${sanitizers//,/-}"
 if [ ! -f "$build/CMakeCache.txt" ]; then
   CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRASPSIM_FUZZ=ON \
-    -DGRASPSIM_BUILD_BENCHMARKS=OFF
+    -DGRASPSIM_FUZZ_SANITIZERS="$sanitizers" -DGRASPSIM_BUILD_BENCHMARKS=OFF
 fi
 cmake --build "$build" -j"$(nproc)" --target "${targets[@]/#/fuzz_}"
 
@@ -38,6 +42,7 @@ for target in "${targets[@]}"; do
   # still checks for leaks).
   leaks=1
   case "$target" in mesh_*) leaks=0 ;; esac
+  [[ "$sanitizers" == *address* ]] || leaks=0
   set +e
   LSAN_OPTIONS="suppressions=$PWD/tests/lsan_suppressions.txt" \
     "$build/tests/fuzz/fuzz_$target" "$corpus" "tests/fuzz/corpus/$target" "tests/cli/bad_inputs/$format" \
