@@ -31,10 +31,15 @@ TEST(ValidateYcb, SoupCanIsTouchedByTheHandWithoutPhysicsFailures) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
   std::istringstream lines(graspsim::test::read_file(dir / "out" / "results.jsonl"));
-  int n = 0;
+  int n = 0, simulated = 0;
   for (std::string line; std::getline(lines, line); ++n) {
     const nlohmann::json t = nlohmann::json::parse(line);
     SCOPED_TRACE("trial " + std::to_string(n));
+    if (t["outcome"] == "beyond_hand_strength") {  // not simulated, and says why
+      EXPECT_FALSE(t["beyond_hand_strength"]["reason"].get<std::string>().empty());
+      continue;
+    }
+    ++simulated;
     EXPECT_FALSE(t.contains("physics_failure"));
     EXPECT_NE(t["outcome"], "physics_failure");
     EXPECT_LT(t["observed"]["max_penetration_m"].get<double>(), 0.005);
@@ -48,6 +53,7 @@ TEST(ValidateYcb, SoupCanIsTouchedByTheHandWithoutPhysicsFailures) {
     EXPECT_TRUE(closed);
   }
   EXPECT_EQ(n, 3);
+  EXPECT_GE(simulated, 1);
   const nlohmann::json summary = nlohmann::json::parse(graspsim::test::read_file(dir / "out" / "summary.json"));
   EXPECT_EQ(summary["physics_failures"], 0);
   std::filesystem::remove_all(dir);

@@ -164,9 +164,11 @@ GripPrediction predict_grip(std::span<const Contact> contacts, const GraspPose& 
   const double largest = *std::max_element(out.finger_normal_force_n.begin(), out.finger_normal_force_n.end());
   const double excess = std::max(out.strength_ratio, largest / policy.max_normal_force_n);
   if (excess > 1.0) {
-    // The hand cannot give the safety margin: it grips as hard as it can (the targets scaled down to its limits)
-    // and the prediction is made for that grip. Only a grasp predicted to hold that cannot be held at all with
-    // that grip is beyond the hand's strength.
+    // The hand cannot give the safety margin. A force-closure grasp is then beyond its strength: at its limits
+    // the fingers deliver a fraction of what they would at the planned contacts (the pads land off plan and the
+    // strongest joint saturates first), so a prediction for a grip without margin would compare physics with a
+    // grip nobody commands. A grasp that is not force closure is predicted to drop whatever the forces; it is
+    // still simulated, with the targets scaled down to the hand's limits.
     const double down = 1.0 / excess;
     for (double& f : out.contact_normal_force_n) f *= down;
     for (double& f : out.finger_normal_force_n) f *= down;
@@ -183,7 +185,7 @@ GripPrediction predict_grip(std::span<const Contact> contacts, const GraspPose& 
           << " N bound";
     out.strength_reason = why.str();
     const bool force_closure = !weak;
-    if (force_closure && out.min_resisted_scale < 1.0) {
+    if (force_closure) {
       out.beyond_hand_strength = true;
       std::ostringstream s;
       s.precision(3);

@@ -8,7 +8,8 @@
 // at safety_factor x its size; so they scale with the object's weight. The prediction is then the resisted
 // scale at the real mu with exactly those normal forces as limits (the palm's limit: what a rigid support gives,
 // taken as kPassiveSupportFactor x the largest finger force). s >= 1 predicts a held grasp. Targets beyond the
-// hand's strength are scaled down to it (GripPrediction::scaled_to_strength).
+// hand's strength are scaled down to it (GripPrediction::scaled_to_strength); a force-closure grasp that needs
+// them is beyond the hand's strength.
 //
 // Test loads (object frame O, newtons and newton-metres about the centre of mass, physical units):
 //   gravity_+x_palm ... gravity_-z_palm: the weight m g along each palm axis (the gravity phase);
@@ -75,8 +76,9 @@ struct GripPrediction {
                                  // grasp (J_t: the pad's motion along the surface), for the targets with the
                                  // safety margin
   // Targets the hand cannot give (strength_ratio > 1, or a finger above max_normal_force_n) are scaled down to
-  // its limits, and the prediction above is made for them. A force-closure grasp whose scaled grip then resists
-  // some load at s < 1 is beyond the hand's strength: not simulated, and not compared.
+  // its limits, and the prediction above is made for them. Such a force-closure grasp is beyond the hand's
+  // strength (its grip has no margin): not simulated, and not compared. One that is not force closure is
+  // simulated with the scaled targets.
   bool scaled_to_strength = false;
   bool beyond_hand_strength = false;
   std::string strength_reason;   // which joint or bound, when scaled or beyond
