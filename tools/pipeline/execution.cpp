@@ -29,10 +29,18 @@ ExecutionReport execution_report(const TrialJob& job, const TrialResult& result,
     planned_finger[i] = f;
     planned_link[i] = robot.fingers[static_cast<std::size_t>(f)].tip_link;
   }
+  // Links on fixed joints are merged into one simulated body (the palm into the wrist's, on an arm), and a made
+  // contact names its body's link: planned and made links are compared as bodies.
+  const auto body_of = [&world](int link) {
+    return link >= 0 && link < static_cast<int>(world.body_of_link.size()) ? world.body_of_link[static_cast<std::size_t>(link)] : -1;
+  };
+  std::vector<int> planned_body(planned.size(), -1);
+  for (std::size_t i = 0; i < planned.size(); ++i) planned_body[i] = body_of(planned_link[i]);
   for (std::size_t i = 0; i < planned.size(); ++i) {
     double nearest = std::numeric_limits<double>::infinity();
     for (const MadeContact& c : result.contacts_made) {
-      const bool same = planned_finger[i] >= 0 ? c.finger == planned_finger[i] : c.link == planned_link[i];
+      const bool same = planned_finger[i] >= 0 ? c.finger == planned_finger[i]
+                                               : planned_body[i] >= 0 && body_of(c.link) == planned_body[i];
       if (same) nearest = std::min(nearest, (c.p_O - planned[i].position).norm());
     }
     out.planned_distance_m.push_back(nearest);
@@ -48,7 +56,7 @@ ExecutionReport execution_report(const TrialJob& job, const TrialResult& result,
   for (const MadeContact& c : result.contacts_made) {
     out.contact_links.push_back(world.robot->links[static_cast<std::size_t>(c.link)].name);
     out.total_normal_force_n += c.normal_force_n;
-    if (std::find(planned_link.begin(), planned_link.end(), c.link) == planned_link.end()) {
+    if (std::find(planned_body.begin(), planned_body.end(), body_of(c.link)) == planned_body.end()) {
       unplanned.insert(world.robot->links[static_cast<std::size_t>(c.link)].name);
       unplanned_force += c.normal_force_n;
     }

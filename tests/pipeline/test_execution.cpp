@@ -1,0 +1,112 @@
+// The execution report compares the contacts a trial made with the planned ones: distances from plan, the links
+// that touched without being planned and their share of the normal force. On an arm the palm is welded to the
+// wrist (one simulated body), so a palm contact names the wrist's link; it still reaches the planned palm contact.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "objects/scene.hpp"
+#include "pipeline/execution.hpp"
+
+namespace graspsim::pipeline {
+namespace {
+
+struct PlannedGrasp {
+  RobotDescription robot;
+  std::shared_ptr<const WorldModel> world;
+  TrialJob job;
+};
+
+// A palm-supported pinch planned on a box: the thumb, F1, F2 and the palm each plan one contact.
+PlannedGrasp palm_supported_pinch() {
+  PlannedGrasp s;
+  s.robot = load_robot_description(std::string(GRASPSIM_SOURCE_DIR) + "/robots/graspsim_arm_hand/graspsim_arm_hand.yaml");
+  const ObjectModel box = make_primitive_object(Primitive::box({0.03, 0.04, 0.05}), "box");
+  WorldModelOptions options;
+  options.X_WO = place_object_on_table(box, options.table);
+  s.world = std::make_shared<WorldModel>(make_world_model(std::make_shared<RobotModel>(s.robot.model), box, options));
+  const HandPart parts[] = {HandPart::thumb, HandPart::finger1, HandPart::finger2, HandPart::palm};
+  const Eigen::Vector3d positions[] = {{-0.03, 0.0, 0.01}, {0.03, 0.01, 0.01}, {0.03, -0.01, 0.01}, {0.0, 0.0, 0.05}};
+  for (int i = 0; i < 4; ++i) {
+    Contact c;
+    c.part = parts[i];
+    c.position = positions[i];
+    s.job.candidate.contacts.push_back(c);
+    ContactResidual r;
+    r.part = parts[i];
+    s.job.pose.residuals.push_back(r);
+  }
+  return s;
+}
+
+MadeContact made(int link, int finger, const Eigen::Vector3d& p_O, double normal_force_n) {
+  MadeContact c;
+  c.link = link;
+  c.finger = finger;
+  c.p_O = p_O;
+  c.normal_force_n = normal_force_n;
+  return c;
+}
+
+TrialResult closed_with(std::vector<MadeContact> contacts) {
+  TrialResult r;
+  PhaseObservation close;
+  close.name = "close";
+  close.ran = true;
+  r.phases.push_back(close);
+  r.contacts_made = std::move(contacts);
+  return r;
+}
+
+int link_named(const RobotModel& model, const std::string& name) {
+  for (std::size_t i = 0; i < model.links.size(); ++i)
+    if (model.links[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+TEST(ExecutionReport, APalmContactOnTheWristsBodyReachesThePlannedPalmContact) {
+  const PlannedGrasp s = palm_supported_pinch();
+  const int palm = s.robot.palm.link;
+  const int palm_body = s.world->body_of_link[palm];
+  ASSERT_GE(palm_body, 0);
+  const int body_link = s.world->bodies[palm_body].link;
+  ASSERT_NE(body_link, palm) << "the palm should be merged into its arm's wrist body for this test to mean anything";
+  const auto& tips = s.robot.fingers;
+  // Each contact 2 mm from its plan; the palm's as the simulator names it, by its body's link.
+  const TrialResult r = closed_with({made(tips[2].tip_link, 2, {-0.03, 0.002, 0.01}, 5.0),
+                                     made(tips[0].tip_link, 0, {0.03, 0.012, 0.01}, 5.0),
+                                     made(tips[1].tip_link, 1, {0.03, -0.008, 0.01}, 5.0),
+                                     made(body_link, -1, {0.002, 0.0, 0.05}, 5.0)});
+  const ExecutionReport e = execution_report(s.job, r, s.robot, *s.world);
+  ASSERT_TRUE(e.measured);
+  ASSERT_EQ(e.planned_distance_m.size(), 4u);
+  for (double d : e.planned_distance_m) EXPECT_NEAR(d, 0.002, 1e-12);
+  EXPECT_TRUE(e.contacts_within_tolerance);
+  EXPECT_TRUE(e.unplanned_links.empty());
+  EXPECT_EQ(e.unplanned_force_share, 0.0);
+  EXPECT_EQ(e.total_normal_force_n, 20.0);
+}
+
+TEST(ExecutionReport, AProximalLinkThatTouchesIsUnplannedWithItsShareOfTheForce) {
+  const PlannedGrasp s = palm_supported_pinch();
+  const int proximal = link_named(s.robot.model, "f1_proximal_link");
+  ASSERT_GE(proximal, 0);
+  const auto& tips = s.robot.fingers;
+  const TrialResult r = closed_with({made(tips[2].tip_link, 2, {-0.03, 0.0, 0.01}, 6.0),
+                                     made(tips[0].tip_link, 0, {0.03, 0.01, 0.01}, 3.0),
+                                     made(proximal, 0, {0.03, 0.01, 0.04}, 3.0)});
+  const ExecutionReport e = execution_report(s.job, r, s.robot, *s.world);
+  ASSERT_EQ(e.planned_distance_m.size(), 4u);
+  EXPECT_NEAR(e.planned_distance_m[0], 0.0, 1e-12);
+  EXPECT_NEAR(e.planned_distance_m[1], 0.0, 1e-12);  // F1's tip is where planned, its proximal link elsewhere
+  EXPECT_TRUE(std::isinf(e.planned_distance_m[2]));   // F2 touched nothing
+  EXPECT_TRUE(std::isinf(e.planned_distance_m[3]));   // nor did the palm
+  EXPECT_FALSE(e.contacts_within_tolerance);
+  ASSERT_EQ(e.unplanned_links, std::vector<std::string>{"f1_proximal_link"});
+  EXPECT_NEAR(e.unplanned_force_share, 0.25, 1e-12);
+}
+
+}  // namespace
+}  // namespace graspsim::pipeline
