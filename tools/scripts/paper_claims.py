@@ -28,22 +28,29 @@ def load(run):
 
 
 def held_rates(trials):
-    """Per type: (held, compared) over the force-closure trials physics judged."""
+    """Per type: (held, compared, beyond the hand's strength) over the force-closure trials."""
     out = {}
     for t in trials:
-        if not t["predicted"]["force_closure"] or t["outcome"] not in ("held", "dropped"):
+        if not t["predicted"]["force_closure"] or t["outcome"] not in ("held", "dropped", "beyond_hand_strength"):
             continue
-        h, n = out.get(t["grasp_type"], (0, 0))
-        out[t["grasp_type"]] = (h + (t["outcome"] == "held"), n + 1)
+        h, n, b = out.get(t["grasp_type"], (0, 0, 0))
+        judged = t["outcome"] != "beyond_hand_strength"
+        out[t["grasp_type"]] = (h + (t["outcome"] == "held"), n + judged, b + (not judged))
     return out
 
 
-def rate(pair):
-    return pair[0] / pair[1] if pair and pair[1] else None
+def rate(counts):
+    return counts[0] / counts[1] if counts and counts[1] else None
 
 
 def fmt_rates(rates, types):
-    return ", ".join("%s %d/%d" % (SHORT[t], *rates[t]) if t in rates else "%s -" % SHORT[t] for t in types)
+    def one(t):
+        if t not in rates:
+            return "%s -" % SHORT[t]
+        held, judged, beyond = rates[t]
+        text = "%s %d/%d" % (SHORT[t], held, judged) if judged else "%s -" % SHORT[t]
+        return text + (" (%d beyond the hand's strength)" % beyond if beyond else "")
+    return ", ".join(one(t) for t in types)
 
 
 def main(argv):
