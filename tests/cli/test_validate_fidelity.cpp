@@ -67,7 +67,7 @@ TEST(ValidateFidelity, ForceControlledGripDeliversItsTargetsOnTheBall) {
 
 // The default spring grip is sized to the targets, which scale with the object's weight: the same can planned
 // the same way at twice the mass gets twice the targets, and on its line contacts the fingers press with their
-// targets' total within 15% (measured at the end of the hold, before the tests).
+// targets' total within 10% (measured at the end of the hold, before the tests).
 TEST(ValidateFidelity, SpringGripPressesWithTargetsThatScaleWithTheWeight) {
   const std::filesystem::path root = scratch("weight");
   std::filesystem::create_directories(root);
@@ -87,7 +87,7 @@ TEST(ValidateFidelity, SpringGripPressesWithTargetsThatScaleWithTheWeight) {
       double target_total = 0.0, measured_total = 0.0;
       for (const json& f : r["predicted"]["grip_normal_force_n"]) target_total += f.get<double>();
       for (const json& f : r["observed"]["grip_finger_normal_force_n"]) measured_total += f.get<double>();
-      EXPECT_NEAR(measured_total, target_total, 0.15 * target_total) << r.dump();
+      EXPECT_NEAR(measured_total, target_total, 0.10 * target_total) << r.dump();
       targets.push_back(target_total);
       measured.push_back(measured_total);
     }
