@@ -11,3 +11,4 @@ graspsim_add_test(test_pipeline_progress SOURCES test_progress.cpp LIBS graspsim
 graspsim_add_test(test_pipeline_results_file SOURCES test_results_file.cpp LIBS graspsim::pipeline)
 graspsim_add_test(test_pipeline_validate SOURCES test_validate.cpp LIBS graspsim::pipeline)
 graspsim_add_test(test_pipeline_execution SOURCES test_execution.cpp LIBS graspsim::pipeline)
+graspsim_add_test(test_pipeline_grip_plan SOURCES test_grip_plan.cpp LIBS graspsim::pipeline)
