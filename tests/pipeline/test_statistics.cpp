@@ -144,6 +144,8 @@ TEST(Statistics, AgreementThreeWaysWithTheMarginalBandApartAndPerPhase) {
   records.push_back(beyond);
   const ValidateStatistics s = validate_statistics(records);
   EXPECT_EQ(s.beyond_hand_strength, 1);
+  ASSERT_EQ(s.beyond_hand_strength_by_type.size(), 1u);
+  EXPECT_EQ(s.beyond_hand_strength_by_type.at(beyond.type), 1);
   EXPECT_EQ(s.compared(), 5);
   const AgreementSet& a = s.agreement;
   EXPECT_EQ(a.force_closure.compared, 5);

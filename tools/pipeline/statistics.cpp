@@ -38,6 +38,7 @@ ValidateStatistics validate_statistics(std::span<const TrialRecord> records) {
     }
     if (r.beyond_hand_strength) {
       ++s.beyond_hand_strength;
+      ++s.beyond_hand_strength_by_type[r.type];
       continue;
     }
     const bool predicted = r.predicted_scale >= 1.0;

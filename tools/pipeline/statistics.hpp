@@ -84,6 +84,7 @@ struct ValidateStatistics {
   // Every compared trial by its predicted force-limited scale.
   std::vector<SuccessBin> by_scale = scale_bins();
   int beyond_hand_strength = 0;  // not simulated: in no matrix, bin or rate
+  std::map<GraspType, int> beyond_hand_strength_by_type;  // the same per type (only the types that have any)
   AgreementSet agreement;
   std::map<GraspType, AgreementSet> agreement_by_type;
   std::map<std::string, Agreement> force_limited_by_phase;  // prediction against held after that phase

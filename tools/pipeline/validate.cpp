@@ -5,6 +5,7 @@
 #include <limits>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -252,7 +253,17 @@ std::string validate_summary_text(const ValidateRun& run) {
     << " compared, " << s.beyond_hand_strength << " beyond the hand's strength, " << s.physics_failures
     << " physics failures\n";
   o << "  agreement: " << agreement_line(s.agreement) << "\n";
-  for (const auto& [type, a] : s.agreement_by_type) o << "  " << to_string(type) << ": " << agreement_line(a) << "\n";
+  // Every type that was planned for physics: its agreement, or that none of its trials reached physics.
+  std::set<GraspType> types;
+  for (const auto& [type, a] : s.agreement_by_type) types.insert(type);
+  for (const auto& [type, n] : s.beyond_hand_strength_by_type) types.insert(type);
+  for (const GraspType type : types) {
+    const auto a = s.agreement_by_type.find(type);
+    const auto beyond = s.beyond_hand_strength_by_type.find(type);
+    o << "  " << to_string(type) << ": " << (a != s.agreement_by_type.end() ? agreement_line(a->second) : "no trial reached physics");
+    if (beyond != s.beyond_hand_strength_by_type.end()) o << "; " << beyond->second << " beyond the hand's strength";
+    o << "\n";
+  }
   return o.str();
 }
 

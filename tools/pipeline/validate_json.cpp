@@ -287,6 +287,8 @@ json summary_json(const ValidateRun& run, double wall_s) {
   }
   json by_type = json::object();  // grasp type -> its confusion matrix
   for (const auto& [type, confusion] : stats.by_type) by_type[std::string(to_string(type))] = confusion_json(confusion);
+  json beyond_by_type = json::object();
+  for (const auto& [type, n] : stats.beyond_hand_strength_by_type) beyond_by_type[to_string(type)] = n;
   json failures = json::array();  // the physics failures, in trial order
   for (std::size_t i = 0; i < run.runs.size(); ++i)
     if (const auto& f = run.runs[i].result.physics_failure) {
@@ -346,6 +348,7 @@ json summary_json(const ValidateRun& run, double wall_s) {
                    {"extra_samples_for_rejected", plan.extra_samples}}},
       {"confusion", confusion_json(stats.confusion)},
       {"beyond_hand_strength", stats.beyond_hand_strength},
+      {"beyond_hand_strength_by_type", beyond_by_type},
       // agreement_rate: the force-limited prediction on the planned contacts (as each record's `agrees`).
       {"agreement_rate", optional_rate(stats.agreement.force_limited.rate())},
       {"agreement_rate_force_closure", optional_rate(stats.agreement_rate())},
