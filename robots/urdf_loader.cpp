@@ -406,10 +406,12 @@ std::string resolve_mesh_uri(const std::string& uri, const std::string& urdf_fil
   return fs::absolute(path).lexically_normal().string();
 }
 
-// TinyXML parses elements recursively: a few hundred thousand nested elements overflow the stack. A real URDF
-// nests a handful deep, so anything past kMaxXmlDepth is rejected from a scan of the text (comments, CDATA,
-// declarations and quoted attribute values skipped) before any parser sees it.
-constexpr int kMaxXmlDepth = 200;
+// TinyXML parses elements recursively: a few hundred thousand nested elements overflow the stack, and each
+// element walks up to its document, so the parse takes time quadratic in the depth (16 KB nested 200 deep: 10 ms).
+// A real URDF nests 5 to 8 deep (robot, link, collision, geometry, mesh; extension tags a few more), so anything
+// past kMaxXmlDepth is rejected from a scan of the text (comments, CDATA, declarations and quoted attribute values
+// skipped) before any parser sees it.
+constexpr int kMaxXmlDepth = 32;
 
 static void check_nesting_depth(const std::string& xml, const std::string& file) {
   int depth = 0;

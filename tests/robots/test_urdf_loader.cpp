@@ -158,6 +158,20 @@ TEST(UrdfLoader, MalformedUrdfNamesFile) {
   EXPECT_THROW(load_urdf(dir + "/does_not_exist.urdf"), InputError);
 }
 
+// Nesting is refused past 32 levels, before TinyXML parses it (its time grows with the square of the depth); a
+// URDF with extension tags nested well beyond a real one's depth still loads.
+TEST(UrdfLoader, ElementsNestedFarBeyondAnyRobotAreRefusedBeforeParsing) {
+  const auto nested = [](int depth) {
+    std::string xml = "<robot name='r'><link name='a'><visual><geometry><box size='1 1 1'/></geometry></visual>";
+    for (int i = 0; i < depth; ++i) xml += "<extension>";
+    for (int i = 0; i < depth; ++i) xml += "</extension>";
+    return xml + "</link></robot>";
+  };
+  EXPECT_EQ(parse_urdf(nested(20), "deep.urdf").links.size(), 1u);  // 22 levels in all
+  const std::string msg = expect_input_error(nested(40), "deep.urdf");
+  EXPECT_NE(msg.find("nested more than 32 deep"), std::string::npos) << msg;
+}
+
 TEST(UrdfLoader, RejectsFloatingAndPlanarJoints) {
   const std::string floating = R"(<robot name="r"><link name="a"/><link name="b"/>
     <joint name="free_base" type="floating"><parent link="a"/><child link="b"/></joint></robot>)";
