@@ -423,7 +423,7 @@ static void check_nesting_depth(const std::string& xml, const std::string& file)
   while ((i = xml.find('<', i)) != std::string::npos) {
     if (xml.compare(i, 4, "<!--") == 0) skip_past("-->");
     else if (xml.compare(i, 9, "<![CDATA[") == 0) skip_past("]]>");
-    else if (xml.compare(i, 2, "<?") == 0) skip_past("?>");
+    else if (xml.compare(i, 2, "<?") == 0) skip_past(">");  // as TinyXML reads a declaration: to its first '>'
     else if (xml.compare(i, 2, "<!") == 0) skip_past(">");
     else if (xml.compare(i, 2, "</") == 0) --depth, skip_past(">");
     else {

@@ -170,6 +170,9 @@ TEST(UrdfLoader, ElementsNestedFarBeyondAnyRobotAreRefusedBeforeParsing) {
   EXPECT_EQ(parse_urdf(nested(20), "deep.urdf").links.size(), 1u);  // 22 levels in all
   const std::string msg = expect_input_error(nested(40), "deep.urdf");
   EXPECT_NE(msg.find("nested more than 32 deep"), std::string::npos) << msg;
+  // A declaration left open ends at its first '>' for TinyXML, so what follows it still counts.
+  const std::string open_declaration = "<robot name='r'><?xml version='1.0'" + nested(40).substr(15);
+  EXPECT_NE(expect_input_error(open_declaration, "deep.urdf").find("nested more than"), std::string::npos);
 }
 
 TEST(UrdfLoader, RejectsFloatingAndPlanarJoints) {
