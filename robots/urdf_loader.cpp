@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <cstdlib>
@@ -426,18 +427,23 @@ static void check_nesting_depth(const std::string& xml, const std::string& file)
     else if (xml.compare(i, 2, "<?") == 0) skip_past(">");  // as TinyXML reads a declaration: to its first '>'
     else if (xml.compare(i, 2, "<!") == 0) skip_past(">");
     else if (xml.compare(i, 2, "</") == 0) --depth, skip_past(">");
-    else {
-      // A start tag: up to its '>' outside quotes; "/>" closes it at once.
-      char quote = 0, last = 0;
+    else if (const unsigned char next = i + 1 < xml.size() ? static_cast<unsigned char>(xml[i + 1]) : 0;
+             !(std::isalpha(next) || next == '_' || next >= 127)) {
+      skip_past(">");  // not an element's name: TinyXML reads an unknown node, to its first '>'
+    } else {
+      // A start tag: up to its '>' outside attribute values (a quote opens one only after '=', as TinyXML reads
+      // them; anywhere else TinyXML stops at an error); "/>" closes it at once.
+      char quote = 0, last = 0, previous = 0;  // previous: the last character outside whitespace
       for (++i; i < xml.size(); ++i) {
         const char c = xml[i];
         if (quote) {
           if (c == quote) quote = 0;
-        } else if (c == '"' || c == '\'') {
+        } else if ((c == '"' || c == '\'') && previous == '=') {
           quote = c;
         } else if (c == '>') {
           break;
         }
+        if (!std::isspace(static_cast<unsigned char>(c))) previous = c;
         last = c;
       }
       ++i;

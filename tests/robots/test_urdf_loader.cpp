@@ -173,6 +173,12 @@ TEST(UrdfLoader, ElementsNestedFarBeyondAnyRobotAreRefusedBeforeParsing) {
   // A declaration left open ends at its first '>' for TinyXML, so what follows it still counts.
   const std::string open_declaration = "<robot name='r'><?xml version='1.0'" + nested(40).substr(15);
   EXPECT_NE(expect_input_error(open_declaration, "deep.urdf").find("nested more than"), std::string::npos);
+  // So does a '<' that starts no name (TinyXML reads an unknown node to its first '>', quotes and all).
+  const std::string unknown_node = "<robot name='r'><'a'''x>" + nested(40).substr(16);
+  EXPECT_NE(expect_input_error(unknown_node, "deep.urdf").find("nested more than"), std::string::npos);
+  // Quotes delimit an attribute's value, where "/>" does not close the element.
+  const std::string quoted = "<robot name='r'><link name='a'><x a='/>'>" + nested(40).substr(31) + "</x>";
+  EXPECT_NE(expect_input_error(quoted, "deep.urdf").find("nested more than"), std::string::npos);
 }
 
 TEST(UrdfLoader, RejectsFloatingAndPlanarJoints) {
