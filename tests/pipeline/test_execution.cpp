@@ -22,7 +22,8 @@ struct PlannedGrasp {
 // A palm-supported pinch planned on a box: the thumb, F1, F2 and the palm each plan one contact.
 PlannedGrasp palm_supported_pinch() {
   PlannedGrasp s;
-  s.robot = load_robot_description(std::string(GRASPSIM_SOURCE_DIR) + "/robots/graspsim_arm_hand/graspsim_arm_hand.yaml");
+  s.robot = load_robot_description(std::string(GRASPSIM_SOURCE_DIR) +
+                                   "/robots/graspsim_arm_hand/graspsim_arm_hand.yaml");
   const ObjectModel box = make_primitive_object(Primitive::box({0.03, 0.04, 0.05}), "box");
   WorldModelOptions options;
   options.X_WO = place_object_on_table(box, options.table);

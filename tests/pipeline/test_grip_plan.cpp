@@ -1,6 +1,7 @@
-// The grip's targets and the hand-strength check: a pinch on a can with our arm's hand (the arm not solved), the grasp pose solved
-// once. Targets scale with the weight and resist every test load with the safety margin; a hand too weak for
-// them makes a force-closure grasp beyond its strength, while one that is not force closure is only scaled down.
+// The grip's targets and the hand-strength check: a pinch on a can with our arm's hand (the arm not solved), the
+// grasp pose solved once. Targets scale with the weight and resist every test load with the safety margin; a hand
+// too weak for them makes a force-closure grasp beyond its strength, while one that is not force closure is only
+// scaled down.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -25,7 +26,8 @@ struct CanPinch {
 const CanPinch& can_pinch() {
   static const CanPinch setup = [] {
     CanPinch s;
-    s.robot = load_robot_description(std::string(GRASPSIM_SOURCE_DIR) + "/robots/graspsim_arm_hand/graspsim_arm_hand.yaml");
+    s.robot = load_robot_description(std::string(GRASPSIM_SOURCE_DIR) +
+                                     "/robots/graspsim_arm_hand/graspsim_arm_hand.yaml");
     s.can = make_primitive_object(Primitive::cylinder(0.034, 0.102), "can");
     const TablePlacement placement;
     s.X_WO = place_object_on_table(s.can, placement);
@@ -90,7 +92,8 @@ TEST(PredictGrip, AForceClosureGraspWhoseTargetsTheHandCannotGiveIsBeyondItsStre
   EXPECT_TRUE(p.beyond_hand_strength);
   EXPECT_NE(p.strength_reason.find("effort limit"), std::string::npos) << p.strength_reason;
   // Scaled down to the hand's limits: the forces and the prediction by the same factor.
-  for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(p.contact_normal_force_n[i], 0.8 * within.contact_normal_force_n[i], 1e-9);
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_NEAR(p.contact_normal_force_n[i], 0.8 * within.contact_normal_force_n[i], 1e-9);
   EXPECT_NEAR(p.min_resisted_scale, 0.8 * within.min_resisted_scale, 1e-9);
 }
 

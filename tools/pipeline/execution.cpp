@@ -32,7 +32,8 @@ ExecutionReport execution_report(const TrialJob& job, const TrialResult& result,
   // Links on fixed joints are merged into one simulated body (the palm into the wrist's, on an arm), and a made
   // contact names its body's link: planned and made links are compared as bodies.
   const auto body_of = [&world](int link) {
-    return link >= 0 && link < static_cast<int>(world.body_of_link.size()) ? world.body_of_link[static_cast<std::size_t>(link)] : -1;
+    const bool known = link >= 0 && link < static_cast<int>(world.body_of_link.size());
+    return known ? world.body_of_link[static_cast<std::size_t>(link)] : -1;
   };
   std::vector<int> planned_body(planned.size(), -1);
   for (std::size_t i = 0; i < planned.size(); ++i) planned_body[i] = body_of(planned_link[i]);

@@ -260,7 +260,8 @@ std::string validate_summary_text(const ValidateRun& run) {
   for (const GraspType type : types) {
     const auto a = s.agreement_by_type.find(type);
     const auto beyond = s.beyond_hand_strength_by_type.find(type);
-    o << "  " << to_string(type) << ": " << (a != s.agreement_by_type.end() ? agreement_line(a->second) : "no trial reached physics");
+    o << "  " << to_string(type) << ": "
+      << (a != s.agreement_by_type.end() ? agreement_line(a->second) : "no trial reached physics");
     if (beyond != s.beyond_hand_strength_by_type.end()) o << "; " << beyond->second << " beyond the hand's strength";
     o << "\n";
   }
