@@ -491,9 +491,13 @@ static void check_joint_graph(const std::string& xml, const std::string& file) {
 
 RobotModel parse_urdf(const std::string& xml, const std::string& file, const UrdfLoadOptions& options) {
   check_nesting_depth(xml, file);
-  check_joint_graph(xml, file);
+  // TinyXML steps over a UTF-8 sequence by the length its first byte announces, also past the end of the text
+  // when the sequence is cut short there, and then reads on beyond the buffer (a heap overflow, found fuzzing).
+  // The text ends, for TinyXML, at its first NUL; four more after it keep every such step inside the buffer.
+  const std::string padded = xml + std::string(4, '\0');
+  check_joint_graph(padded, file);
   std::vector<std::string> messages;
-  const urdf::ModelInterfaceSharedPtr urdf_model = parse_with_messages(xml, messages);
+  const urdf::ModelInterfaceSharedPtr urdf_model = parse_with_messages(padded, messages);
   if (!urdf_model) {
     std::string what = "malformed URDF";
     if (!messages.empty()) {
