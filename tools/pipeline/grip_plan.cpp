@@ -166,8 +166,8 @@ GripPrediction predict_grip(std::span<const Contact> contacts, const GraspPose& 
   if (excess > 1.0) {
     // The hand cannot give the safety margin. A force-closure grasp is then beyond its strength: at its limits
     // the fingers deliver a fraction of the scaled targets (pads land off plan and need more torque than the
-    // plan's Jacobians say, and the weakest joint is already saturated), so a prediction for that grip would be
-    // tested against forces the hand does not give. A grasp that is not force closure is predicted to drop
+    // plan's Jacobians say, and the most loaded joint is already at its limit), so a prediction for that grip
+    // would be tested against forces the hand does not give. A grasp that is not force closure is predicted to drop
     // whatever the forces; it is still simulated, with the targets scaled down to the hand's limits.
     const double down = 1.0 / excess;
     for (double& f : out.contact_normal_force_n) f *= down;
