@@ -497,9 +497,10 @@ class TrialRunner {
       // Short of the anchor or past it toward the target: stiffness x the distance to the target. Pushed back past
       // the anchor: the preload there plus back_stiffness per radian further.
       const double pushed_back = std::max(0.0, sign(j) * (spring.anchor - q));
-      const double force = pushed_back > 0.0
-                               ? spring.stiffness * std::abs(spring.target - spring.anchor) + spring.back_stiffness * pushed_back
-                               : spring.stiffness * std::abs(dq);
+      const double force =
+          pushed_back > 0.0
+              ? spring.stiffness * std::abs(spring.target - spring.anchor) + spring.back_stiffness * pushed_back
+              : spring.stiffness * std::abs(dq);
       // An implicit spring: the motor asks for the speed that closes the gap in grip_time_constant_s and may
       // spend at most the spring's force doing so (it stalls at exactly that force against the object).
       const double speed = std::clamp(dq / ts_.grip_time_constant_s, -ts_.close_speed_rad_s, ts_.close_speed_rad_s);

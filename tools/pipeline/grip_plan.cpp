@@ -127,7 +127,8 @@ GripPrediction predict_grip(std::span<const Contact> contacts, const GraspPose& 
   // A closing finger's pad slides a little along the surface before it stalls, and friction up to mu N resists
   // that: the torque that guarantees a normal force N is J^T (N n) plus mu N |J_t| (the pad's motion along the
   // surface per joint), the most the contact's friction can take from it.
-  Eigen::VectorXd tau = Eigen::VectorXd::Zero(robot.model.nq), tau_friction = Eigen::VectorXd::Zero(robot.model.nq);
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(robot.model.nq);
+  Eigen::VectorXd tau_friction = Eigen::VectorXd::Zero(robot.model.nq);
   out.finger_normal_force_n.assign(robot.fingers.size(), 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const int f = robot.finger_of(pose.residuals[i].part);
@@ -167,8 +168,8 @@ GripPrediction predict_grip(std::span<const Contact> contacts, const GraspPose& 
     // The hand cannot give the safety margin. A force-closure grasp is then beyond its strength: at its limits
     // the fingers deliver a fraction of the scaled targets (pads land off plan and need more torque than the
     // plan's Jacobians say, and the most loaded joint is already at its limit), so a prediction for that grip
-    // would be tested against forces the hand does not give. A grasp that is not force closure is predicted to drop
-    // whatever the forces; it is still simulated, with the targets scaled down to the hand's limits.
+    // would be tested against forces the hand does not give. A grasp that is not force closure is predicted to
+    // drop whatever the forces; it is still simulated, with the targets scaled down to the hand's limits.
     const double down = 1.0 / excess;
     for (double& f : out.contact_normal_force_n) f *= down;
     for (double& f : out.finger_normal_force_n) f *= down;

@@ -140,7 +140,8 @@ ValidateRun prepare_validate(const ValidateRequest& a, bool build_world) {
   } else {
     run.contact_sets = evaluate_contact_sets(object, sc.contact_sets, run.friction);
     if (sc.simulate_contact_sets)
-      run.plan = plan_contact_set_trials(object, desc, sc.contact_sets, run.friction, X_WO, gopt, run.floating_hand, sc.seed);
+      run.plan = plan_contact_set_trials(object, desc, sc.contact_sets, run.contact_sets, run.friction, X_WO, gopt,
+                                         run.floating_hand, sc.seed);
   }
   run.X_WO = X_WO;
   run.joint_names.assign(static_cast<std::size_t>(desc.model.nq), "");

@@ -13,6 +13,15 @@
 
 namespace graspsim::pipeline {
 
+namespace {
+
+// Trial i of a plan runs with seed x 1000003 + i.
+void assign_trial_seeds(ValidatePlan& plan, unsigned long long seed) {
+  for (std::size_t i = 0; i < plan.trials.size(); ++i) plan.trials[i].seed = seed * 1000003ULL + i;
+}
+
+}  // namespace
+
 std::string_view to_string(CandidateSource source) {
   return source == CandidateSource::accepted ? "accepted" : "rejected";
 }
@@ -125,16 +134,18 @@ ValidatePlan plan_validate_trials(const ObjectModel& object, const RobotDescript
     out.accepted_used += accepted_here;
     out.rejected_used += rejected_here;
   }
-  for (std::size_t i = 0; i < out.trials.size(); ++i) out.trials[i].seed = policy.seed * 1000003ULL + i;
+  assign_trial_seeds(out, policy.seed);
   return out;
 }
 
 ValidatePlan plan_contact_set_trials(const ObjectModel& object, const RobotDescription& desc,
-                                     const std::vector<ContactSet>& sets, double friction, const Eigen::Isometry3d& X_WO,
-                                     const GraspPoseOptions& gopt, bool floating, unsigned long long seed) {
+                                     const std::vector<ContactSet>& sets,
+                                     const std::vector<ContactSetQuality>& qualities, double friction,
+                                     const Eigen::Isometry3d& X_WO, const GraspPoseOptions& gopt, bool floating,
+                                     unsigned long long seed) {
+  if (qualities.size() != sets.size()) throw std::invalid_argument("plan_contact_set_trials: a quality per set");
   ValidatePlan out;
   out.groups = 1;
-  const std::vector<ContactSetQuality> qualities = evaluate_contact_sets(object, sets, friction);
   const Eigen::VectorXd q_home = default_arm_posture(desc);
   const HandPart parts[] = {HandPart::thumb, HandPart::finger1, HandPart::finger2};
   for (std::size_t k = 0; k < sets.size(); ++k) {
@@ -164,7 +175,7 @@ ValidatePlan plan_contact_set_trials(const ObjectModel& object, const RobotDescr
     out.trials.push_back(std::move(job));
     ++out.accepted_used;
   }
-  for (std::size_t i = 0; i < out.trials.size(); ++i) out.trials[i].seed = seed * 1000003ULL + i;
+  assign_trial_seeds(out, seed);
   return out;
 }
 

@@ -21,6 +21,7 @@
 
 #include "objects/grasp.hpp"
 #include "objects/object_model.hpp"
+#include "pipeline/contact_sets.hpp"
 #include "pipeline/grip_plan.hpp"
 #include "pipeline/scenario.hpp"
 #include "pipeline/trial_start.hpp"
@@ -89,10 +90,12 @@ ValidatePlan plan_validate_trials(const ObjectModel& object, const RobotDescript
                                   const GraspPoseOptions& pose_options, bool floating_hand);
 
 // A scenario's fixed contact sets as pinch trials, in order: each set's three contacts taken as thumb, F1 and F2
-// (object frame), with its quality (evaluate_contact_sets' settings) and the pose the solver finds; an infeasible
-// set is listed with its reason. Trial i runs with seed x 1000003 + i. Deterministic.
+// (object frame), with its quality (`qualities`: evaluate_contact_sets of the same sets) and the pose the solver
+// finds; an infeasible set is listed with its reason. Trial i runs with seed x 1000003 + i. Deterministic.
 ValidatePlan plan_contact_set_trials(const ObjectModel& object, const RobotDescription& desc,
-                                     const std::vector<ContactSet>& sets, double friction, const Eigen::Isometry3d& X_WO,
-                                     const GraspPoseOptions& gopt, bool floating, unsigned long long seed);
+                                     const std::vector<ContactSet>& sets,
+                                     const std::vector<ContactSetQuality>& qualities, double friction,
+                                     const Eigen::Isometry3d& X_WO, const GraspPoseOptions& gopt, bool floating,
+                                     unsigned long long seed);
 
 }  // namespace graspsim::pipeline
