@@ -9,9 +9,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -85,6 +87,36 @@ TEST_F(Run, RecordsOneLinePerTrialInCanonicalOrderWithoutWallTimes) {
   EXPECT_EQ(summary["trials_recorded"], 5);
   EXPECT_EQ(summary["scenarios"].size(), 2u);
   EXPECT_EQ(summary["scenarios"][0]["summary"]["trials"], 2);
+}
+
+// The summary is built from the records read back: each scenario's execution figures count its records'.
+TEST_F(Run, EachScenariosExecutionFiguresCountItsRecords) {
+  std::map<std::string, std::array<int, 4>> counted;  // trials measured, contacts within, grips with targets, within
+  for (const std::string& line : lines_of(read_file(reference_ / "results.jsonl"))) {
+    const json r = json::parse(line);
+    const json& e = r["observed"]["execution"];
+    if (!e.is_object()) continue;
+    std::array<int, 4>& c = counted[r["scenario"].get<std::string>()];
+    ++c[0];
+    c[1] += e["contacts_within_tolerance"].get<bool>();
+    c[2] += !e["grip_delivered_ratio"].empty();
+    c[3] += e["grip_within_tolerance"].get<bool>();
+  }
+  const json summary = json::parse(read_file(reference_ / "summary.json"));
+  int measured = 0;
+  for (const json& scenario : summary["scenarios"]) {
+    const json& e = scenario["summary"]["execution"];
+    const std::array<int, 4> c = counted[scenario["scenario"].get<std::string>()];
+    EXPECT_EQ(e["trials"], c[0]) << scenario["scenario"];
+    EXPECT_EQ(e["contacts_within_tolerance"], c[1]);
+    EXPECT_EQ(e["grips_with_targets"], c[2]);
+    EXPECT_EQ(e["grips_within_tolerance"], c[3]);
+    if (c[0] > 0) {
+      EXPECT_TRUE(e["median_unplanned_force_share"].is_number());
+    }
+    measured += c[0];
+  }
+  EXPECT_GT(measured, 0);
 }
 
 TEST_F(Run, KilledAndResumedLosesNothingAndEndsIdentical) {

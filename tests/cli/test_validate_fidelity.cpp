@@ -138,8 +138,14 @@ TEST(ValidateFidelity, RecordsAndSummaryCarryTheThreeComparisons) {
   const auto records = validate_records(std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/regression/ball_floating.yaml",
                                         scratch("keys"), summary);
   ASSERT_FALSE(records.empty());
-  int compared = 0, agreed = 0;
+  int compared = 0, agreed = 0, with_targets = 0, grips_within = 0;
   for (const json& r : records) {
+    if (const json& e = r["observed"]["execution"]; e.is_object() && !e["grip_delivered_ratio"].empty()) {
+      ++with_targets;
+      grips_within += e["grip_within_tolerance"].get<bool>();
+      for (const json& ratio : e["grip_delivered_ratio"])
+        EXPECT_GE(ratio.get<double>(), e["min_grip_delivered_ratio"].get<double>());
+    }
     for (const char* key : {"agrees", "agrees_force_closure", "agrees_execution", "outcome"}) EXPECT_TRUE(r.contains(key)) << key;
     const json& p = r["predicted"];
     for (const char* key : {"min_resisted_scale", "resisted_scale", "grip_normal_force_n", "strength_ratio"})
@@ -163,6 +169,10 @@ TEST(ValidateFidelity, RecordsAndSummaryCarryTheThreeComparisons) {
   EXPECT_TRUE(summary.contains("agreement_by_type"));
   EXPECT_TRUE(summary.contains("force_limited_agreement_by_phase"));
   EXPECT_TRUE(summary["execution"].contains("contacts_within_tolerance_rate"));
+  EXPECT_GT(with_targets, 0);  // the ball's grips have targets
+  EXPECT_EQ(summary["execution"]["grips_with_targets"], with_targets);
+  EXPECT_EQ(summary["execution"]["grips_within_tolerance"], grips_within);
+  EXPECT_TRUE(summary["execution"]["median_min_grip_delivered_ratio"].is_number());
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The execution report compares the contacts a trial made with the planned ones: distances from plan, the links
-// that touched without being planned and their share of the normal force. On an arm the palm is welded to the
-// wrist (one simulated body), so a palm contact names the wrist's link; it still reaches the planned palm contact.
+// that touched without being planned and their share of the normal force, and each finger's delivered normal force
+// against its target. On an arm the palm is welded to the wrist (one simulated body), so a palm contact names the
+// wrist's link; it still reaches the planned palm contact.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -107,6 +108,33 @@ TEST(ExecutionReport, AProximalLinkThatTouchesIsUnplannedWithItsShareOfTheForce)
   EXPECT_FALSE(e.contacts_within_tolerance);
   ASSERT_EQ(e.unplanned_links, std::vector<std::string>{"f1_proximal_link"});
   EXPECT_NEAR(e.unplanned_force_share, 0.25, 1e-12);
+}
+
+TEST(ExecutionReport, EachFingersDeliveredForceIsComparedWithItsTarget) {
+  PlannedGrasp s = palm_supported_pinch();
+  const auto& tips = s.robot.fingers;
+  s.job.grip.finger_normal_force_n = {10.0, 10.0, 0.0};  // the third finger has no target
+  TrialResult r = closed_with({made(tips[0].tip_link, 0, {0.03, 0.01, 0.01}, 9.5)});
+  r.grip_finger_normal_force_n = {9.5, 10.8, 3.0};
+  ExecutionReport e = execution_report(s.job, r, s.robot, *s.world);
+  ASSERT_EQ(e.grip_delivered_ratio.size(), 2u);
+  EXPECT_NEAR(e.grip_delivered_ratio[0], 0.95, 1e-12);
+  EXPECT_NEAR(e.grip_delivered_ratio[1], 1.08, 1e-12);
+  EXPECT_NEAR(e.min_grip_delivered_ratio, 0.95, 1e-12);
+  EXPECT_TRUE(e.grip_within_tolerance);  // both within 10%
+
+  r.grip_finger_normal_force_n = {9.5, 5.0, 3.0};  // the second finger gives half its target
+  e = execution_report(s.job, r, s.robot, *s.world);
+  EXPECT_NEAR(e.min_grip_delivered_ratio, 0.5, 1e-12);
+  EXPECT_FALSE(e.grip_within_tolerance);
+
+  r.grip_finger_normal_force_n = {9.5, 11.5, 3.0};  // pressing 15% harder than asked is outside it too
+  EXPECT_FALSE(execution_report(s.job, r, s.robot, *s.world).grip_within_tolerance);
+
+  s.job.grip.finger_normal_force_n.clear();  // no targets: nothing to compare
+  e = execution_report(s.job, r, s.robot, *s.world);
+  EXPECT_TRUE(e.grip_delivered_ratio.empty());
+  EXPECT_FALSE(e.grip_within_tolerance);
 }
 
 }  // namespace

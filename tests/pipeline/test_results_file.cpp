@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -105,6 +106,42 @@ TEST(ResultsFile, ABadRecordIsBadInputAtItsLine) {
   EXPECT_EQ(line_of_error(replaced(R"("held_after_shake":false)", R"("held_after_shake":0)")), 3);
   EXPECT_EQ(line_of_error(replaced(R"("sim_time_s":2.5)", R"("sim_time_s":1e400)")), 3);
   EXPECT_EQ(line_of_error(kMinimalRecord), 0);
+}
+
+// What a summary counts of a trial's execution and breakaway probes comes back from its record; a record without
+// them (the minimal one) has none, and a wrong type is bad input.
+TEST(ResultsFile, ExecutionAndBreakawayAreReadBackFromTheRecord) {
+  nlohmann::json record = nlohmann::json::parse(kMinimalRecord);
+  EXPECT_FALSE(execution_from_json(record).measured);
+  EXPECT_TRUE(trial_run_from_json(record).result.breakaway.empty());
+  record["observed"]["execution"] = nlohmann::json::parse(
+      R"({"planned_distance_m":[0.002,null],"max_planned_distance_m":null,"contacts_within_tolerance":false,)"
+      R"("unplanned_links":["f1_proximal_link"],"unplanned_force_share":0.25,"total_normal_force_n":12.0,)"
+      R"("resisted_scale":[1.5,2.5],"min_resisted_scale":1.5,"grip_delivered_ratio":[0.95,0.6],)"
+      R"("min_grip_delivered_ratio":0.6,"grip_within_tolerance":false})");
+  record["observed"]["breakaway"] = nlohmann::json::parse(
+      R"([{"direction_palm":[0,0,-1],"breakaway_weights":2.25,"gave_way":true,"predicted_scale":2.0}])");
+  const ExecutionReport e = execution_from_json(record);
+  EXPECT_TRUE(e.measured);
+  ASSERT_EQ(e.planned_distance_m.size(), 2u);
+  EXPECT_EQ(e.planned_distance_m[0], 0.002);
+  EXPECT_TRUE(std::isinf(e.planned_distance_m[1]));  // its finger touched nothing
+  EXPECT_EQ(e.unplanned_links, std::vector<std::string>{"f1_proximal_link"});
+  EXPECT_EQ(e.unplanned_force_share, 0.25);
+  EXPECT_EQ(e.min_resisted_scale, 1.5);
+  EXPECT_EQ(e.grip_delivered_ratio, (std::vector<double>{0.95, 0.6}));
+  EXPECT_EQ(e.min_grip_delivered_ratio, 0.6);
+  EXPECT_FALSE(e.grip_within_tolerance);
+  const TrialRun run = trial_run_from_json(record);
+  ASSERT_EQ(run.result.breakaway.size(), 1u);
+  EXPECT_EQ(run.result.breakaway[0].direction_P, Eigen::Vector3d(0, 0, -1));
+  EXPECT_EQ(run.result.breakaway[0].breakaway_weights, 2.25);
+  EXPECT_TRUE(run.result.breakaway[0].gave_way);
+
+  const fs::path path = scratch_file("execution_records.jsonl");
+  record["observed"]["execution"]["unplanned_force_share"] = "a quarter";
+  std::ofstream(path, std::ios::binary) << record.dump() << "\n";
+  EXPECT_THROW(read_results_records(path.string(), false), InputError);
 }
 
 }  // namespace

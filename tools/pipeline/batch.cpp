@@ -241,6 +241,7 @@ BatchReport summarize(const std::vector<BatchScenario>& scenarios, const Records
     ValidateRun view = full;
     view.plan.trials.clear();
     view.runs.clear();
+    view.execution.clear();
     std::vector<std::size_t> trial_of_view;  // the view's trials' indices in the scenario
     for (std::size_t i = 0; i < full.plan.trials.size(); ++i) {
       const auto it = records.find({r.name, i});
@@ -250,6 +251,7 @@ BatchReport summarize(const std::vector<BatchScenario>& scenarios, const Records
       if (const auto t = times.find(trial_id(it->first)); t != times.end()) run.wall_s = t->second;
       view.plan.trials.push_back(full.plan.trials[i]);
       view.runs.push_back(run);
+      view.execution.push_back(execution_from_json(it->second.value));
       const json& agrees = it->second.value.at("agrees");
       r.predicted += full.plan.trials[i].quality.force_closure;
       r.held += run.result.held_after_shake;

@@ -73,6 +73,14 @@ ExecutionReport execution_report(const TrialJob& job, const TrialResult& result,
     limits.push_back(c.normal_force_n);
   }
   out.unplanned_links.assign(unplanned.begin(), unplanned.end());
+  const std::vector<double>& targets = job.grip.finger_normal_force_n;
+  for (std::size_t f = 0; f < targets.size() && f < result.grip_finger_normal_force_n.size(); ++f)
+    if (targets[f] > 0.0) out.grip_delivered_ratio.push_back(result.grip_finger_normal_force_n[f] / targets[f]);
+  if (!out.grip_delivered_ratio.empty()) {
+    out.min_grip_delivered_ratio = *std::min_element(out.grip_delivered_ratio.begin(), out.grip_delivered_ratio.end());
+    out.grip_within_tolerance = std::all_of(out.grip_delivered_ratio.begin(), out.grip_delivered_ratio.end(),
+                                            [](double ratio) { return std::abs(ratio - 1.0) <= kGripForceTolerance; });
+  }
   out.unplanned_force_share = out.total_normal_force_n > 0.0 ? unplanned_force / out.total_normal_force_n : 0.0;
   std::vector<Wrench> loads;
   for (const TestLoad& l : job.grip.loads) loads.push_back(l.w_O);

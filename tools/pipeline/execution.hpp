@@ -4,7 +4,8 @@
 // nearest contact its finger made, the links that touched without being planned and their share of the normal
 // force. From the contacts at the end of the hold (the grip the tests load; the grip's when the lift lost the
 // object): the force-limited scale of the test loads with their measured normal forces (friction: the
-// simulator's product of object and finger friction). Pure; object frame O, metres, newtons.
+// simulator's product of object and finger friction), and how much of its target normal force each finger
+// delivered. Pure; object frame O, metres, newtons.
 #include <span>
 #include <string>
 #include <vector>
@@ -30,6 +31,12 @@ struct ExecutionReport {
   double total_normal_force_n = 0.0;
   std::vector<double> resisted_scale;          // per TrialJob::grip.loads entry
   double min_resisted_scale = 0.0;
+  // Per finger with a target (TrialJob::grip.finger_normal_force_n > 0): its measured normal force at the end of
+  // the hold (TrialResult::grip_finger_normal_force_n) over its target; the weakest, and whether every finger is
+  // within kGripForceTolerance of its target. Empty, 0 and false when no finger had a target.
+  std::vector<double> grip_delivered_ratio;
+  double min_grip_delivered_ratio = 0.0;
+  bool grip_within_tolerance = false;
 };
 
 ExecutionReport execution_report(const TrialJob& job, const TrialResult& result, const RobotDescription& robot,

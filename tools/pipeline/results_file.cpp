@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 
 #include "objects/error.hpp"
@@ -90,6 +91,15 @@ TrialRun trial_run_from_json(const json& record) {
   r.grip_short_of_strength = o.value("grip_short_of_target", false);
   if (const auto e = o.find("execution"); e != o.end() && e->is_object() && e->at("min_resisted_scale").is_number())
     run.execution_scale = e->at("min_resisted_scale").get<double>();
+  if (const auto probes = o.find("breakaway"); probes != o.end() && probes->is_array())
+    for (const json& p : *probes) {
+      BreakawayProbe b;
+      const json& d = p.at("direction_palm");
+      b.direction_P = Eigen::Vector3d(d.at(0).get<double>(), d.at(1).get<double>(), d.at(2).get<double>());
+      b.breakaway_weights = number(p.at("breakaway_weights"));
+      b.gave_way = p.at("gave_way").get<bool>();
+      r.breakaway.push_back(b);
+    }
   if (const auto phases = o.find("phases"); phases != o.end())
     for (const json& p : *phases) {
       PhaseObservation phase;
@@ -99,6 +109,37 @@ TrialRun trial_run_from_json(const json& record) {
       r.phases.push_back(phase);
     }
   return run;
+}
+
+ExecutionReport execution_from_json(const json& record) {
+  ExecutionReport e;
+  const json& o = record.at("observed");
+  const auto found = o.find("execution");
+  if (found == o.end() || !found->is_object()) return e;
+  const json& x = *found;
+  // A distance written as null was infinite (a finger that touched nothing).
+  const auto number = [](const json& v) {
+    return v.is_null() ? std::numeric_limits<double>::infinity() : v.get<double>();
+  };
+  const auto numbers = [&](const json& a) {
+    std::vector<double> v;
+    for (const json& n : a) v.push_back(number(n));
+    return v;
+  };
+  e.measured = true;
+  e.planned_distance_m = numbers(x.at("planned_distance_m"));
+  e.max_planned_distance_m = number(x.at("max_planned_distance_m"));
+  e.contacts_within_tolerance = x.at("contacts_within_tolerance").get<bool>();
+  e.unplanned_links = x.at("unplanned_links").get<std::vector<std::string>>();
+  e.unplanned_force_share = x.at("unplanned_force_share").get<double>();
+  e.total_normal_force_n = x.at("total_normal_force_n").get<double>();
+  e.resisted_scale = numbers(x.at("resisted_scale"));
+  e.min_resisted_scale = x.at("min_resisted_scale").is_null() ? 0.0 : x.at("min_resisted_scale").get<double>();
+  if (const auto g = x.find("grip_delivered_ratio"); g != x.end()) e.grip_delivered_ratio = numbers(*g);
+  if (const auto g = x.find("min_grip_delivered_ratio"); g != x.end() && g->is_number())
+    e.min_grip_delivered_ratio = g->get<double>();
+  e.grip_within_tolerance = x.value("grip_within_tolerance", false);
+  return e;
 }
 
 std::vector<std::string> read_whole_lines(const std::string& path, bool truncate_partial) {
@@ -128,6 +169,7 @@ std::vector<ResultsRecord> read_results_records(const std::string& path, bool tr
       if (!value.contains("steps") || !value["steps"].is_number_integer())
         throw bad("'steps' must be a whole number");
       trial_run_from_json(value);
+      execution_from_json(value);
       record.scenario = value["scenario"].get<std::string>();
       record.trial = value["trial"].get<std::size_t>();
     } catch (const json::exception& e) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/execution.hpp"
 #include "pipeline/trial_runner.hpp"
 
 namespace graspsim::pipeline {
@@ -32,9 +33,14 @@ class LineAppender {
 std::vector<std::string> read_whole_lines(const std::string& path, bool truncate_partial);
 
 // What a summary needs of a trial, read back from its record (trial_json's keys): the held flags, slip and
-// rotation, drop, simulated time and steps, the physics failure, and wall_time_s when the record has it. Throws
-// nlohmann::json::exception on a record without those keys.
+// rotation, drop, simulated time and steps, the physics failure, the breakaway probes, and wall_time_s when the
+// record has it. Throws nlohmann::json::exception on a record without those keys.
 TrialRun trial_run_from_json(const nlohmann::json& record);
+
+// The execution report a record carries (observed.execution; null: not measured), as far as the summary's
+// execution figures need it: distances from plan, the unplanned links and their share, the scale on the contacts
+// made and the grip delivered. A record written before a key existed leaves it at its default.
+ExecutionReport execution_from_json(const nlohmann::json& record);
 
 // A trial's record read back from a results.jsonl (graspsim run or validate): parsed, and the line as written (a
 // rewrite never reformats it).

@@ -110,7 +110,11 @@ json execution_json(const ExecutionReport& e, const TrialResult& r) {
           {"unplanned_force_share", e.unplanned_force_share},
           {"total_normal_force_n", e.total_normal_force_n},
           {"resisted_scale", numbers(e.resisted_scale)},
-          {"min_resisted_scale", number_or_null(e.min_resisted_scale)}};
+          {"min_resisted_scale", number_or_null(e.min_resisted_scale)},
+          {"grip_delivered_ratio", numbers(e.grip_delivered_ratio)},
+          {"min_grip_delivered_ratio",
+           e.grip_delivered_ratio.empty() ? json(nullptr) : number_or_null(e.min_grip_delivered_ratio)},
+          {"grip_within_tolerance", e.grip_within_tolerance}};
 }
 
 // The predicted scale of the gravity load along a breakaway probe's direction (loads are one weight, so the
@@ -301,14 +305,19 @@ json summary_json(const ValidateRun& run, double wall_s) {
   json by_phase = json::object();
   for (const auto& [phase, a] : stats.force_limited_by_phase) by_phase[phase] = agreement_json(a);
   // Execution fidelity over the trials that gripped, and the breakaway loads against their predictions.
-  int gripped = 0, within = 0;
-  std::vector<double> unplanned_shares, breakaway_ratios;
+  int gripped = 0, within = 0, with_targets = 0, grips_within = 0;
+  std::vector<double> unplanned_shares, breakaway_ratios, delivered;
   for (std::size_t i = 0; i < run.execution.size(); ++i) {
     const ExecutionReport& e = run.execution[i];
     if (!e.measured) continue;
     ++gripped;
     within += e.contacts_within_tolerance;
     unplanned_shares.push_back(e.unplanned_force_share);
+    if (!e.grip_delivered_ratio.empty()) {
+      ++with_targets;
+      grips_within += e.grip_within_tolerance;
+      delivered.push_back(e.min_grip_delivered_ratio);
+    }
     for (const BreakawayProbe& b : run.runs[i].result.breakaway) {
       const double predicted = breakaway_prediction(plan.trials[i], b);
       if (b.gave_way && predicted > 0.0 && std::isfinite(predicted)) breakaway_ratios.push_back(b.breakaway_weights / predicted);
@@ -320,6 +329,10 @@ json summary_json(const ValidateRun& run, double wall_s) {
       {"contacts_within_tolerance_rate", gripped ? json(double(within) / gripped) : json(nullptr)},
       {"tolerance_m", kReachedDistance_m},
       {"median_unplanned_force_share", number_or_null(median(unplanned_shares))},
+      {"grips_with_targets", with_targets},
+      {"grips_within_tolerance", grips_within},
+      {"grip_tolerance", kGripForceTolerance},
+      {"median_min_grip_delivered_ratio", number_or_null(median(delivered))},
       {"breakaway_probes", breakaway_ratios.size()},
       {"median_breakaway_to_predicted", number_or_null(median(breakaway_ratios))}};
   json j_success = bins_json(stats.by_J);

@@ -138,6 +138,14 @@ function section(sec, s) {
   box.appendChild(table([["force closure", a.force_closure], ["force-limited (planned contacts)", a.force_limited],
     ["force-limited, outside the marginal band", a.force_limited_outside_marginal], ["on the contacts made", a.execution]].map(([k, v]) =>
     [k, v ? v.agreed : null, v ? v.compared : null, v ? v.rate : null]), ["agreement", "agreed", "compared", "rate"]));
+  const x = S.execution || {};
+  heading(box, 3, "Execution: the grasp physics made against the plan");
+  box.appendChild(table([
+    ["contacts within " + (x.tolerance_m ? Math.round(1000 * x.tolerance_m) + " mm" : "tolerance") + " of plan", x.contacts_within_tolerance, x.trials],
+    ["grips within " + (x.grip_tolerance ? Math.round(100 * x.grip_tolerance) + "%" : "tolerance") + " of their targets", x.grips_within_tolerance, x.grips_with_targets],
+    ["median weakest finger's delivered / target", x.median_min_grip_delivered_ratio, x.grips_with_targets],
+    ["median unplanned links' share of the normal force", x.median_unplanned_force_share, x.trials],
+    ["median breakaway / predicted", x.median_breakaway_to_predicted, x.breakaway_probes]], ["figure", "value", "of"]));
   heading(box, 3, "Per grasp type");
   const types = Object.entries(S.confusion_by_type || {}).map(([t, m]) => {
     const n = m.predicted_fc_held + m.predicted_fc_dropped + m.predicted_non_fc_held + m.predicted_non_fc_dropped;
@@ -163,11 +171,12 @@ function section(sec, s) {
     if (m.scene) { view = el("button", "3-D"); view.onclick = () => { showScene(s, i); document.getElementById("viewer").scrollIntoView(); }; }
     const outcome = t.outcome || (o.held_after_shake ? "held" : "dropped");
     const made = o.execution ? o.execution.min_resisted_scale : null;
-    const row = [t.trial, t.grasp_type, p.force_closure, p.J, p.epsilon, p.min_resisted_scale, made, outcome, why(t), t.agrees, t.agrees_force_closure, o.slip_m, o.rotation_deg, pictures, animation, view];
+    const delivered = o.execution ? o.execution.min_grip_delivered_ratio : null;
+    const row = [t.trial, t.grasp_type, p.force_closure, p.J, p.epsilon, p.min_resisted_scale, made, delivered, outcome, why(t), t.agrees, t.agrees_force_closure, o.slip_m, o.rotation_deg, pictures, animation, view];
     row.className = "o-" + outcome;
     return row;
   });
-  box.appendChild(table(rows, ["trial", "type", "force closure", "J", "epsilon", "s planned", "s made", "outcome", "why", "agrees (force-limited)", "agrees (force closure)", "slip m", "rotation deg", "key frames", "animation", "scene"], true));
+  box.appendChild(table(rows, ["trial", "type", "force closure", "J", "epsilon", "s planned", "s made", "grip delivered", "outcome", "why", "agrees (force-limited)", "agrees (force closure)", "slip m", "rotation deg", "key frames", "animation", "scene"], true));
   return box;
 }
 if (R.run) {
