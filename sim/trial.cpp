@@ -18,6 +18,10 @@
 namespace graspsim {
 namespace {
 
+// Bounds on a target spring grip's calibration: a finger presses with half to twice its J^T f preload (and never
+// past its first joint's effort limit).
+constexpr double kMinSpringGripScale = 0.5, kMaxSpringGripScale = 2.0;
+
 double smooth_step(double s) {
   s = std::clamp(s, 0.0, 1.0);
   return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);  // quintic: zero velocity and acceleration at both ends
@@ -271,16 +275,17 @@ class TrialRunner {
     run_for(ts_.hold_s, [&](double) { command_palm(X_WP_lift_); });
     result_.object_lift_m = world_.object_pose().translation().z() - z_before_lift;
     // The grip as the tests will load it: its strength kept from here on, its contacts recorded.
-    if (calibrating_) freeze_force_grip();
+    if (calibrating_ && force_joints_.empty()) freeze_spring_grip();
+    else if (calibrating_) freeze_force_grip();
     if (holding()) result_.contacts_lifted = contacts_now();
     result_.grip_finger_normal_force_n.assign(g_.fingers.size(), 0.0);
     for (const MadeContact& c : result_.contacts_lifted.empty() ? result_.contacts_made : result_.contacts_lifted)
       if (c.finger >= 0) result_.grip_finger_normal_force_n[c.finger] += c.normal_force_n;
-    if (!force_joints_.empty() && result_.grip_strength_ratio > 1.0)
-      for (std::size_t f = 0; f < g_.fingers.size(); ++f)
-        if (g_.grip_normal_force_n[f] > 0.0 &&
-            result_.grip_finger_normal_force_n[f] < (1.0 - kGripForceTolerance) * g_.grip_normal_force_n[f])
-          result_.grip_short_of_strength = true;
+    for (std::size_t f = 0; f < g_.fingers.size(); ++f)
+      if ((force_joints_.empty() ? spring_finger_at_limit(f) : result_.grip_strength_ratio > 1.0) &&
+          g_.grip_normal_force_n[f] > 0.0 &&
+          result_.grip_finger_normal_force_n[f] < (1.0 - kGripForceTolerance) * g_.grip_normal_force_n[f])
+        result_.grip_short_of_strength = true;
     end_phase();
     result_.held_after_lift = holding();
   }
@@ -663,11 +668,43 @@ class TrialRunner {
       // The spring reaches its torque squeeze_rad past the joint: a light squeeze keeps its force when the
       // object moves a few millimetres, instead of a stiff spring's fraction of a millimetre.
       const double q = world_.joint_position(j);
-      springs_[j] = {q + sign(j) * ts_.squeeze_rad, std::abs(closing) / ts_.squeeze_rad, q,
-                     std::max(std::abs(closing), grip_effort(j)) / ts_.squeeze_rad};
+      Spring spring{q + sign(j) * ts_.squeeze_rad, std::abs(closing) / ts_.squeeze_rad, q,
+                    std::max(std::abs(closing), grip_effort(j)) / ts_.squeeze_rad};
+      if (it != torque.end() && f >= 0) {
+        spring.sensed_finger = f;
+        spring.unit_stiffness = spring.stiffness;
+        spring.unit_back_stiffness = spring.back_stiffness;
+        spring.unit_torque = std::abs(closing);
+      }
+      springs_[j] = spring;
       result_.grip_torque[j] = closing;
       result_.grip_strength_ratio = std::max(result_.grip_strength_ratio,
                                              std::abs(it == torque.end() ? 0.0 : it->second) / model_->joint_effort[j]);
+    }
+    finger_force_scale_.assign(g_.fingers.size(), 1.0);
+    calibrating_ = true;
+  }
+
+  // The target spring grip, from the grip to the end of the hold: each finger's springs are rescaled until the
+  // normal force it makes is its target, as the force grip's torques are (a preload set once from J^T f gave
+  // 0.9 of the targets, median of the weakest finger, and under 0.8 on most grasps that then slipped: the
+  // spring loses preload as the joint advances, and the table and friction take part of J^T f), up to the
+  // first joint's effort limit; the scales are then kept for the tests.
+  void calibrate_spring_grip() {
+    const std::vector<double> measured = finger_normal_forces();
+    std::vector<double> upper(g_.fingers.size(), kMaxSpringGripScale);
+    for (const auto& [j, spring] : springs_)
+      if (spring.sensed_finger >= 0 && spring.unit_torque > 0.0)
+        upper[spring.sensed_finger] =
+            std::min(upper[spring.sensed_finger], model_->joint_effort[j] / spring.unit_torque);
+    for (std::size_t f = 0; f < g_.fingers.size(); ++f)
+      rescale_toward_target(finger_force_scale_[f], g_.grip_normal_force_n[f], measured[f], kMinSpringGripScale,
+                            std::max(kMinSpringGripScale, upper[f]));
+    for (auto& [j, spring] : springs_) {
+      if (spring.sensed_finger < 0) continue;
+      const double scale = finger_force_scale_[spring.sensed_finger];
+      spring.stiffness = scale * spring.unit_stiffness;
+      spring.back_stiffness = std::max(spring.unit_back_stiffness, spring.stiffness);
     }
   }
 
@@ -698,24 +735,35 @@ class TrialRunner {
   // on the table the table takes some of it. The scales are kept from the tests on, so they load a grip of
   // fixed strength.
   void calibrate_force_grip() {
-    if (!calibrating_ || force_joints_.empty()) return;
-    std::vector<double> measured(g_.fingers.size(), 0.0);
-    for (const World::ContactPoint& c : world_.object_contact_points())
-      if (finger_of_body_[c.body] >= 0) measured[finger_of_body_[c.body]] += c.normal_force_n;
+    const std::vector<double> measured = finger_normal_forces();
     for (std::size_t f = 0; f < g_.fingers.size(); ++f) {
-      const double target = grip_level_ * g_.grip_normal_force_n[f];
-      if (!(target > 0.0) || !(measured[f] > 0.0)) continue;
-      const double error = (target - measured[f]) / target;
-      double& scale = finger_force_scale_[f];
-      scale *= 1.0 + std::clamp(error, -0.5, 0.5) * std::min(1.0, dt_ / ts_.grip_force_time_constant_s);
       // No wind-up past the scale at which the finger's first joint reaches its limit (a little above it, so
       // that the strength ratio shows the hand was short).
       double limit = 4.0;
       for (const auto& [k, fj] : force_joints_)
         if (fj.finger == static_cast<int>(f) && std::abs(fj.base_torque) > 0.0)
           limit = std::min(limit, 1.05 * model_->joint_effort[k] / std::abs(fj.base_torque));
-      scale = std::clamp(scale, 0.25, std::max(0.25, limit));
+      rescale_toward_target(finger_force_scale_[f], grip_level_ * g_.grip_normal_force_n[f], measured[f], 0.25,
+                            std::max(0.25, limit));
     }
+  }
+
+  // Per finger (as TrialGrasp::fingers): the normal force its links make on the object now [N].
+  std::vector<double> finger_normal_forces() const {
+    std::vector<double> measured(g_.fingers.size(), 0.0);
+    for (const World::ContactPoint& c : world_.object_contact_points())
+      if (finger_of_body_[c.body] >= 0) measured[finger_of_body_[c.body]] += c.normal_force_n;
+    return measured;
+  }
+
+  // One step of a multiplicative integrator that moves a finger's scale toward the one at which its measured
+  // normal force is its target (as a hand with fingertip force sensors does), within [lower, upper]. A finger
+  // without a target or without contact keeps its scale.
+  void rescale_toward_target(double& scale, double target, double measured, double lower, double upper) const {
+    if (!(target > 0.0) || !(measured > 0.0)) return;
+    const double error = (target - measured) / target;
+    scale *= 1.0 + std::clamp(error, -0.5, 0.5) * std::min(1.0, dt_ / ts_.grip_force_time_constant_s);
+    scale = std::clamp(scale, lower, upper);
   }
 
   // A finger's torques keep their J^T f proportions up to the first joint's effort limit: clamping joints one by
@@ -727,6 +775,26 @@ class TrialRunner {
       if (other.finger == fj.finger && std::abs(other.base_torque) > 0.0)
         scale = std::min(scale, model_->joint_effort[k] / std::abs(other.base_torque));
     return scale * fj.base_torque;
+  }
+
+  // The spring grip's calibrated torques, as the tests will load them: recorded, and the strength asked of the hand.
+  void freeze_spring_grip() {
+    calibrating_ = false;
+    for (const auto& [j, spring] : springs_) {
+      if (spring.sensed_finger < 0) continue;
+      const double torque = finger_force_scale_[spring.sensed_finger] * spring.unit_torque;
+      result_.grip_torque[j] = torque;
+      result_.grip_strength_ratio = std::max(result_.grip_strength_ratio, torque / model_->joint_effort[j]);
+    }
+  }
+
+  // A spring-gripping finger whose first joint is at its effort limit: it cannot press harder.
+  bool spring_finger_at_limit(std::size_t f) const {
+    for (const auto& [j, spring] : springs_)
+      if (spring.sensed_finger == static_cast<int>(f) &&
+          finger_force_scale_[f] * spring.unit_torque >= (1.0 - 1e-9) * model_->joint_effort[j])
+        return true;
+    return false;
   }
 
   // The grip's torques as the tests will load them: recorded, and the strength asked of the hand.
@@ -846,7 +914,8 @@ class TrialRunner {
     update_springs();
     update_force_grip();
     world_.step();
-    calibrate_force_grip();
+    if (calibrating_ && force_joints_.empty()) calibrate_spring_grip();
+    else if (calibrating_) calibrate_force_grip();
     if (ts_.on_step) ts_.on_step(world_, phase_name_, X_cmd_);
     check_physics();
     if (failed_ || !monitoring_) return;
@@ -950,6 +1019,10 @@ class TrialRunner {
   struct Spring {
     double target = 0.0, stiffness = 0.0;
     double anchor = 0.0, back_stiffness = 0.0;
+    // A target spring grip's: the finger whose measured normal force rescales it (-1: none), its stiffnesses at
+    // scale 1 and its preload torque there.
+    int sensed_finger = -1;
+    double unit_stiffness = 0.0, unit_back_stiffness = 0.0, unit_torque = 0.0;
   };
   std::map<int, Spring> springs_;  // gripping joints
   std::map<int, ForceJoint> force_joints_;  // force-controlled joints

@@ -20,7 +20,8 @@ namespace graspsim {
 // How the fingers hold their grip torques (TrialGrasp::grip_normal_force_n).
 enum class GripControl {
   // Each closing joint is a spring preloaded to its torque that pushes harder when pushed back (up to its
-  // effort limit) and less when it advances: the finger does not give way.
+  // effort limit) and less when it advances: the finger does not give way. Each finger's springs are rescaled
+  // until its measured normal force is its target, up to the end of the hold.
   spring,
   // Each finger is force-controlled: its torques ramp in, are rescaled until its measured normal force is its
   // target, and are kept (the spring's anchor follows an advancing joint) wherever the finger goes.
@@ -89,8 +90,8 @@ struct TrialSettings {
   // its torque past its anchor; the anchor follows an advancing joint with grip_reanchor_s, so the squeeze is
   // kept when the object moves.
   double grip_stiffness_travel_rad = 0.1, grip_reanchor_s = 0.3;
-  // From the squeeze to the end of the hold, each finger's torques are rescaled until its normal force is its
-  // target, with this time constant; the scales are then kept for the tests.
+  // From the squeeze to the end of the hold, each finger's torques (or target springs) are rescaled until its
+  // normal force is its target, with this time constant; the scales are then kept for the tests.
   double grip_force_time_constant_s = 0.04;
   double lift_m = 0.15, lift_s = 1.0, hold_s = 2.0;  // the lift follows a quintic profile
   bool gravity_test = true;
@@ -196,13 +197,13 @@ struct TrialResult {
   // Per RobotModel joint: the grip torque [N m or N] of a gripping (closing) joint, closing direction positive; 0
   // for the others.
   std::vector<double> grip_torque;
-  // Force-controlled grip: the largest |torque| / effort limit the targets asked of a joint (> 1: clamped to
-  // the limit, the hand is too weak for the targets), and the measured normal force per finger at the end of
-  // the grip, lifted and held (as TrialGrasp::fingers) [N].
+  // The largest |torque| / effort limit the grip asked of a joint (force control: > 1 clamped to the limit, the
+  // hand too weak for the targets; target springs: their rescaled torques), and the measured normal force per
+  // finger at the end of the grip, lifted and held (as TrialGrasp::fingers) [N].
   double grip_strength_ratio = 0.0;
   std::vector<double> grip_finger_normal_force_n;
-  // The force-controlled grip reached a joint's effort limit before every finger made its target (within
-  // kGripForceTolerance): at the contacts it made, the hand could not give the planned forces.
+  // The grip to targets (either control) reached a joint's effort limit before every finger made its target
+  // (within kGripForceTolerance): at the contacts it made, the hand could not give the planned forces.
   bool grip_short_of_strength = false;
   std::vector<MadeContact> contacts_made;    // at the end of the grip (the object on the table), in contact order
   std::vector<MadeContact> contacts_lifted;  // at the end of the hold, before the tests (empty if dropped by then)
