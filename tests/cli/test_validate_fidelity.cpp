@@ -1,5 +1,6 @@
 // Prediction against physics end to end: every record carries the force-limited prediction and the three
-// comparisons; the force-controlled grip delivers its targets; the summary counts agreement three ways.
+// comparisons; the force-controlled and the spring grip deliver their targets; the summary counts agreement three
+// ways.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -100,6 +101,32 @@ TEST(ValidateFidelity, SpringGripPressesWithTargetsThatScaleWithTheWeight) {
     EXPECT_NEAR(target_totals[1][i], 2.0 * target_totals[0][i], 1e-6 * target_totals[1][i]);
     EXPECT_NEAR(measured_totals[1][i] / measured_totals[0][i], 2.0, 0.3);
   }
+}
+
+// Each finger's springs are rescaled until it presses with its own target: on the can's spherical grasps, where
+// J^T f preloads alone left the thumb at 0.85-0.89 of its target on four of the six, every finger of every grip
+// ends the hold within 10% of its target.
+TEST(ValidateFidelity, SpringGripGivesEachFingerItsTargetOnTheCansSphericalGrasps) {
+  const std::filesystem::path root = scratch("spherical");
+  std::filesystem::create_directories(root);
+  std::ofstream(root / "scenario.yaml")
+      << "object: " << GRASPSIM_SOURCE_DIR << "/objects/examples/can.yaml\nmode: arm\ntypes: [spherical]\n"
+      << "grasps: 6\nrejected_fraction: 0\nseed: 1\n"
+      << "test: {gravity_test: false, torque_test: false, shake_test: false}\n";
+  json summary;
+  const auto records = validate_records((root / "scenario.yaml").string(), root / "out", summary);
+  int checked = 0;
+  for (const json& r : records) {
+    if (r["outcome"] != "held") continue;
+    const json& e = r["observed"]["execution"];
+    ASSERT_EQ(e["grip_delivered_ratio"].size(), 3u) << r.dump();
+    for (const json& ratio : e["grip_delivered_ratio"]) EXPECT_NEAR(ratio.get<double>(), 1.0, 0.1) << r.dump();
+    EXPECT_TRUE(e["grip_within_tolerance"].get<bool>());
+    EXPECT_FALSE(r["observed"]["grip_short_of_target"].get<bool>());
+    ++checked;
+  }
+  EXPECT_GE(checked, 4);
+  EXPECT_EQ(summary["execution"]["grips_within_tolerance"], checked);
 }
 
 // Fixed pinches on the light box, simulated: the balanced one holds through every phase, the crisscrossed one

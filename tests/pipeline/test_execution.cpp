@@ -131,6 +131,12 @@ TEST(ExecutionReport, EachFingersDeliveredForceIsComparedWithItsTarget) {
   r.grip_finger_normal_force_n = {9.5, 11.5, 3.0};  // pressing 15% harder than asked is outside it too
   EXPECT_FALSE(execution_report(s.job, r, s.robot, *s.world).grip_within_tolerance);
 
+  s.job.grip.finger_normal_force_n = {10.0, 10.0, 1e-9};  // a negligible target is none
+  r.grip_finger_normal_force_n = {9.5, 10.8, 3.0};
+  e = execution_report(s.job, r, s.robot, *s.world);
+  EXPECT_EQ(e.grip_delivered_ratio.size(), 2u);
+  EXPECT_TRUE(e.grip_within_tolerance);
+
   s.job.grip.finger_normal_force_n.clear();  // no targets: nothing to compare
   e = execution_report(s.job, r, s.robot, *s.world);
   EXPECT_TRUE(e.grip_delivered_ratio.empty());

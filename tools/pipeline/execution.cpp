@@ -73,9 +73,13 @@ ExecutionReport execution_report(const TrialJob& job, const TrialResult& result,
     limits.push_back(c.normal_force_n);
   }
   out.unplanned_links.assign(unplanned.begin(), unplanned.end());
+  // A finger asked for a negligible share of the grip (a balanced squeeze can leave one at 1e-9 N) has no target
+  // to deliver: its ratio would only measure rounding.
   const std::vector<double>& targets = job.grip.finger_normal_force_n;
+  const double largest = targets.empty() ? 0.0 : *std::max_element(targets.begin(), targets.end());
   for (std::size_t f = 0; f < targets.size() && f < result.grip_finger_normal_force_n.size(); ++f)
-    if (targets[f] > 0.0) out.grip_delivered_ratio.push_back(result.grip_finger_normal_force_n[f] / targets[f]);
+    if (targets[f] > kNegligibleTargetShare * largest && targets[f] > 0.0)
+      out.grip_delivered_ratio.push_back(result.grip_finger_normal_force_n[f] / targets[f]);
   if (!out.grip_delivered_ratio.empty()) {
     out.min_grip_delivered_ratio = *std::min_element(out.grip_delivered_ratio.begin(), out.grip_delivered_ratio.end());
     out.grip_within_tolerance = std::all_of(out.grip_delivered_ratio.begin(), out.grip_delivered_ratio.end(),

@@ -19,6 +19,9 @@ namespace graspsim::pipeline {
 
 // A planned contact is reached when its finger made a contact within this distance of it.
 inline constexpr double kReachedDistance_m = 0.005;
+// A finger's target below this share of the grip's largest finger target is none (its delivered ratio is not
+// reported).
+inline constexpr double kNegligibleTargetShare = 0.01;
 
 struct ExecutionReport {
   bool measured = false;                       // false: the trial made no contact record (not run, or failed)
@@ -31,9 +34,10 @@ struct ExecutionReport {
   double total_normal_force_n = 0.0;
   std::vector<double> resisted_scale;          // per TrialJob::grip.loads entry
   double min_resisted_scale = 0.0;
-  // Per finger with a target (TrialJob::grip.finger_normal_force_n > 0): its measured normal force at the end of
-  // the hold (TrialResult::grip_finger_normal_force_n) over its target; the weakest, and whether every finger is
-  // within kGripForceTolerance of its target. Empty, 0 and false when no finger had a target.
+  // Per finger with a target (TrialJob::grip.finger_normal_force_n above kNegligibleTargetShare of the largest):
+  // its measured normal force at the end of the hold (TrialResult::grip_finger_normal_force_n) over its target;
+  // the weakest, and whether every finger is within kGripForceTolerance of its target. Empty, 0 and false when no
+  // finger had a target.
   std::vector<double> grip_delivered_ratio;
   double min_grip_delivered_ratio = 0.0;
   bool grip_within_tolerance = false;
