@@ -73,6 +73,7 @@ ExecutionReport execution_report(const TrialJob& job, const TrialResult& result,
     limits.push_back(c.normal_force_n);
   }
   out.unplanned_links.assign(unplanned.begin(), unplanned.end());
+  out.unplanned_force_share = out.total_normal_force_n > 0.0 ? unplanned_force / out.total_normal_force_n : 0.0;
   // A finger asked for a negligible share of the grip (a balanced squeeze can leave one at 1e-9 N) has no target
   // to deliver: its ratio would only measure rounding.
   const std::vector<double>& targets = job.grip.finger_normal_force_n;
@@ -85,7 +86,6 @@ ExecutionReport execution_report(const TrialJob& job, const TrialResult& result,
     out.grip_within_tolerance = std::all_of(out.grip_delivered_ratio.begin(), out.grip_delivered_ratio.end(),
                                             [](double ratio) { return std::abs(ratio - 1.0) <= kGripForceTolerance; });
   }
-  out.unplanned_force_share = out.total_normal_force_n > 0.0 ? unplanned_force / out.total_normal_force_n : 0.0;
   std::vector<Wrench> loads;
   for (const TestLoad& l : job.grip.loads) loads.push_back(l.w_O);
   if (made.empty()) {
