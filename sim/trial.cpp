@@ -281,7 +281,7 @@ class TrialRunner {
     result_.grip_finger_normal_force_n.assign(g_.fingers.size(), 0.0);
     for (const MadeContact& c : result_.contacts_lifted.empty() ? result_.contacts_made : result_.contacts_lifted)
       if (c.finger >= 0) result_.grip_finger_normal_force_n[c.finger] += c.normal_force_n;
-    for (std::size_t f = 0; f < g_.fingers.size(); ++f)
+    for (std::size_t f = 0; f < g_.grip_normal_force_n.size(); ++f)
       if ((force_joints_.empty() ? spring_finger_at_limit(f) : result_.grip_strength_ratio > 1.0) &&
           g_.grip_normal_force_n[f] > 0.0 &&
           result_.grip_finger_normal_force_n[f] < (1.0 - kGripForceTolerance) * g_.grip_normal_force_n[f])
@@ -682,6 +682,12 @@ class TrialRunner {
                                              std::abs(it == torque.end() ? 0.0 : it->second) / model_->joint_effort[j]);
     }
     finger_force_scale_.assign(g_.fingers.size(), 1.0);
+    spring_scale_upper_.assign(g_.fingers.size(), kMaxSpringGripScale);
+    for (const auto& [j, spring] : springs_)
+      if (spring.sensed_finger >= 0 && spring.unit_torque > 0.0)
+        spring_scale_upper_[spring.sensed_finger] = std::max(
+            kMinSpringGripScale,
+            std::min(spring_scale_upper_[spring.sensed_finger], model_->joint_effort[j] / spring.unit_torque));
     calibrating_ = true;
   }
 
@@ -692,14 +698,9 @@ class TrialRunner {
   // first joint's effort limit; the scales are then kept for the tests.
   void calibrate_spring_grip() {
     const std::vector<double> measured = finger_normal_forces();
-    std::vector<double> upper(g_.fingers.size(), kMaxSpringGripScale);
-    for (const auto& [j, spring] : springs_)
-      if (spring.sensed_finger >= 0 && spring.unit_torque > 0.0)
-        upper[spring.sensed_finger] =
-            std::min(upper[spring.sensed_finger], model_->joint_effort[j] / spring.unit_torque);
     for (std::size_t f = 0; f < g_.fingers.size(); ++f)
       rescale_toward_target(finger_force_scale_[f], g_.grip_normal_force_n[f], measured[f], kMinSpringGripScale,
-                            std::max(kMinSpringGripScale, upper[f]));
+                            spring_scale_upper_[f]);
     for (auto& [j, spring] : springs_) {
       if (spring.sensed_finger < 0) continue;
       const double scale = finger_force_scale_[spring.sensed_finger];
@@ -1027,6 +1028,7 @@ class TrialRunner {
   std::map<int, Spring> springs_;  // gripping joints
   std::map<int, ForceJoint> force_joints_;  // force-controlled joints
   std::vector<double> finger_force_scale_;  // per finger: the calibration of its torques
+  std::vector<double> spring_scale_upper_;  // per finger: its target springs' largest scale (effort limits)
   std::vector<int> finger_of_body_;         // finger_of_bodies()
   bool calibrating_ = false;
   double grip_level_ = 1.0;            // of the force grip's ramp, 0 to 1
