@@ -6,6 +6,7 @@ add_library(graspsim_sim
   world_model.cpp
   world.cpp
   world_contacts.cpp
+  separated_pairs.cpp
   joint_motor.cpp
   trial.cpp
   grip.cpp

@@ -24,6 +24,7 @@ World::World(std::shared_ptr<const WorldModel> model, const WorldStart& start)
   s.m = model_.get();
   s.layout = body_layout(m, start);
   const BodyLayout& layout = s.layout;
+  skip_separated_convex_pairs(s.dispatcher, s.config, s.skipping);
   s.world = std::make_unique<btMultiBodyDynamicsWorld>(&s.dispatcher, &s.broadphase, &s.solver, &s.config);
   s.world->setGravity(btVector3(0, 0, -m.physics.gravity_mps2));
   s.world->getSolverInfo().m_numIterations = m.physics.solver_iterations;

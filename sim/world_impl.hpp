@@ -16,6 +16,7 @@
 
 #include "sim/bullet_convert.hpp"
 #include "sim/joint_motor.hpp"
+#include "sim/separated_pairs.hpp"
 #include "sim/world.hpp"
 
 namespace graspsim::world_detail {
@@ -50,6 +51,8 @@ struct World::Impl {
   const WorldModel* m = nullptr;
   BodyLayout layout;  // this start's link frames in their bodies, body masses and shapes
   btDefaultCollisionConfiguration config{world_detail::small_pools()};
+  world_detail::SeparatedPairSkipping skipping{
+      config.getCollisionAlgorithmCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE)};
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;

@@ -1,0 +1,137 @@
+#include "sim/separated_pairs.hpp"
+
+#include <BulletCollision/BroadphaseCollision/btBroadphaseProxy.h>
+#include <BulletCollision/BroadphaseCollision/btCollisionAlgorithm.h>
+#include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
+#include <BulletCollision/CollisionDispatch/btManifoldResult.h>
+#include <BulletCollision/CollisionShapes/btConvexShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
+#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
+#include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
+#include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
+
+#include <cmath>
+#include <new>
+
+namespace graspsim::world_detail {
+
+namespace {
+
+// Upper bound on how far any point of a shape reaching `reach` from its origin moved between the poses.
+double moved(const btTransform& now, const btTransform& then, double reach) {
+  double rotation2 = 0.0;
+  for (int r = 0; r < 3; ++r) rotation2 += (now.getBasis()[r] - then.getBasis()[r]).length2();
+  return (now.getOrigin() - then.getOrigin()).length() + reach * std::sqrt(rotation2);
+}
+
+double reach_of(const btCollisionShape& shape) {
+  btVector3 center;
+  btScalar radius = 0;
+  shape.getBoundingSphere(center, radius);
+  return center.length() + radius + shape.getMargin();
+}
+
+}  // namespace
+
+class SkippingConvexAlgorithm : public btCollisionAlgorithm {
+ public:
+  SkippingConvexAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, btCollisionAlgorithm* bullet,
+                          SeparatedPairSkipping& counts)
+      : btCollisionAlgorithm(ci), bullet_(bullet), counts_(counts) {}
+  ~SkippingConvexAlgorithm() override {
+    bullet_->~btCollisionAlgorithm();
+    m_dispatcher->freeCollisionAlgorithm(bullet_);
+  }
+
+  void processCollision(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
+                        const btDispatcherInfo& info, btManifoldResult* out) override {
+    ++counts_.calls_;
+    if (!manifold_) {
+      run_bullet(body0, body1, info, out);
+      btManifoldArray manifolds;
+      bullet_->getAllContactManifolds(manifolds);
+      if (manifolds.size() == 1) manifold_ = manifolds[0];
+      reach0_ = reach_of(*body0->getCollisionShape());
+      reach1_ = reach_of(*body1->getCollisionShape());
+      return;
+    }
+    if (manifold_->getNumContacts() > 0 || near_steps_ > 0) {
+      if (near_steps_ > 0) --near_steps_;
+      run_bullet(body0, body1, info, out);
+      return;
+    }
+    const btTransform& X0 = body0->getWorldTransform();
+    const btTransform& X1 = body1->getWorldTransform();
+    const auto* shape0 = static_cast<const btConvexShape*>(body0->getCollisionShape());
+    const auto* shape1 = static_cast<const btConvexShape*>(body1->getCollisionShape());
+    const double reported =
+        manifold_->getContactBreakingThreshold() + out->m_closestPointDistanceThreshold + kSeparationSafety_m;
+    if (apart_ && gap_ - moved(X0, X0_, reach0_) - moved(X1, X1_, reach1_) > reported) {
+      ++counts_.skipped_;
+      return;
+    }
+    btVoronoiSimplexSolver simplex;
+    btGjkPairDetector gjk(shape0, shape1, &simplex, nullptr);
+    btGjkPairDetector::ClosestPointInput input;
+    input.m_transformA = X0;
+    input.m_transformB = X1;
+    btPointCollector distance;
+    gjk.getClosestPoints(input, distance, nullptr);
+    apart_ = distance.m_hasResult && distance.m_distance > reported;
+    if (apart_) {
+      gap_ = distance.m_distance;
+      X0_ = X0;
+      X1_ = X1;
+      ++counts_.skipped_;
+      return;
+    }
+    // Near: Bullet's own test for a few steps before measuring again (a pair that stays near is tested once).
+    near_steps_ = kNearSteps;
+    run_bullet(body0, body1, info, out);
+  }
+
+  btScalar calculateTimeOfImpact(btCollisionObject* body0, btCollisionObject* body1, const btDispatcherInfo& info,
+                                 btManifoldResult* out) override {
+    return bullet_->calculateTimeOfImpact(body0, body1, info, out);
+  }
+  void getAllContactManifolds(btManifoldArray& manifolds) override { bullet_->getAllContactManifolds(manifolds); }
+
+ private:
+  static constexpr int kNearSteps = 4;
+
+  void run_bullet(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
+                  const btDispatcherInfo& info, btManifoldResult* out) {
+    apart_ = false;
+    bullet_->processCollision(body0, body1, info, out);
+  }
+
+  btCollisionAlgorithm* bullet_;
+  SeparatedPairSkipping& counts_;
+  const btPersistentManifold* manifold_ = nullptr;  // Bullet's algorithm's own, from its first call on
+  double reach0_ = 0.0, reach1_ = 0.0;               // farthest point of each shape from its origin [m]
+  bool apart_ = false;                               // gap_ was measured at X0_, X1_
+  double gap_ = 0.0;
+  btTransform X0_, X1_;
+  int near_steps_ = 0;
+};
+
+btCollisionAlgorithm* SeparatedPairSkipping::CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
+                                                                      const btCollisionObjectWrapper* body0,
+                                                                      const btCollisionObjectWrapper* body1) {
+  btCollisionAlgorithm* bullet = convex_convex_->CreateCollisionAlgorithm(ci, body0, body1);
+  // Larger than the pool's elements; Bullet frees memory outside its pool with btAlignedFree.
+  void* memory = btAlignedAlloc(sizeof(SkippingConvexAlgorithm), 16);
+  return new (memory) SkippingConvexAlgorithm(ci, bullet, *this);
+}
+
+void skip_separated_convex_pairs(btCollisionDispatcher& dispatcher, btCollisionConfiguration& config,
+                                 SeparatedPairSkipping& skipping) {
+  btCollisionAlgorithmCreateFunc* convex_convex =
+      config.getCollisionAlgorithmCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE);
+  for (int a = 0; a < MAX_BROADPHASE_COLLISION_TYPES; ++a)
+    for (int b = 0; b < MAX_BROADPHASE_COLLISION_TYPES; ++b)
+      if (config.getCollisionAlgorithmCreateFunc(a, b) == convex_convex)
+        dispatcher.registerCollisionCreateFunc(a, b, &skipping);
+}
+
+}  // namespace graspsim::world_detail
