@@ -4,6 +4,7 @@
 // scaled down.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -110,6 +111,33 @@ TEST(PredictGrip, AGraspThatIsNotForceClosureIsScaledToTheHandButStillSimulated)
   ASSERT_EQ(p.loads.back().name, "weak_direction");
   EXPECT_EQ(p.resisted_scale.back(), 0.0);
   EXPECT_EQ(p.min_resisted_scale, 0.0);
+}
+
+// Every pad pressing `degrees` downward: the squeeze alone needs tan(degrees) of friction on each pad.
+std::vector<Contact> pressing_down(const std::vector<Contact>& contacts, double degrees) {
+  std::vector<Contact> out = contacts;
+  const double a = degrees * M_PI / 180.0;
+  for (Contact& c : out) c.normal = Eigen::Vector3d(c.normal.x() * std::cos(a), 0.0, -std::sin(a));
+  return out;
+}
+
+TEST(PredictGrip, AForceClosureGraspWhoseSqueezeNeedsMoreThanTheReducedFrictionIsBeyondTheHand) {
+  const CanPinch& s = can_pinch();
+  ASSERT_TRUE(s.pose.feasible) << s.pose.reason;
+  std::vector<double> strong = s.effort;  // a hand a hundred times as strong: only friction can be short
+  for (double& e : strong) e *= 100.0;
+  // 24 degrees: tan 24 = 0.45 is within mu = 0.5 (force closure) but beyond 0.8 mu = 0.4, where every pad can
+  // only push the can down and nothing holds it up: no grip, however strong, has the margin.
+  const GripPrediction steep = predict(s, 0.1, strong, pressing_down(s.contacts, 24.0));
+  EXPECT_FALSE(steep.squeeze_cancels);
+  EXPECT_NE(steep.loads.back().name, "weak_direction");  // force closure
+  EXPECT_TRUE(steep.beyond_hand_strength);
+  EXPECT_NE(steep.strength_reason.find("friction taken as 0.8 x mu"), std::string::npos) << steep.strength_reason;
+  // 15 degrees: tan 15 = 0.27 leaves the reduced friction room for the squeeze and the loads.
+  const GripPrediction shallow = predict(s, 0.1, strong, pressing_down(s.contacts, 15.0));
+  EXPECT_TRUE(shallow.squeeze_cancels);
+  EXPECT_FALSE(shallow.beyond_hand_strength) << shallow.strength_reason;
+  EXPECT_GE(shallow.min_resisted_scale, 2.0 - 1e-9);
 }
 
 }  // namespace

@@ -104,8 +104,11 @@ GripPrediction predict_grip(std::span<const Contact> contacts, const GraspPose& 
   const std::vector<double> reduced_scales =
       resisted_scales(reduced, limits_of(contacts, shape), wrenches, policy.cone_edges, p_OC);
   double weakest = std::numeric_limits<double>::infinity();
-  for (double s : reduced_scales)
-    if (s > 0.0) weakest = std::min(weakest, s);
+  std::string unresisted;  // a load the contacts cannot resist at all with the reduced friction
+  for (std::size_t k = 0; k < reduced_scales.size(); ++k) {
+    if (reduced_scales[k] > 0.0) weakest = std::min(weakest, reduced_scales[k]);
+    else if (unresisted.empty()) unresisted = out.loads[k].name;
+  }
   const double scale = std::isfinite(weakest) ? policy.safety_factor / weakest : weight;
   out.contact_normal_force_n.resize(n);
   for (std::size_t i = 0; i < n; ++i) out.contact_normal_force_n[i] = scale * shape[i];
@@ -164,6 +167,17 @@ GripPrediction predict_grip(std::span<const Contact> contacts, const GraspPose& 
     }
   const double largest = *std::max_element(out.finger_normal_force_n.begin(), out.finger_normal_force_n.end());
   const double excess = std::max(out.strength_ratio, largest / policy.max_normal_force_n);
+  if (!unresisted.empty() && !weak) {
+    // Force closure at mu but not at friction_factor x mu: no finger forces, however large, give the margin
+    // (the grip is its friction's: the cone's mu is nearly all used to hold the squeeze itself), so like a grip
+    // that needs more torque than the joints have, the grasp is beyond what the hand can give it.
+    out.beyond_hand_strength = true;
+    std::ostringstream why;
+    why << "no finger forces resist " << unresisted << " with friction taken as " << policy.friction_factor
+        << " x mu: the grasp is force closure only with more of its friction";
+    out.strength_reason = why.str();
+    return out;
+  }
   if (excess > 1.0) {
     // The hand cannot give the safety margin. A force-closure grasp is then beyond its strength: at its limits
     // the fingers deliver a fraction of the scaled targets (pads land off plan and need more torque than the

@@ -9,7 +9,8 @@
 // scale at the real mu with exactly those normal forces as limits (the palm's limit: what a rigid support gives,
 // taken as kPassiveSupportFactor x the largest finger force). s >= 1 predicts a held grasp. Targets beyond the
 // hand's strength are scaled down to it (GripPrediction::scaled_to_strength); a force-closure grasp that needs
-// them is beyond the hand's strength.
+// them is beyond the hand's strength, and so is one for which no targets exist: a test load that the contacts
+// cannot resist at all with friction_factor x mu (force closure only with more of its friction).
 //
 // Test loads (object frame O, newtons and newton-metres about the centre of mass, physical units):
 //   gravity_+x_palm ... gravity_-z_palm: the weight m g along each palm axis (the gravity phase);
@@ -78,7 +79,8 @@ struct GripPrediction {
   // Targets the hand cannot give (strength_ratio > 1, or a finger above max_normal_force_n) are scaled down to
   // its limits, and the prediction above is made for them. Such a force-closure grasp is beyond the hand's
   // strength (its grip has no margin): not simulated, and not compared. One that is not force closure is
-  // simulated with the scaled targets.
+  // simulated with the scaled targets. A force-closure grasp with a load no forces resist at the reduced
+  // friction is beyond the hand's strength too (no grip, however strong, has the margin), its targets unscaled.
   bool scaled_to_strength = false;
   bool beyond_hand_strength = false;
   std::string strength_reason;   // which joint or bound, when scaled or beyond
