@@ -46,16 +46,17 @@ class SkippingConvexAlgorithm : public btCollisionAlgorithm {
   void processCollision(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
                         const btDispatcherInfo& info, btManifoldResult* out) override {
     ++counts_.calls_;
-    if (!manifold_) {
+    if (!started_) {
+      started_ = true;
       run_bullet(body0, body1, info, out);
       btManifoldArray manifolds;
       bullet_->getAllContactManifolds(manifolds);
-      if (manifolds.size() == 1) manifold_ = manifolds[0];
+      if (manifolds.size() == 1) manifold_ = manifolds[0];  // none: a shared manifold, never left out
       reach0_ = reach_of(*body0->getCollisionShape());
       reach1_ = reach_of(*body1->getCollisionShape());
       return;
     }
-    if (manifold_->getNumContacts() > 0 || near_steps_ > 0) {
+    if (!manifold_ || manifold_->getNumContacts() > 0 || near_steps_ > 0) {
       if (near_steps_ > 0) --near_steps_;
       run_bullet(body0, body1, info, out);
       return;
@@ -107,6 +108,7 @@ class SkippingConvexAlgorithm : public btCollisionAlgorithm {
 
   btCollisionAlgorithm* bullet_;
   SeparatedPairSkipping& counts_;
+  bool started_ = false;
   const btPersistentManifold* manifold_ = nullptr;  // Bullet's algorithm's own, from its first call on
   double reach0_ = 0.0, reach1_ = 0.0;               // farthest point of each shape from its origin [m]
   bool apart_ = false;                               // gap_ was measured at X0_, X1_

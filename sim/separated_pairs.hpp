@@ -8,12 +8,12 @@
 //
 // Contract: the contacts are exactly Bullet's. A pair is left out only while its manifold holds no point and the
 // distance measured at an earlier step, less an upper bound on how far either shape has moved since (its origin's
-// displacement plus its reach times the Frobenius norm of its rotation's change), exceeds the distance below
-// which Bullet's convex-convex algorithm reports a point (both margins plus the manifold's breaking threshold and
-// the closest-point threshold) by kSeparationSafety_m. Bullet's algorithm is stateless between calls but for its
-// manifold, so its output for a left-out step would have been no point and no change: a world steps bit for bit
-// as it does without this. The first call always runs Bullet's algorithm, so every manifold is created when it
-// would be (the order of manifolds orders the solver's rows).
+// displacement plus its reach times the Frobenius norm of its rotation's change), exceeds the farthest distance
+// at which Bullet keeps a point (btManifoldResult drops points beyond the manifold's contact breaking threshold;
+// the closest-point threshold is added too) by kSeparationSafety_m. Bullet's algorithm is stateless between
+// calls but for its manifold, so its output for a left-out step would have been no point and no change: a world
+// steps bit for bit as it does without this. The first call always runs Bullet's algorithm, so every manifold is
+// created when it would be (the order of manifolds orders the solver's rows).
 #include <BulletCollision/CollisionDispatch/btCollisionConfiguration.h>
 #include <BulletCollision/CollisionDispatch/btCollisionCreateFunc.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>

@@ -168,9 +168,9 @@ GripPrediction predict_grip(std::span<const Contact> contacts, const GraspPose& 
   const double largest = *std::max_element(out.finger_normal_force_n.begin(), out.finger_normal_force_n.end());
   const double excess = std::max(out.strength_ratio, largest / policy.max_normal_force_n);
   if (!unresisted.empty() && !weak) {
-    // Force closure at mu but not at friction_factor x mu: no finger forces, however large, give the margin
-    // (the grip is its friction's: the cone's mu is nearly all used to hold the squeeze itself), so like a grip
-    // that needs more torque than the joints have, the grasp is beyond what the hand can give it.
+    // Force closure at mu but not at friction_factor x mu: no finger forces, however large, give the margin (the
+    // squeeze alone needs more than that share of each pad's friction), so, like a grip that needs more torque
+    // than the joints have, the grasp is beyond what the hand can give it.
     out.beyond_hand_strength = true;
     std::ostringstream why;
     why << "no finger forces resist " << unresisted << " with friction taken as " << policy.friction_factor
