@@ -3,8 +3,8 @@
 // is provably too far apart for Bullet to report a contact.
 //
 // Why: a scanned object is a compound of convex pieces, and Bullet runs GJK on every piece whose bounding box
-// overlaps a link's, each step. On the YCB soup can 70 such pairs ran per step, 6 of them touching; their GJK was
-// 45% of a trial's time.
+// overlaps a link's, each step. On the YCB soup can 70 such pairs ran per step, 6 of them touching, and collision
+// detection took 45% of an arm trial's time (perf).
 //
 // Contract: the contacts are exactly Bullet's. A pair is left out only while its manifold holds no point and the
 // distance measured at an earlier step, less an upper bound on how far either shape has moved since (its origin's
