@@ -255,6 +255,7 @@ class TrialRunner {
     run_for(ts_.grip_settle_s, [&](double) { command_palm(X_WP_grasp_); });
     result_.contacts_made = contacts_now();
     X_PO_ref_ = world_.link_pose(g_.palm_link).inverse() * world_.object_pose();
+    result_.X_PO_grip = X_PO_ref_;
     PhaseObservation close{"close"};
     fill(close, world_.object_contacts());
     close.held = !failed_ && close.hand_links_touching >= ts_.min_hand_links;
@@ -437,7 +438,7 @@ class TrialRunner {
           command_palm(X_WP_lift_);
           step();
           const Eigen::Isometry3d X_PO = world_.link_pose(g_.palm_link).inverse() * world_.object_pose();
-          if ((X_PO.translation() - X_PO0.translation()).norm() > ts_.breakaway_slip_m) {
+          if ((X_PO * model_->object_center_O - X_PO0 * model_->object_center_O).norm() > ts_.breakaway_slip_m) {
             b.breakaway_weights = weights;
             b.gave_way = true;
             break;
@@ -892,12 +893,12 @@ class TrialRunner {
     command_arm(q, qd);
   }
 
-  // Displacement of the object's origin relative to the palm since closing, and its rotation (only the part its
-  // shape shows: none for a sphere, the tilt of the axis for a cylinder or cone).
+  // Displacement of the object's centre (WorldModel::object_center_O) relative to the palm since closing, and its
+  // rotation (only the part its shape shows: none for a sphere, the tilt of the axis for a cylinder or cone).
   std::pair<double, double> relative_motion() const { return relative_motion(X_PO_ref_); }
   std::pair<double, double> relative_motion(const Eigen::Isometry3d& X_PO_ref) const {
     const Eigen::Isometry3d X_PO = world_.link_pose(g_.palm_link).inverse() * world_.object_pose();
-    const double slip = (X_PO.translation() - X_PO_ref.translation()).norm();
+    const double slip = (X_PO * model_->object_center_O - X_PO_ref * model_->object_center_O).norm();
     switch (model_->object_symmetry) {
       case WorldModel::Symmetry::full:
         return {slip, 0.0};

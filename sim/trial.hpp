@@ -140,7 +140,9 @@ struct TrialSettings {
 struct PhaseObservation {
   std::string name;  // "close", "lift", "gravity", "torque", "weak_direction", "shake", "breakaway"
   bool held = false;
-  double slip_m = 0.0;        // object displacement relative to the palm since closing, at the phase's end
+  // Displacement of the object's centre (WorldModel::object_center_O) relative to the palm since closing, at
+  // the phase's end.
+  double slip_m = 0.0;
   double rotation_deg = 0.0;  // object rotation relative to the palm since closing (shape symmetry ignored)
   double phase_slip_m = 0.0, phase_rotation_deg = 0.0;  // largest since the phase began
   int contact_points = 0;
@@ -206,6 +208,7 @@ struct TrialResult {
   // (within kGripForceTolerance): at the contacts it made, the hand could not give the planned forces.
   bool grip_short_of_strength = false;
   std::vector<MadeContact> contacts_made;    // at the end of the grip (the object on the table), in contact order
+  Eigen::Isometry3d X_PO_grip = Eigen::Isometry3d::Identity();  // the object in the palm frame then
   std::vector<MadeContact> contacts_lifted;  // at the end of the hold, before the tests (empty if dropped by then)
   std::vector<BreakawayProbe> breakaway;   // when breakaway_test ran
   // The shake's measured peak accelerations of the palm (second differences of its pose) [m/s^2, rad/s^2].

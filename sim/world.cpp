@@ -178,6 +178,7 @@ World::World(std::shared_ptr<const WorldModel> model, const WorldStart& start)
                                          m.table.table_top_z - m.table.table_half_extents.z());
     info.m_startWorldTransform = bt(X_WT);
     info.m_friction = m.table_friction;
+    info.m_rollingFriction = m.table_rolling_friction_m;
     s.table = std::make_unique<btRigidBody>(info);
     s.table->setUserIndex(kTableTag);
     s.world->addRigidBody(s.table.get(), kTableGroup, kRobotGroup | kObjectGroup);

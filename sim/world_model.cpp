@@ -142,6 +142,7 @@ WorldModel make_world_model(std::shared_ptr<const RobotModel> robot_ptr, const O
   w.physics = options.physics;
   w.table = options.table;
   w.table_friction = options.table_friction;
+  w.table_rolling_friction_m = options.table_rolling_friction_m;
   w.object_friction = options.object_friction;
   w.finger_friction = options.finger_friction;
   w.spinning_friction = options.spinning_friction;
@@ -214,10 +215,13 @@ WorldModel make_world_model(std::shared_ptr<const RobotModel> robot_ptr, const O
                         : kind == PrimitiveKind::box  ? WorldModel::Symmetry::none
                                                       : WorldModel::Symmetry::axial;
     w.object_axis_O = object.primitive->axis();
+    w.object_center_O = object.primitive->origin();
   } else if (object.mesh) {
     w.object_symmetry = mesh_symmetry(*object.mesh, object.virtual_primitive.primitive);
     w.object_axis_O = object.virtual_primitive.primitive.axis();
+    w.object_center_O = object.virtual_primitive.primitive.origin();
   }
+  if (w.object_symmetry == WorldModel::Symmetry::none) w.object_center_O = w.X_OC.translation();
   w.X_WO0 = options.X_WO;
   w.object_rest_gap_m = object_lowest_z(w, w.X_WO0) - options.table.table_top_z;
   // A bounded collider lies inside the mesh's hull, by up to its deviation: it may start that much above the table.
@@ -233,6 +237,27 @@ double object_lowest_z(const WorldModel& w, const Eigen::Isometry3d& X_WO) {
   double lowest = std::numeric_limits<double>::infinity();
   for (const SimShape& s : w.object_shapes) lowest = std::min(lowest, min_along(s, X_WO * w.X_OC, Eigen::Vector3d::UnitZ()));
   return lowest;
+}
+
+Eigen::Matrix3d unseen_rotation(const WorldModel& w, const Eigen::Matrix3d& R_delta) {
+  switch (w.object_symmetry) {
+    case WorldModel::Symmetry::full:
+      return R_delta;
+    case WorldModel::Symmetry::axial: {
+      // Swing-twist: the twist keeps the quaternion's vector part along the axis (the axis is the same in both
+      // frames of R_delta); a half turn about an axis across it has no twist.
+      const Eigen::Quaterniond q(R_delta);
+      const Eigen::Vector3d a = w.object_axis_O.normalized();
+      Eigen::Vector4d c(q.w(), 0.0, 0.0, 0.0);
+      c.tail<3>() = q.vec().dot(a) * a;
+      if (!(c.norm() > 1e-12)) return Eigen::Matrix3d::Identity();
+      c.normalize();
+      return Eigen::Quaterniond(c[0], c[1], c[2], c[3]).toRotationMatrix();
+    }
+    case WorldModel::Symmetry::none:
+      break;
+  }
+  return Eigen::Matrix3d::Identity();
 }
 
 BodyLayout body_layout(const WorldModel& w, const WorldStart& start) {

@@ -79,6 +79,11 @@ struct WorldModelOptions {
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
   TablePlacement table;
   double table_friction = 1.0;  // multiplied by the object's mu (Bullet multiplies the two values)
+  // Rolling resistance of the table top [m] (Bullet's rolling friction, multiplied by the object's mu: the torque
+  // against rolling is at most this x mu x the normal force). A faceted ball or a lumpy scan put down on its
+  // lowest vertex tips and, with none, rolls on for centimetres before the hand comes; a real table stops it. The
+  // fingers have none, so grasps keep the point contacts the planner assumes.
+  double table_rolling_friction_m = 0.001;
   // make_world_model checks that the object's lowest collision point lies on the table top within this [m]
   // (the convex hull margin by default) plus the collider's own deviation from the mesh
   // (ObjectCollider::max_deviation_m): a placement made from other geometry than the collider's is reported.
@@ -121,6 +126,10 @@ struct WorldModel {
   enum class Symmetry { none, axial, full };
   Symmetry object_symmetry = Symmetry::none;
   Eigen::Vector3d object_axis_O = Eigen::Vector3d::UnitZ();  // unit, object frame (axial symmetry)
+  // The point whose displacement in the hand counts as slip, in the object frame: the centre of a sphere, a point
+  // on the axis of an axial shape (the rotations the shape does not show leave it in place), the centre of mass
+  // otherwise. Never the object frame's origin, which a scan leaves anywhere.
+  Eigen::Vector3d object_center_O = Eigen::Vector3d::Zero();
   Eigen::Isometry3d X_WO0 = Eigen::Isometry3d::Identity();  // initial object pose: WorldModelOptions::X_WO
   // Lowest point of the object's collision shapes at X_WO0 minus the table top [m] (|.| <= rest_tolerance_m +
   // the collider's deviation).
@@ -128,6 +137,7 @@ struct WorldModel {
   double object_friction = kDefaultFriction, finger_friction = 1.0, spinning_friction = 0.0, rolling_friction = 0.0;
   TablePlacement table;
   double table_friction = 1.0;
+  double table_rolling_friction_m = 0.0;
   PhysicsSettings physics;
 };
 
@@ -163,5 +173,10 @@ ObjectPhysics object_physics(const ObjectModel& object, double default_density_k
 
 // Lowest height (world z) of the object's collision shapes, the object at X_WO [m].
 double object_lowest_z(const WorldModel& model, const Eigen::Isometry3d& X_WO);
+
+// The part of an object's rotation R_delta (object frame to object frame, e.g. R_PO_ref^T R_PO) that its shape
+// does not show: all of it for a sphere, its twist about the axis for an axial shape, none (identity) otherwise.
+// Applied about object_center_O, it takes a point fixed in the hand back to where the hand put it on the shape.
+Eigen::Matrix3d unseen_rotation(const WorldModel& model, const Eigen::Matrix3d& R_delta);
 
 }  // namespace graspsim

@@ -116,6 +116,10 @@
       <origin xyz="0 0 -0.004" rpy="0 0 0"/>
       <geometry><sphere radius="0.002"/></geometry>
     </collision>
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/pad_cap.stl" scale="1 1 1"/></geometry>
+    </collision>
   </link>
   <link name="f2_knuckle_link">
     <inertial>
@@ -196,6 +200,10 @@
       <origin xyz="0 0 -0.004" rpy="0 0 0"/>
       <geometry><sphere radius="0.002"/></geometry>
     </collision>
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/pad_cap.stl" scale="1 1 1"/></geometry>
+    </collision>
   </link>
   <link name="thumb_base_link">
     <inertial>
@@ -275,6 +283,10 @@
     <collision>
       <origin xyz="0 0 -0.004" rpy="0 0 0"/>
       <geometry><sphere radius="0.002"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/pad_cap.stl" scale="1 1 1"/></geometry>
     </collision>
   </link>
   <joint name="palm_patch_joint" type="fixed">

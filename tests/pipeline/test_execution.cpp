@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <memory>
 #include <string>
 
@@ -141,6 +142,80 @@ TEST(ExecutionReport, EachFingersDeliveredForceIsComparedWithItsTarget) {
   e = execution_report(s.job, r, s.robot, *s.world);
   EXPECT_TRUE(e.grip_delivered_ratio.empty());
   EXPECT_FALSE(e.grip_within_tolerance);
+}
+
+// A spherical grasp on a ball whose centre is off its frame's origin (as a scan's is): the ball rolls 40 degrees
+// about its centre between the fingers while they close, so each finger touches it elsewhere in its own frame, at
+// the place on the shape it was planned to touch. Pushed 6 mm instead, every contact is 6 mm off its plan; the
+// same roll of a box is a real change of where it is touched.
+TEST(ExecutionReport, ABallThatRolledBetweenTheFingersStillHasThemOnTheirPlannedPlaces) {
+  PlannedGrasp s;
+  s.robot = load_robot_description(std::string(GRASPSIM_SOURCE_DIR) +
+                                   "/robots/graspsim_arm_hand/graspsim_arm_hand.yaml");
+  const Eigen::Vector3d centre_O(0.02, -0.015, 0.03);
+  Primitive sphere = Primitive::sphere(0.035);
+  sphere.pose.translation() = centre_O;
+  const auto world_for = [&](const ObjectModel& object) {
+    WorldModelOptions options;
+    options.X_WO = place_object_on_table(object, options.table);
+    return std::make_shared<WorldModel>(make_world_model(std::make_shared<RobotModel>(s.robot.model), object, options));
+  };
+  s.world = world_for(make_primitive_object(sphere, "ball"));
+  ASSERT_EQ(s.world->object_symmetry, WorldModel::Symmetry::full);
+  // The palm above the ball, turned; three fingers 120 degrees apart round it.
+  Eigen::Isometry3d X_OP = Eigen::Isometry3d::Identity();
+  X_OP.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix();
+  X_OP.translation() = centre_O + Eigen::Vector3d(0.0, 0.0, 0.09);
+  s.job.start.grasp.X_OP = X_OP;
+  const HandPart parts[] = {HandPart::thumb, HandPart::finger1, HandPart::finger2};
+  for (int i = 0; i < 3; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / 3.0;
+    Contact c;
+    c.part = parts[i];
+    c.position = centre_O + 0.035 * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+    s.job.candidate.contacts.push_back(c);
+    ContactResidual r;
+    r.part = parts[i];
+    s.job.pose.residuals.push_back(r);
+  }
+  const int finger_of_part[] = {2, 0, 1};
+  // The object moved relative to the palm by X_PlanGrip (in the planned object frame): the fingers, fixed in the
+  // palm, touch it at X_PlanGrip^-1 p.
+  const auto moved = [&](const Eigen::Isometry3d& X_PlanGrip) {
+    std::vector<MadeContact> contacts;
+    for (int i = 0; i < 3; ++i) {
+      const int f = finger_of_part[i];
+      contacts.push_back(made(s.robot.fingers[f].tip_link, f, X_PlanGrip.inverse() * s.job.candidate.contacts[i].position, 4.0));
+    }
+    TrialResult r = closed_with(contacts);
+    r.X_PO_grip = X_OP.inverse() * X_PlanGrip;
+    return r;
+  };
+  Eigen::Isometry3d roll = Eigen::Isometry3d::Identity();
+  roll.linear() = Eigen::AngleAxisd(40.0 * std::numbers::pi / 180.0, Eigen::Vector3d(0.2, 1.0, 0.4).normalized()).toRotationMatrix();
+  roll.translation() = centre_O - roll.linear() * centre_O;  // about the centre
+  const TrialResult rolled = moved(roll);
+  ExecutionReport e = execution_report(s.job, rolled, s.robot, *s.world);
+  ASSERT_EQ(e.planned_distance_m.size(), 3u);
+  for (double d : e.planned_distance_m) EXPECT_LT(d, 1e-12);
+  EXPECT_TRUE(e.contacts_within_tolerance);
+  EXPECT_LT(e.object_offset_m, 1e-12);
+  // The contacts did move in the ball's frame: by more than 5 mm each.
+  for (int i = 0; i < 3; ++i)
+    EXPECT_GT((rolled.contacts_made[i].p_O - s.job.candidate.contacts[i].position).norm(), 0.005);
+
+  Eigen::Isometry3d push = Eigen::Isometry3d::Identity();
+  push.translation() = Eigen::Vector3d(0.006, 0.0, 0.0);
+  e = execution_report(s.job, moved(push), s.robot, *s.world);
+  for (double d : e.planned_distance_m) EXPECT_NEAR(d, 0.006, 1e-12);
+  EXPECT_NEAR(e.object_offset_m, 0.006, 1e-12);
+  EXPECT_FALSE(e.contacts_within_tolerance);
+
+  Primitive cube = Primitive::box(Eigen::Vector3d(0.035, 0.035, 0.035));
+  cube.pose.translation() = centre_O;
+  s.world = world_for(make_primitive_object(cube, "box"));
+  e = execution_report(s.job, rolled, s.robot, *s.world);
+  for (double d : e.planned_distance_m) EXPECT_GT(d, 0.005);
 }
 
 }  // namespace

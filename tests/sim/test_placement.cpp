@@ -114,6 +114,57 @@ TEST(Placement, ObjectsRestOnTheTableForAnyFrameAndPoseAndSettleInPlace) {
   }
 }
 
+// A faceted ball put down on its lowest vertex, or a 64-gon can lying on its side, tips onto a face; on a table
+// without rolling resistance it then rolls on, for centimetres, and the hand arrives where the object no longer
+// is. The table's rolling resistance (1 mm x mu) lets it tip onto a face (a few millimetres) and stops it there.
+TEST(Placement, FacetedRoundObjectsComeToRestWhereTheyWerePut) {
+  auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
+  const Eigen::Isometry3d X_FO = file_frame();
+  const Eigen::Matrix3d upright = X_FO.linear().transpose();
+  const Eigen::Matrix3d lying = rot(std::numbers::pi / 2, Eigen::Vector3d::UnitX());
+  const ObjectModel ball = mesh_object(Primitive::sphere(0.035), X_FO, "ball_mesh");
+  const ObjectModel can = mesh_object(Primitive::cylinder(0.034, 0.102), X_FO, "can_mesh");
+  const Eigen::Vector3d centre_O = X_FO.translation();  // of both meshes, in their object frame
+  struct Motion {
+    double total_m = 0.0;  // centre displacement over 1.5 s
+    double late_m = 0.0;   // of which in its last 0.5 s
+  };
+  auto settle = [&](const ObjectModel& o, const Eigen::Matrix3d& R_WO, double rolling_resistance_m) {
+    WorldModelOptions opt;
+    opt.base_mode = BaseMode::floating;
+    opt.table_rolling_friction_m = rolling_resistance_m;
+    testing::place_on_test_table(opt, o, Eigen::Vector2d(0.5, 0.0), R_WO);
+    auto model = std::make_shared<const WorldModel>(make_world_model(robot, o, opt));
+    Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+    X_WB.translation() = Eigen::Vector3d(0.5, 0.0, 0.6);
+    World world(model, WorldStart{X_WB, {}});
+    world.set_base_target(X_WB);
+    const int steps = static_cast<int>(0.5 / model->physics.time_step_s);
+    const Eigen::Vector3d start = world.object_pose() * centre_O;
+    for (int i = 0; i < 2 * steps; ++i) world.step();
+    const Eigen::Vector3d at_1s = world.object_pose() * centre_O;
+    for (int i = 0; i < steps; ++i) world.step();
+    const Eigen::Vector3d end = world.object_pose() * centre_O;
+    return Motion{(end - start).norm(), (end - at_1s).norm()};
+  };
+  const double resistance = WorldModelOptions{}.table_rolling_friction_m;
+  ASSERT_GT(resistance, 0.0);
+  double latest_without = 0.0;
+  for (int k = 0; k < 6; ++k) {
+    const Eigen::Matrix3d R_WO = rot(0.4 + 0.9 * k, {std::sin(k + 1.0), std::cos(2.0 * k), 0.7}) * upright;
+    SCOPED_TRACE("orientation " + std::to_string(k));
+    const Motion with = settle(ball, R_WO, resistance);
+    EXPECT_LT(with.total_m, 0.01);
+    EXPECT_LT(with.late_m, 1e-4);
+    latest_without = std::max(latest_without, settle(ball, R_WO, 0.0).late_m);
+  }
+  const Motion can_motion = settle(can, lying * upright, resistance);
+  EXPECT_LT(can_motion.total_m, 0.01);
+  EXPECT_LT(can_motion.late_m, 1e-4);
+  // Without it, a ball is still rolling after a second.
+  EXPECT_GT(latest_without, 2e-3);
+}
+
 // A mesh that is a sphere or a cylinder (in any file frame) does not show rotations about its centre or axis, as
 // the primitive would not: the trial does not count them as the object turning in the hand. A sphere with one
 // vertex pushed out by 5% of its radius, a box and a mug-like U block show every rotation.
@@ -148,6 +199,42 @@ TEST(Placement, MeshesThatAreSpheresOrCylindersKeepTheirSymmetry) {
   u.mesh = std::make_shared<const TriangleMesh>(testing::u_block_mesh());
   u.mass_kg = 0.3;
   EXPECT_EQ(symmetry_of(u).first, WorldModel::Symmetry::none);
+}
+
+// What a turn of the object shows: nothing of a sphere's, the tilt (not the twist about the axis) of a can's, all
+// of a box's; the centre that slip is measured at is the sphere's centre, a point on the can's axis, the box's
+// centre of mass, wherever the file put the object frame's origin.
+TEST(Placement, ASpheresTurnIsUnseenACansTwistIsUnseenABoxsTurnIsSeen) {
+  auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
+  const Eigen::Isometry3d X_FO = file_frame();
+  auto model_of = [&](ObjectModel o) {
+    if (o.mesh) o.virtual_primitive = fit_best_primitive(*o.mesh).best;
+    WorldModelOptions opt;
+    opt.base_mode = BaseMode::floating;
+    testing::place_on_test_table(opt, o, Eigen::Vector2d(0.6, 0.0), X_FO.linear().transpose());
+    return make_world_model(robot, o, opt);
+  };
+  const Eigen::Vector3d centre_O = X_FO.translation();
+  const Eigen::Vector3d axis_O = X_FO.linear().col(2);
+  const Eigen::Vector3d across_O = X_FO.linear().col(0);
+  const Eigen::Matrix3d twist = rot(0.6, axis_O), tilt = rot(0.25, across_O);
+
+  const WorldModel ball = model_of(mesh_object(Primitive::sphere(0.04), X_FO, "ball_mesh"));
+  EXPECT_LT((ball.object_center_O - centre_O).norm(), 1e-4);
+  EXPECT_LT((unseen_rotation(ball, tilt * twist) - tilt * twist).norm(), 1e-12);
+
+  const WorldModel can = model_of(mesh_object(Primitive::cylinder(0.034, 0.102), X_FO, "can_mesh"));
+  const Eigen::Vector3d off_axis = can.object_center_O - centre_O;
+  EXPECT_LT((off_axis - off_axis.dot(axis_O) * axis_O).norm(), 1e-4);
+  EXPECT_LT((unseen_rotation(can, tilt * twist) - twist).norm(), 1e-9);
+  EXPECT_LT((unseen_rotation(can, tilt) - Eigen::Matrix3d::Identity()).norm(), 1e-9);
+  // A half turn across the axis has no twist in it.
+  EXPECT_LT((unseen_rotation(can, rot(std::numbers::pi, across_O)) - Eigen::Matrix3d::Identity()).norm(), 1e-9);
+
+  const WorldModel box = model_of(primitive_object(Primitive::box(Eigen::Vector3d(0.03, 0.04, 0.06)), X_FO, "box"));
+  EXPECT_LT((box.object_center_O - box.X_OC.translation()).norm(), 1e-12);
+  EXPECT_LT((box.object_center_O - centre_O).norm(), 1e-9);
+  EXPECT_LT((unseen_rotation(box, tilt * twist) - Eigen::Matrix3d::Identity()).norm(), 1e-12);
 }
 
 // A pose that leaves the object floating or sunk is reported, not silently corrected.

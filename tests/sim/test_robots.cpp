@@ -143,8 +143,10 @@ namespace graspsim {
 namespace {
 
 // graspsim's phalanges are written to URDF as a cylinder between two spheres; in Bullet each is one capsule, and
-// the pads' token colliders (inside the distal phalanx) are gone.
-TEST(Robots, GraspsimPhalangesAreCapsulesInBullet) {
+// the pads' token colliders (inside the distal phalanx) are gone. The distal phalanx also carries its pad: a
+// convex cap whose pole lies on the pad point's normal just proud of the capsule, so that a finger lying along a
+// face touches it there rather than at whichever end of the capsule is lower.
+TEST(Robots, GraspsimPhalangesAreCapsulesInBulletWithAPadProudOfTheDistalOne) {
   const RobotDescription d = load_robot_description(kOurs);
   WorldModelOptions opt;
   opt.hand_links = subtree_links(d.model, d.palm.link);
@@ -154,8 +156,25 @@ TEST(Robots, GraspsimPhalangesAreCapsulesInBullet) {
   for (const FingerDescription& f : d.fingers) {
     const int tip_body = w.body_of_link[f.tip_link];
     ASSERT_GE(tip_body, 0);
-    ASSERT_EQ(layout.bodies[tip_body].shapes.size(), 1u) << f.name;
-    EXPECT_EQ(layout.bodies[tip_body].shapes[0].kind, SimShape::Kind::capsule) << f.name;
+    const std::vector<SimShape>& tip = layout.bodies[tip_body].shapes;
+    ASSERT_EQ(tip.size(), 2u) << f.name;
+    EXPECT_EQ(tip[0].kind, SimShape::Kind::capsule) << f.name;
+    ASSERT_EQ(tip[1].kind, SimShape::Kind::convex) << f.name;
+    // The body's frame is the tip link's (the pad link is welded to it).
+    const Eigen::Isometry3d X_LB = layout.X_BL[f.tip_link].inverse();
+    const Eigen::Vector3d n = f.pad_normal.normalized();
+    // Farthest along the pad normal: the capsule's side, then the cap's pole.
+    const double capsule_side = -min_along(tip[0], X_LB, -n);
+    const double cap_pole = -min_along(tip[1], X_LB, -n);
+    EXPECT_NEAR(capsule_side, n.dot(f.pad_offset), 1e-9) << f.name;
+    EXPECT_GT(cap_pole - capsule_side, 0.0003) << f.name;
+    EXPECT_LT(cap_pole - capsule_side, 0.0015) << f.name;
+    // The pole sits on the pad: along the finger, the cap spans the pad point and no more than its radius.
+    const Eigen::Vector3d along = (Eigen::Vector3d::UnitZ() - n.z() * n).normalized();
+    const double cap_low = min_along(tip[1], X_LB, along), cap_high = -min_along(tip[1], X_LB, -along);
+    EXPECT_LT(cap_low, along.dot(f.pad_offset)) << f.name;
+    EXPECT_GT(cap_high, along.dot(f.pad_offset)) << f.name;
+    EXPECT_NEAR(0.5 * (cap_low + cap_high), along.dot(f.pad_offset), 0.0005) << f.name;
     const int proximal_body = w.bodies[tip_body].parent_body;
     ASSERT_EQ(layout.bodies[proximal_body].shapes.size(), 1u) << f.name;
     EXPECT_EQ(layout.bodies[proximal_body].shapes[0].kind, SimShape::Kind::capsule) << f.name;

@@ -37,12 +37,19 @@ ExecutionReport execution_report(const TrialJob& job, const TrialResult& result,
   };
   std::vector<int> planned_body(planned.size(), -1);
   for (std::size_t i = 0; i < planned.size(); ++i) planned_body[i] = body_of(planned_link[i]);
+  // A made contact where the hand put it on the shape: a ball that rolled between the fingers while they closed
+  // still has them where they were planned, though its own frame turned under them.
+  const Eigen::Isometry3d X_PO_planned = job.start.grasp.X_OP.inverse();
+  const Eigen::Matrix3d R_unseen = unseen_rotation(world, X_PO_planned.linear().transpose() * result.X_PO_grip.linear());
+  const Eigen::Vector3d& center_O = world.object_center_O;
+  out.object_offset_m = (result.X_PO_grip * center_O - X_PO_planned * center_O).norm();
   for (std::size_t i = 0; i < planned.size(); ++i) {
     double nearest = std::numeric_limits<double>::infinity();
     for (const MadeContact& c : result.contacts_made) {
       const bool same = planned_finger[i] >= 0 ? c.finger == planned_finger[i]
                                                : planned_body[i] >= 0 && body_of(c.link) == planned_body[i];
-      if (same) nearest = std::min(nearest, (c.p_O - planned[i].position).norm());
+      const Eigen::Vector3d p_shown_O = center_O + R_unseen * (c.p_O - center_O);
+      if (same) nearest = std::min(nearest, (p_shown_O - planned[i].position).norm());
     }
     out.planned_distance_m.push_back(nearest);
     out.max_planned_distance_m = std::max(out.max_planned_distance_m, nearest);

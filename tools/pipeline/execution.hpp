@@ -1,8 +1,9 @@
 #pragma once
 // Execution fidelity: how the grasp physics made compares with the grasp that was planned (sim/trial.hpp
 // MadeContact). From the contacts at the end of the grip, on the table: each planned contact's distance from the
-// nearest contact its finger made, the links that touched without being planned and their share of the normal
-// force. From the contacts at the end of the hold (the grip the tests load; the grip's when the lift lost the
+// nearest contact its finger made (on a sphere, a cylinder or a cone, the turn of the object its shape does not
+// show taken out: sim/world_model.hpp unseen_rotation), the links that touched without being planned and their
+// share of the normal force. From the contacts at the end of the hold (the grip the tests load; the grip's when the lift lost the
 // object): the force-limited scale of the test loads with their measured normal forces (friction: the
 // simulator's product of object and finger friction), and how much of its target normal force each finger
 // delivered. Pure; object frame O, metres, newtons.
@@ -28,6 +29,9 @@ struct ExecutionReport {
   std::vector<double> planned_distance_m;      // per planned contact; +inf when its finger touched nothing
   double max_planned_distance_m = 0.0;
   bool contacts_within_tolerance = false;      // every planned contact reached within kReachedDistance_m
+  // How far the object's centre (WorldModel::object_center_O) lay, in the palm frame at the end of the grip, from
+  // where the plan put it: the object pushed while the fingers closed.
+  double object_offset_m = 0.0;
   std::vector<std::string> contact_links;      // per TrialResult::contacts_made entry: its link's name
   std::vector<std::string> unplanned_links;    // links that touched without being planned, sorted
   double unplanned_force_share = 0.0;          // their share of the total normal force (0 without force)

@@ -130,6 +130,7 @@ ExecutionReport execution_from_json(const json& record) {
   e.planned_distance_m = numbers(x.at("planned_distance_m"));
   e.max_planned_distance_m = number(x.at("max_planned_distance_m"));
   e.contacts_within_tolerance = x.at("contacts_within_tolerance").get<bool>();
+  e.object_offset_m = x.value("object_offset_m", 0.0);
   e.unplanned_links = x.at("unplanned_links").get<std::vector<std::string>>();
   e.unplanned_force_share = x.at("unplanned_force_share").get<double>();
   e.total_normal_force_n = x.at("total_normal_force_n").get<double>();

@@ -106,6 +106,7 @@ json execution_json(const ExecutionReport& e, const TrialResult& r) {
           {"planned_distance_m", numbers(e.planned_distance_m)},
           {"max_planned_distance_m", number_or_null(e.max_planned_distance_m)},
           {"contacts_within_tolerance", e.contacts_within_tolerance},
+          {"object_offset_m", e.object_offset_m},
           {"unplanned_links", e.unplanned_links},
           {"unplanned_force_share", e.unplanned_force_share},
           {"total_normal_force_n", e.total_normal_force_n},

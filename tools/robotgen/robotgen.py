@@ -22,7 +22,8 @@ Frames and conventions
   oppose the thumb side by side, at pi/3 the three closing directions are 120 degrees apart, at pi/2 F1 and F2
   face each other. The thumb sits on a fixed base opposite F1/F2.
 - The pad of each finger is on the inner (closing-side) surface of the distal link near its tip; its outward
-  normal is +x of the distal link. Phalanges are round (cylinder + sphere colliders, capsule visuals).
+  normal is +x of the distal link, and a convex spherical cap just proud of the capsule there is its collider.
+  Phalanges are round (cylinder + sphere colliders, capsule visuals).
 """
 import argparse
 import math
@@ -47,6 +48,11 @@ PROXIMAL_THICK = 0.020      # diameter
 DISTAL_LENGTH = 0.055        # distal axis to the fingertip end
 DISTAL_THICK = 0.018        # diameter
 PAD_HEIGHT = 0.042           # pad point along the distal link
+# The pad's collider: a cap of a sphere of PAD_RADIUS standing PAD_BULGE proud of the distal capsule. A capsule
+# lying along a face touches it at whichever end is lower (a 1 degree tilt put the contact at the cylinder's
+# end, 4 mm from the pad); the cap keeps it within PAD_RADIUS x sin(tilt) of the pad up to about 10 degrees.
+PAD_BULGE = 0.0007
+PAD_RADIUS = 0.005
 
 ARM_DENSITY = 1300.0         # effective density of the arm links (shells + motors) [kg/m^3]
 HAND_DENSITY = 1600.0        # effective density of palm and fingers [kg/m^3]
@@ -89,12 +95,13 @@ def fmt_vec(v):
 
 
 class Shape:
-    """A collision primitive in a link frame: box (size), cylinder (radius, length along its z), sphere."""
+    """A collision primitive in a link frame: box (size), cylinder (radius, length along its z), sphere, or a
+    convex mesh (file under meshes/; never inertial)."""
 
     def __init__(self, kind, xyz=(0, 0, 0), rpy=(0, 0, 0), size=None, radius=None, length=None,
-                 inertial=True):
+                 inertial=True, mesh=None):
         self.kind, self.xyz, self.rpy = kind, tuple(xyz), tuple(rpy)
-        self.size, self.radius, self.length = size, radius, length
+        self.size, self.radius, self.length, self.mesh = size, radius, length, mesh
         self.inertial = inertial   # counts towards the link's mass
 
     def volume(self):
@@ -117,7 +124,9 @@ class Shape:
         return [i, i, i]
 
     def urdf(self):
-        if self.kind == "box":
+        if self.kind == "mesh":
+            g = '<mesh filename="meshes/%s" scale="1 1 1"/>' % self.mesh
+        elif self.kind == "box":
             g = '<box size="%s"/>' % fmt_vec(self.size)
         elif self.kind == "cylinder":
             g = '<cylinder radius="%s" length="%s"/>' % (fmt(self.radius), fmt(self.length))
@@ -251,6 +260,15 @@ def rounded_cylinder(radius, z0, z1, fillet, segments=48, fillet_rings=6, axis="
     return revolve(profile, segments, axis, center)
 
 
+def spherical_cap(radius, top, bottom, segments=10, arc_steps=3):
+    """The cap of a sphere of `radius` whose pole is at z = top, cut flat at z = bottom (a closed convex mesh)."""
+    centre = top - radius
+    rim = math.acos((bottom - centre) / radius)
+    profile = [(0.0, bottom)] + [(radius * math.sin(rim * (1 - i / arc_steps)), centre + radius *
+                                  math.cos(rim * (1 - i / arc_steps))) for i in range(arc_steps)] + [(0.0, top)]
+    return revolve(profile, segments)
+
+
 def merge(*meshes):
     verts, tris = [], []
     for v, t in meshes:
@@ -296,11 +314,12 @@ COLORS = {"grey": (0.6, 0.62, 0.65, 1.0), "dark": (0.2, 0.22, 0.25, 1.0), "orang
           "pad": (0.15, 0.15, 0.15, 1.0), "white": (0.92, 0.92, 0.9, 1.0)}
 
 
-def frame_link(name):
+def frame_link(name, extra_colliders=()):
     """A fixed frame link (pad, patch): a tiny collider that lies inside its parent's collider (so Bullet keeps
-    the link in its solver without changing the contact shape) and a nominal mass."""
-    return Link(name, [Shape("sphere", (0, 0, -0.004), radius=FRAME_COLLIDER_RADIUS)], HAND_DENSITY,
-                color="pad", nominal_mass=FRAME_LINK_MASS)
+    the link in its solver without changing the contact shape), any extra (non-inertial) colliders, and a
+    nominal mass."""
+    return Link(name, [Shape("sphere", (0, 0, -0.004), radius=FRAME_COLLIDER_RADIUS)] + list(extra_colliders),
+                HAND_DENSITY, color="pad", nominal_mass=FRAME_LINK_MASS)
 
 
 def build_hand(links, joints, meshes, prefix_parent=None):
@@ -336,6 +355,8 @@ def build_hand(links, joints, meshes, prefix_parent=None):
                    Shape("sphere", (0, 0, DISTAL_LENGTH - r_d), radius=r_d)]
     meshes["distal.stl"] = capsule(r_d * 0.98, -r_d * 0.5, DISTAL_LENGTH - r_d * 0.02)
     meshes["pad.stl"] = superellipsoid(0.008, 0.008, 0.0006, 4, (0, 0, -0.0005))
+    meshes["pad_cap.stl"] = spherical_cap(PAD_RADIUS, PAD_BULGE, -0.0008)
+    pad_cap = Shape("mesh", inertial=False, mesh="pad_cap.stl")
 
     fingers = [("f1", (-FINGER_BASE_X, FINGER_BASE_Y, face), (0, 0, 0), (0, 0, -1), 1.0),
                ("f2", (-FINGER_BASE_X, -FINGER_BASE_Y, face), (0, 0, 0), (0, 0, 1), 1.0),
@@ -354,7 +375,7 @@ def build_hand(links, joints, meshes, prefix_parent=None):
         links.append(Link(name + "_distal_link", dist_shapes, HAND_DENSITY, mesh="distal.stl", color="grey"))
         joints.append(Joint(name + "_distal", "revolute", name + "_proximal_link", name + "_distal_link",
                             (0, 0, PROXIMAL_LENGTH), (0, 0, 0), (0, 1, 0), -0.6, 2.0, 1.2 * strength, 2.0, 0.02))
-        links.append(frame_link(name + "_pad"))
+        links.append(frame_link(name + "_pad", [pad_cap]))
         links[-1].mesh = "pad.stl"
         joints.append(Joint(name + "_pad_joint", "fixed", name + "_distal_link", name + "_pad",
                             (r_d, 0, PAD_HEIGHT), (0, PI / 2, 0)))
