@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "sim/bullet_convert.hpp"
+#include "sim/hull_shape.hpp"
 #include "sim/joint_motor.hpp"
 #include "sim/separated_pairs.hpp"
 #include "sim/world.hpp"
@@ -92,9 +93,7 @@ struct World::Impl {
       case SimShape::Kind::cone: shape = std::make_unique<btConeShapeZ>(s.radius, s.height); break;
       case SimShape::Kind::capsule: shape = std::make_unique<btCapsuleShapeZ>(s.radius, s.height); break;
       case SimShape::Kind::convex: {
-        auto hull = std::make_unique<btConvexHullShape>();
-        for (const Eigen::Vector3d& p : s.points) hull->addPoint(bullet::bt(p), false);
-        hull->recalcLocalAabb();
+        auto hull = std::make_unique<world_detail::HullShape>(s.points);
         hull->setMargin(0.001);
         shape = std::move(hull);
         break;

@@ -7,3 +7,4 @@ graspsim_add_test(test_sim_placement SOURCES test_placement.cpp LIBS graspsim_si
 graspsim_add_test(test_sim_fidelity SOURCES test_fidelity.cpp LIBS graspsim_sim)
 graspsim_add_test(test_sim_collider SOURCES test_collider.cpp LIBS graspsim_sim)
 graspsim_add_test(test_sim_separated_pairs SOURCES test_separated_pairs.cpp LIBS graspsim_sim PkgConfig::BULLET)
+graspsim_add_test(test_sim_hull_shape SOURCES test_hull_shape.cpp LIBS graspsim_sim PkgConfig::BULLET)
