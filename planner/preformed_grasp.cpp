@@ -270,13 +270,27 @@ class Layout {
         fail(name(f.part) + " is out of the fingers' reach from the palm");
   }
 
-  // Palm patch: 4 side prints in direction angle around height z (axial +-a, lateral +-b).
+  // Palm prints in direction angle around height z: where a flat palm pressed against that side touches it.
+  // A box's face: a patch, its 4 corners (axial +-a, lateral +-b). A cylinder's or a cone's side: the straight
+  // line along it (axial +-a): prints beside it would have normals turned away from the palm's, and be points a
+  // flat palm cannot reach. A sphere: the one point a palm facing it horizontally touches, on its equator.
   void palm(double z, double angle, double a) {
+    const PrimitiveKind kind = g_.primitive.kind;
+    if (kind == PrimitiveKind::sphere) {
+      side(HandPart::palm, 0.0, angle, 0.0);
+      return;
+    }
     const Vector3d t(-std::sin(angle), std::cos(angle), 0.0);
-    const double b = std::min(g_.hand.palm_width / 4, 0.3 * std::min(room(z, t), room(z, -t)));
-    for (double dz : {a, -a})
+    const double b = kind == PrimitiveKind::box ? std::min(g_.hand.palm_width / 4, 0.3 * std::min(room(z, t), room(z, -t)))
+                                                : 0.0;
+    for (double dz : {a, -a}) {
+      if (b == 0.0) {
+        if (!side(HandPart::palm, z + dz, angle, 0.0)) return;
+        continue;
+      }
       for (double dl : {-b, b})
         if (!side(HandPart::palm, z + dz, angle, dl)) return;
+    }
   }
 
   FingerPrints take() { return std::move(out_); }

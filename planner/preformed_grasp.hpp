@@ -23,8 +23,9 @@
 //   depth: the thumb's friction blocks rotation about the pinch axis. Box: two opposite faces and one between
 //   them; cylinder (lying on a desk, seen from above): two opposite generators and the one between. Hand from
 //   the top.
-// - palm_supported_pinch: the palm patch is 4 contacts of part "palm" (a rectangle of side prints in u around
-//   the depth: axial +-a, lateral +-b).
+// - palm_supported_pinch: the palm's contacts (part "palm") are where a flat palm pressed against the side in u
+//   at the depth touches it: on a box's face the 4 corners of a rectangle (axial +-a, lateral +-b), on a
+//   cylinder's or a cone's side 2 points of the line along it (axial +-a), on a sphere 1 point, on its equator.
 //   Box, sphere, cylinder {angle, depth, spacing, wrap}: the palm against the side in u at the depth; the thumb =
 //   side print in angle + 180 deg - wrap at the depth; F1, F2 = side prints in angle + 180 deg + wrap at depths
 //   depth - spacing/2 and depth + spacing/2 (side by side along the axis, the palm's width direction): a power

@@ -92,6 +92,36 @@ TEST(ExecutionReport, APalmContactOnTheWristsBodyReachesThePlannedPalmContact) {
   EXPECT_EQ(e.total_normal_force_n, 20.0);
 }
 
+// A palm pressed flat on the box's top touches it all over; Bullet reports the patch by a few of its points. A
+// planned palm contact inside that patch is reached however far it is from each of them, one beside the patch by
+// its distance from the patch's edge. A fingertip is still measured from the nearest point it made.
+TEST(ExecutionReport, APalmContactIsMeasuredFromThePatchThePalmTouched) {
+  const PlannedGrasp s = palm_supported_pinch();
+  const int palm_body_link = s.world->bodies[s.world->body_of_link[s.robot.palm.link]].link;
+  const auto& tips = s.robot.fingers;
+  std::vector<MadeContact> contacts = {made(tips[2].tip_link, 2, {-0.03, 0.0, 0.01}, 5.0),
+                                       made(tips[0].tip_link, 0, {0.03, 0.01, 0.01}, 5.0),
+                                       made(tips[1].tip_link, 1, {0.03, -0.01, 0.01}, 5.0),
+                                       made(palm_body_link, -1, {-0.02, -0.03, 0.05}, 2.0),
+                                       made(palm_body_link, -1, {0.02, -0.03, 0.05}, 2.0),
+                                       made(palm_body_link, -1, {0.0, 0.03, 0.05}, 2.0)};
+  // The planned palm contact (0, 0, 0.05) lies inside the triangle, 30 mm or more from each corner.
+  ExecutionReport e = execution_report(s.job, closed_with(contacts), s.robot, *s.world);
+  ASSERT_EQ(e.planned_distance_m.size(), 4u);
+  EXPECT_NEAR(e.planned_distance_m[3], 0.0, 1e-9);
+  EXPECT_TRUE(e.contacts_within_tolerance);
+  // The same palm touching only along the triangle's lower edge (y = -0.03): 30 mm away.
+  contacts.pop_back();
+  e = execution_report(s.job, closed_with(contacts), s.robot, *s.world);
+  EXPECT_NEAR(e.planned_distance_m[3], 0.03, 1e-9);
+  EXPECT_FALSE(e.contacts_within_tolerance);
+  // A fingertip with two points either side of its planned contact: the nearest, not the segment between.
+  contacts.push_back(made(tips[0].tip_link, 0, {0.03, 0.01, 0.03}, 1.0));
+  contacts[1].p_O = Eigen::Vector3d(0.03, 0.01, -0.01);
+  e = execution_report(s.job, closed_with(contacts), s.robot, *s.world);
+  EXPECT_NEAR(e.planned_distance_m[1], 0.02, 1e-12);
+}
+
 TEST(ExecutionReport, AProximalLinkThatTouchesIsUnplannedWithItsShareOfTheForce) {
   const PlannedGrasp s = palm_supported_pinch();
   const int proximal = link_named(s.robot.model, "f1_proximal_link");

@@ -165,12 +165,26 @@ TEST(PreformedGrasp, PalmSupportedPinchHasPalmContacts) {
         continue;
       }
       ++valid;
-      ASSERT_EQ(f.prints.size(), 7u);
+      // Where a flat palm touches: a box face's patch (4 corners), the line along a cylinder's or a cone's side
+      // (2 points on one line, pushing the same way), a sphere's one point (on its equator: the palm faces it
+      // horizontally).
+      const int palm_prints = p.kind == PrimitiveKind::box ? 4 : p.kind == PrimitiveKind::sphere ? 1 : 2;
+      ASSERT_EQ(f.prints.size(), 3u + palm_prints) << to_string(p.kind);
       EXPECT_EQ(count(f, "thumb"), 1);
       EXPECT_EQ(count(f, "F1"), 1);
       EXPECT_EQ(count(f, "F2"), 1);
-      EXPECT_EQ(count(f, "palm"), 4);
+      EXPECT_EQ(count(f, "palm"), palm_prints);
       for (const FingerPrint& print : f.prints) EXPECT_TRUE(contains(p, print.point, 1e-9)) << to_string(print.part);
+      for (std::size_t k = 3; k < f.prints.size() && p.kind != PrimitiveKind::box; ++k)
+        EXPECT_TRUE(f.prints[k].axis_direction.isApprox(f.prints[3].axis_direction, 1e-12)) << to_string(p.kind);
+      if (p.kind == PrimitiveKind::sphere) {
+        EXPECT_NEAR(local(p, f.prints[3].point).z(), 0.0, 1e-12);
+      }
+      if (p.kind == PrimitiveKind::cylinder) {
+        const Eigen::Vector3d a = local(p, f.prints[3].point), b = local(p, f.prints[4].point);
+        EXPECT_NEAR((a - b).head<2>().norm(), 0.0, 1e-12);  // one line along the side
+        EXPECT_GT(std::abs(a.z() - b.z()), 0.005);
+      }
       if (p.kind == PrimitiveKind::cone) {
         // The thumb supports the base, pushing along the axis.
         EXPECT_NEAR(local(p, part(f, "thumb").point).z(), -0.07, 1e-12);

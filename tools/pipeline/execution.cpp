@@ -9,6 +9,29 @@
 
 namespace graspsim::pipeline {
 
+namespace {
+
+// Distance from p to the convex hull of `points` (not empty): Frank-Wolfe steps with an exact line search, which
+// stop when no point of the set lies nearer p beyond the current point than 1e-12 m.
+double distance_to_hull(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Vector3d x = points.front();
+  for (const Eigen::Vector3d& q : points)
+    if ((q - p).squaredNorm() < (x - p).squaredNorm()) x = q;
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    const Eigen::Vector3d g = x - p;
+    const Eigen::Vector3d* s = &points.front();
+    for (const Eigen::Vector3d& q : points)
+      if (g.dot(q) < g.dot(*s)) s = &q;
+    const Eigen::Vector3d step = *s - x;
+    const double gap = -g.dot(step);
+    if (gap <= 1e-12 * std::max(g.norm(), 1e-12)) break;
+    x += std::clamp(gap / step.squaredNorm(), 0.0, 1.0) * step;
+  }
+  return (x - p).norm();
+}
+
+}  // namespace
+
 ExecutionReport execution_report(const TrialJob& job, const TrialResult& result, const RobotDescription& robot,
                                  const WorldModel& world, int cone_edges) {
   ExecutionReport out;
@@ -43,14 +66,21 @@ ExecutionReport execution_report(const TrialJob& job, const TrialResult& result,
   const Eigen::Matrix3d R_unseen = unseen_rotation(world, X_PO_planned.linear().transpose() * result.X_PO_grip.linear());
   const Eigen::Vector3d& center_O = world.object_center_O;
   out.object_offset_m = (result.X_PO_grip * center_O - X_PO_planned * center_O).norm();
+  std::vector<Eigen::Vector3d> p_shown_O;
+  p_shown_O.reserve(result.contacts_made.size());
+  for (const MadeContact& c : result.contacts_made) p_shown_O.push_back(center_O + R_unseen * (c.p_O - center_O));
   for (std::size_t i = 0; i < planned.size(); ++i) {
     double nearest = std::numeric_limits<double>::infinity();
-    for (const MadeContact& c : result.contacts_made) {
-      const bool same = planned_finger[i] >= 0 ? c.finger == planned_finger[i]
-                                               : planned_body[i] >= 0 && body_of(c.link) == planned_body[i];
-      const Eigen::Vector3d p_shown_O = center_O + R_unseen * (c.p_O - center_O);
-      if (same) nearest = std::min(nearest, (p_shown_O - planned[i].position).norm());
+    std::vector<Eigen::Vector3d> patch;  // the palm's: every point of the face it touched with
+    for (std::size_t k = 0; k < result.contacts_made.size(); ++k) {
+      const MadeContact& c = result.contacts_made[k];
+      if (planned_finger[i] >= 0) {
+        if (c.finger == planned_finger[i]) nearest = std::min(nearest, (p_shown_O[k] - planned[i].position).norm());
+      } else if (planned_body[i] >= 0 && body_of(c.link) == planned_body[i]) {
+        patch.push_back(p_shown_O[k]);
+      }
     }
+    if (!patch.empty()) nearest = distance_to_hull(planned[i].position, patch);
     out.planned_distance_m.push_back(nearest);
     out.max_planned_distance_m = std::max(out.max_planned_distance_m, nearest);
   }

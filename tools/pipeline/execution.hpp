@@ -1,8 +1,10 @@
 #pragma once
 // Execution fidelity: how the grasp physics made compares with the grasp that was planned (sim/trial.hpp
 // MadeContact). From the contacts at the end of the grip, on the table: each planned contact's distance from the
-// nearest contact its finger made (on a sphere, a cylinder or a cone, the turn of the object its shape does not
-// show taken out: sim/world_model.hpp unseen_rotation), the links that touched without being planned and their
+// nearest contact its finger made, or for a palm contact from the patch the palm touched (the convex hull of its
+// contact points: a face pressed flat on the object touches it all over, and Bullet reports its corners) (on a
+// sphere, a cylinder or a cone, the turn of the object its shape does not show taken out:
+// sim/world_model.hpp unseen_rotation), the links that touched without being planned and their
 // share of the normal force. From the contacts at the end of the hold (the grip the tests load; the grip's when the lift lost the
 // object): the force-limited scale of the test loads with their measured normal forces (friction: the
 // simulator's product of object and finger friction), and how much of its target normal force each finger
@@ -18,7 +20,7 @@
 
 namespace graspsim::pipeline {
 
-// A planned contact is reached when its finger made a contact within this distance of it.
+// A planned contact is reached when its finger made a contact (the palm: its patch) within this distance of it.
 inline constexpr double kReachedDistance_m = 0.005;
 // A finger's target below this share of the grip's largest finger target is none (its delivered ratio is not
 // reported).
@@ -26,7 +28,7 @@ inline constexpr double kNegligibleTargetShare = 0.01;
 
 struct ExecutionReport {
   bool measured = false;                       // false: the trial made no contact record (not run, or failed)
-  std::vector<double> planned_distance_m;      // per planned contact; +inf when its finger touched nothing
+  std::vector<double> planned_distance_m;      // per planned contact; +inf when its finger (palm) touched nothing
   double max_planned_distance_m = 0.0;
   bool contacts_within_tolerance = false;      // every planned contact reached within kReachedDistance_m
   // How far the object's centre (WorldModel::object_center_O) lay, in the palm frame at the end of the grip, from
