@@ -283,14 +283,10 @@ class Layout {
     const Vector3d t(-std::sin(angle), std::cos(angle), 0.0);
     const double b = kind == PrimitiveKind::box ? std::min(g_.hand.palm_width / 4, 0.3 * std::min(room(z, t), room(z, -t)))
                                                 : 0.0;
-    for (double dz : {a, -a}) {
-      if (b == 0.0) {
-        if (!side(HandPart::palm, z + dz, angle, 0.0)) return;
-        continue;
-      }
-      for (double dl : {-b, b})
+    const std::vector<double> lateral = b > 0.0 ? std::vector<double>{-b, b} : std::vector<double>{0.0};
+    for (double dz : {a, -a})
+      for (double dl : lateral)
         if (!side(HandPart::palm, z + dz, angle, dl)) return;
-    }
   }
 
   FingerPrints take() { return std::move(out_); }

@@ -31,7 +31,7 @@ class HullShape : public btPolyhedralConvexAabbCachingShape {
   const char* getName() const override { return "graspsim::HullShape"; }
 
   int getNumVertices() const override { return static_cast<int>(points_.size()); }
-  void getVertex(int i, btVector3& v) const override { v = points_[static_cast<std::size_t>(i)]; }
+  void getVertex(int i, btVector3& v) const override { v = points_[i]; }
   // No edges or planes: nothing in a grasp world asks for them (debug drawing and SAT clipping would).
   int getNumEdges() const override { return 0; }
   void getEdge(int, btVector3&, btVector3&) const override {}

@@ -11,8 +11,8 @@ namespace graspsim::pipeline {
 
 namespace {
 
-// Distance from p to the convex hull of `points` (not empty): Frank-Wolfe steps with an exact line search, which
-// stop when no point of the set lies nearer p beyond the current point than 1e-12 m.
+// Distance from p to the convex hull of `points` (not empty): Frank-Wolfe steps with an exact line search, until
+// no point of the set can bring the estimate nearer p by more than about 1e-12 m.
 double distance_to_hull(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& points) {
   Eigen::Vector3d x = points.front();
   for (const Eigen::Vector3d& q : points)
@@ -71,7 +71,7 @@ ExecutionReport execution_report(const TrialJob& job, const TrialResult& result,
   for (const MadeContact& c : result.contacts_made) p_shown_O.push_back(center_O + R_unseen * (c.p_O - center_O));
   for (std::size_t i = 0; i < planned.size(); ++i) {
     double nearest = std::numeric_limits<double>::infinity();
-    std::vector<Eigen::Vector3d> patch;  // the palm's: every point of the face it touched with
+    std::vector<Eigen::Vector3d> patch;  // a palm's contacts: corners of the patch it touched
     for (std::size_t k = 0; k < result.contacts_made.size(); ++k) {
       const MadeContact& c = result.contacts_made[k];
       if (planned_finger[i] >= 0) {
