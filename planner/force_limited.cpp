@@ -350,6 +350,44 @@ std::optional<BalancingForces> internal_squeeze(std::span<const Contact> contact
   throw std::runtime_error("force-limited quality: GLPK found no checked solution for the internal squeeze");
 }
 
+BalancingForces least_push_squeeze(std::span<const Contact> contacts, std::span<const double> min_normal_force,
+                                   int cone_edges, const Eigen::Vector3d& center) {
+  check_inputs(contacts, min_normal_force, cone_edges);
+  const double reference = *std::max_element(min_normal_force.begin(), min_normal_force.end());
+  if (!(reference > 0.0)) throw std::invalid_argument("least_push_squeeze: every minimum normal force is 0");
+  const ContactWrenches cw = physical_wrenches(contacts, cone_edges, center);
+  const ScaledProblem sp = scaled_problem(cw, contacts, min_normal_force, center);
+  const int n = static_cast<int>(cw.wrenches.cols());
+  const int k = static_cast<int>(contacts.size());
+  // Columns: the edge weights, then the net wrench's positive and negative parts (12 slacks). The total normal
+  // force is weighted far below the net, so that it only breaks ties.
+  constexpr double kForceWeight = 1e-6;
+  Lp lp(6 + k, n + 12, GLP_MIN);
+  for (int c = 0; c < n; ++c) {
+    for (int r = 0; r < 6; ++r) lp.entry(r, c, sp.W(r, c));
+    lp.entry(6 + cw.contact[static_cast<std::size_t>(c)], c, 1.0);
+    lp.col_bounds(c, GLP_LO, 0.0, 0.0);
+    lp.objective(c, kForceWeight);
+  }
+  for (int r = 0; r < 6; ++r) {
+    lp.entry(r, n + r, -1.0);
+    lp.entry(r, n + 6 + r, 1.0);
+    for (int side : {0, 6}) {
+      lp.col_bounds(n + side + r, GLP_LO, 0.0, 0.0);
+      lp.objective(n + side + r, 1.0);
+    }
+    lp.row_bounds(r, GLP_FX, 0.0, 0.0);
+  }
+  for (int i = 0; i < k; ++i) lp.row_bounds(6 + i, GLP_LO, sp.limits[static_cast<std::size_t>(i)], 0.0);
+  for (bool exact : {false, true}) {
+    if (!lp.solve(exact) || lp.status() != GLP_OPT) continue;
+    Eigen::VectorXd alpha(n);
+    for (int c = 0; c < n; ++c) alpha[c] = std::max(0.0, lp.value(c));
+    return forces_from_edges(cw, contacts, alpha * sp.force, center);
+  }
+  throw std::runtime_error("force-limited quality: GLPK found no solution for the least-push squeeze");
+}
+
 std::optional<Wrench> weak_direction(const Eigen::Ref<const Matrix6X>& W, double rank_tolerance) {
   if (W.cols() == 0) return Wrench::UnitX();
   if (wrench_rank(W, rank_tolerance) < 6) {

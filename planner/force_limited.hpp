@@ -81,6 +81,13 @@ std::optional<BalancingForces> internal_squeeze(std::span<const Contact> contact
                                                 std::span<const double> min_normal_force, int cone_edges = 8,
                                                 const Eigen::Vector3d& center = Eigen::Vector3d::Zero());
 
+// When no squeeze cancels: the contact forces that come nearest, each contact pressing with at least
+// min_normal_force[i]: the net wrench's L1 norm as small as possible (torques divided by the contacts' largest
+// lever arm about center), then the total normal force. Where a squeeze exists the net is 0 and the forces are
+// internal_squeeze's (up to ties). Scaling every minimum scales the answer. At least one minimum must be > 0.
+BalancingForces least_push_squeeze(std::span<const Contact> contacts, std::span<const double> min_normal_force,
+                                   int cone_edges = 8, const Eigen::Vector3d& center = Eigen::Vector3d::Zero());
+
 // Weak direction of a set of primitive wrenches (columns of W, in W's own coordinates): a unit wrench u that no
 // non-negative combination of the columns balances, i.e. the applied load u has resisted scale 0 at any limits.
 // It comes from a hyperplane h with h . w_i <= 0 for every column and u = -h:

@@ -200,6 +200,33 @@ TEST(ForceLimited, BalancingForcesHoldTheWeightWithTheSmallestLargestNormalForce
   EXPECT_FALSE(balancing_forces(contacts, limits, weight, 5.001).has_value());
 }
 
+// Two fingertips on a box's top, both pushing down: no squeeze cancels, and the least push is each finger at its
+// minimum (any more only pushes harder); an opposed pair's least push is its squeeze, with nothing left over.
+TEST(ForceLimited, TheLeastPushSqueezePressesNoHarderThanItsMinimumsWhereNothingCancels) {
+  const std::vector<Contact> top = {point_contact({-0.01, 0, 0.03}, {0, 0, -1}, 0.5),
+                                    point_contact({0.01, 0, 0.03}, {0, 0, -1}, 0.5)};
+  const std::vector<double> minimum = {1.0, 2.0};
+  EXPECT_FALSE(internal_squeeze(top, minimum, 8).has_value());
+  const BalancingForces push = least_push_squeeze(top, minimum, 8);
+  ASSERT_EQ(push.normal_forces.size(), 2u);
+  EXPECT_NEAR(push.normal_forces[0], 1.0, 1e-9);
+  EXPECT_NEAR(push.normal_forces[1], 2.0, 1e-9);
+  EXPECT_NEAR((push.forces[0] + push.forces[1]).z(), -3.0, 1e-9);
+  // Scaling the minimums scales the forces.
+  const BalancingForces tripled = least_push_squeeze(top, std::vector<double>{3.0, 6.0}, 8);
+  EXPECT_NEAR(tripled.normal_forces[0], 3.0, 1e-9);
+  EXPECT_NEAR(tripled.normal_forces[1], 6.0, 1e-9);
+
+  const std::vector<Contact> pair = opposed_pair(0.03, 0.5);
+  const std::vector<double> one = {1.0, 1.0};
+  const auto squeeze = internal_squeeze(pair, one, 8);
+  ASSERT_TRUE(squeeze.has_value());
+  const BalancingForces least = least_push_squeeze(pair, one, 8);
+  EXPECT_NEAR(least.normal_forces[0], squeeze->normal_forces[0], 1e-9);
+  EXPECT_NEAR(least.normal_forces[1], squeeze->normal_forces[1], 1e-9);
+  EXPECT_LT((least.forces[0] + least.forces[1]).norm(), 1e-9);
+}
+
 TEST(ForceLimited, SoftFingersResistTorsionUpToTheirLimit) {
   // Two soft fingers: torque about the x axis is held by torsion alone, 2 x torsional_friction x F.
   std::vector<Contact> contacts = opposed_pair(0.03, 0.5);

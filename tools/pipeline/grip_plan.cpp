@@ -86,7 +86,8 @@ GripPrediction predict_grip(std::span<const Contact> contacts, const GraspPose& 
   out.loads = default_test_loads(X_OP, mass_kg, gravity_mps2, lever);
   const std::optional<Wrench> weak = weak_direction_load(contacts, p_OC, weight, lever, policy.cone_edges);
 
-  // The squeeze's shape: forces that cancel, every finger pressing at least 1 (relative units).
+  // The squeeze's shape: forces that cancel (or, if none does, come nearest), every finger pressing at least 1
+  // (relative units).
   std::vector<double> minimum(n, 1.0);
   for (std::size_t i = 0; i < n; ++i)
     if (contacts[i].part == HandPart::palm) minimum[i] = 0.0;
@@ -96,6 +97,10 @@ GripPrediction predict_grip(std::span<const Contact> contacts, const GraspPose& 
     if (const auto squeeze = internal_squeeze(reduced, minimum, policy.cone_edges, p_OC)) {
       shape = squeeze->normal_forces;
       out.squeeze_cancels = true;
+    } else {
+      // None cancels: the forces that push the object least, so that the fingers do not shove it along the
+      // table before the lift tests what they can hold.
+      shape = least_push_squeeze(reduced, minimum, policy.cone_edges, p_OC).normal_forces;
     }
   }
   // Scaled so that the weakest resisted load is resisted at safety_factor (friction reduced).
