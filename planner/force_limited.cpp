@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "planner/quality.hpp"
 #include "planner/ray_shooting.hpp"
@@ -316,14 +317,26 @@ std::optional<BalancingForces> balancing_forces(std::span<const Contact> contact
   throw std::runtime_error("force-limited quality: GLPK found no checked solution for the balancing forces");
 }
 
+namespace {
+
+// A squeeze's wrenches and scaled problem, its inputs checked (`who` names the caller in the error).
+std::pair<ContactWrenches, ScaledProblem> squeeze_problem(std::span<const Contact> contacts,
+                                                          std::span<const double> min_normal_force, int cone_edges,
+                                                          const Eigen::Vector3d& center, const char* who) {
+  check_inputs(contacts, min_normal_force, cone_edges);
+  const double reference = *std::max_element(min_normal_force.begin(), min_normal_force.end());
+  if (!(reference > 0.0)) throw std::invalid_argument(std::string(who) + ": every minimum normal force is 0");
+  ContactWrenches cw = physical_wrenches(contacts, cone_edges, center);
+  ScaledProblem sp = scaled_problem(cw, contacts, min_normal_force, center);
+  return {std::move(cw), std::move(sp)};
+}
+
+}  // namespace
+
 std::optional<BalancingForces> internal_squeeze(std::span<const Contact> contacts,
                                                 std::span<const double> min_normal_force, int cone_edges,
                                                 const Eigen::Vector3d& center) {
-  check_inputs(contacts, min_normal_force, cone_edges);
-  const double reference = *std::max_element(min_normal_force.begin(), min_normal_force.end());
-  if (!(reference > 0.0)) throw std::invalid_argument("internal_squeeze: every minimum normal force is 0");
-  const ContactWrenches cw = physical_wrenches(contacts, cone_edges, center);
-  const ScaledProblem sp = scaled_problem(cw, contacts, min_normal_force, center);
+  const auto [cw, sp] = squeeze_problem(contacts, min_normal_force, cone_edges, center, "internal_squeeze");
   const int n = static_cast<int>(cw.wrenches.cols());
   const int k = static_cast<int>(contacts.size());
   Lp lp(6 + k, n, GLP_MIN);
@@ -352,11 +365,7 @@ std::optional<BalancingForces> internal_squeeze(std::span<const Contact> contact
 
 BalancingForces least_push_squeeze(std::span<const Contact> contacts, std::span<const double> min_normal_force,
                                    int cone_edges, const Eigen::Vector3d& center) {
-  check_inputs(contacts, min_normal_force, cone_edges);
-  const double reference = *std::max_element(min_normal_force.begin(), min_normal_force.end());
-  if (!(reference > 0.0)) throw std::invalid_argument("least_push_squeeze: every minimum normal force is 0");
-  const ContactWrenches cw = physical_wrenches(contacts, cone_edges, center);
-  const ScaledProblem sp = scaled_problem(cw, contacts, min_normal_force, center);
+  const auto [cw, sp] = squeeze_problem(contacts, min_normal_force, cone_edges, center, "least_push_squeeze");
   const int n = static_cast<int>(cw.wrenches.cols());
   const int k = static_cast<int>(contacts.size());
   // Columns: the edge weights, then the net wrench's positive and negative parts (12 slacks). The total normal
