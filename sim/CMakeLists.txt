@@ -7,6 +7,7 @@ add_library(graspsim_sim
   world.cpp
   world_contacts.cpp
   separated_pairs.cpp
+  warm_gjk.cpp
   hull_shape.cpp
   joint_motor.cpp
   trial.cpp

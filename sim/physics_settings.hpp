@@ -36,6 +36,10 @@ struct PhysicsSettings {
   // Spread joints (closing sign 0) are welded at their grasp values for a trial, as a BarrettHand's spread does
   // not back-drive: two links and two motors fewer (8% of a step). Their loads stay far below their effort.
   bool lock_spread_joints = true;
+  // Convex pairs Bullet answers by GJK, unless both are polytopes, start from the simplex of the pair's last
+  // answer (sim/warm_gjk.hpp) instead of Bullet's fixed axis: a pair at rest costs one support query, and the
+  // contacts are closer to exact than Bullet's (false: Bullet's own, bit for bit).
+  bool warm_started_gjk = true;
   ColliderSettings collider;  // the object's collider
 };
 

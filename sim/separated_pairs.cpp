@@ -1,10 +1,13 @@
 #include "sim/separated_pairs.hpp"
 
+#include "sim/warm_gjk.hpp"
+
 #include <BulletCollision/BroadphaseCollision/btBroadphaseProxy.h>
 #include <BulletCollision/BroadphaseCollision/btCollisionAlgorithm.h>
 #include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
 #include <BulletCollision/CollisionDispatch/btManifoldResult.h>
 #include <BulletCollision/CollisionShapes/btConvexShape.h>
+#include <BulletCollision/CollisionShapes/btPolyhedralConvexShape.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
@@ -31,6 +34,16 @@ double reach_of(const btCollisionShape& shape) {
   return center.length() + radius + shape.getMargin();
 }
 
+// Pairs that Bullet's convex algorithm answers other than by GJK: capsule-capsule and capsule-sphere in closed
+// form, two polyhedra with precomputed features by clipping.
+bool bullet_answers_without_gjk(const btConvexShape& a, const btConvexShape& b) {
+  const int ta = a.getShapeType(), tb = b.getShapeType();
+  if (ta == CAPSULE_SHAPE_PROXYTYPE && (tb == CAPSULE_SHAPE_PROXYTYPE || tb == SPHERE_SHAPE_PROXYTYPE)) return true;
+  if (ta == SPHERE_SHAPE_PROXYTYPE && tb == CAPSULE_SHAPE_PROXYTYPE) return true;
+  return a.isPolyhedral() && b.isPolyhedral() && static_cast<const btPolyhedralConvexShape&>(a).getConvexPolyhedron() &&
+         static_cast<const btPolyhedralConvexShape&>(b).getConvexPolyhedron();
+}
+
 }  // namespace
 
 class SkippingConvexAlgorithm : public btCollisionAlgorithm {
@@ -54,11 +67,19 @@ class SkippingConvexAlgorithm : public btCollisionAlgorithm {
       if (manifolds.size() == 1) manifold_ = manifolds[0];  // none: a shared manifold, never left out
       reach0_ = reach_of(*body0->getCollisionShape());
       reach1_ = reach_of(*body1->getCollisionShape());
+      const auto& shape0 = *static_cast<const btConvexShape*>(body0->getCollisionShape());
+      const auto& shape1 = *static_cast<const btConvexShape*>(body1->getCollisionShape());
+      // Two polytopes: a face against a face has a whole polygon of closest points, and which one GJK returns
+      // depends on where it starts; Bullet's fixed start returns the same one for the same poses, a warm start
+      // the one nearest the last (measured: a box pinch then slid 10.0 mm in its gravity test instead of 8.6).
+      // GJK converges on polytopes in a few iterations either way.
+      warm_started_ = counts_.warm_started_gjk_ && manifold_ && !bullet_answers_without_gjk(shape0, shape1) &&
+                      !(shape0.isPolyhedral() && shape1.isPolyhedral());
       return;
     }
     if (!manifold_ || manifold_->getNumContacts() > 0 || near_steps_ > 0) {
       if (near_steps_ > 0) --near_steps_;
-      run_bullet(body0, body1, info, out);
+      test_pair(body0, body1, info, out);
       return;
     }
     const btTransform& X0 = body0->getWorldTransform();
@@ -88,7 +109,7 @@ class SkippingConvexAlgorithm : public btCollisionAlgorithm {
     }
     // Near: Bullet's own test for a few steps before measuring again (a pair that stays near is tested once).
     near_steps_ = kNearSteps;
-    run_bullet(body0, body1, info, out);
+    test_pair(body0, body1, info, out);
   }
 
   btScalar calculateTimeOfImpact(btCollisionObject* body0, btCollisionObject* body1, const btDispatcherInfo& info,
@@ -106,10 +127,37 @@ class SkippingConvexAlgorithm : public btCollisionAlgorithm {
     bullet_->processCollision(body0, body1, info, out);
   }
 
+  // What Bullet's convex algorithm does for a pair it answers by GJK (one closest-point pair into its own
+  // manifold, then the manifold refreshed), with the GJK started from the last answer's simplex.
+  void test_pair(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
+                 const btDispatcherInfo& info, btManifoldResult* out) {
+    if (!warm_started_) {
+      run_bullet(body0, body1, info, out);
+      return;
+    }
+    apart_ = false;
+    out->setPersistentManifold(manifold_);
+    const GjkAnswer answer = warm_started_gjk(
+        *static_cast<const btConvexShape*>(body0->getCollisionShape()), body0->getWorldTransform(),
+        *static_cast<const btConvexShape*>(body1->getCollisionShape()), body1->getWorldTransform(),
+        manifold_->getContactBreakingThreshold() + out->m_closestPointDistanceThreshold, warm_);
+    counts_.gjk_iterations_ += answer.iterations;
+    if (answer.kind == GjkAnswer::Kind::failed) {
+      ++counts_.handed_to_bullet_;
+      run_bullet(body0, body1, info, out);
+      return;
+    }
+    ++counts_.warm_answered_;
+    if (answer.kind == GjkAnswer::Kind::contact) out->addContactPoint(answer.normal_W, answer.point_on_B_W, answer.distance_m);
+    out->refreshContactPoints();
+  }
+
   btCollisionAlgorithm* bullet_;
   SeparatedPairSkipping& counts_;
   bool started_ = false;
-  const btPersistentManifold* manifold_ = nullptr;  // Bullet's algorithm's own, from its first call on
+  btPersistentManifold* manifold_ = nullptr;  // Bullet's algorithm's own, from its first call on
+  bool warm_started_ = false;                  // its GJK pairs are answered by warm_started_gjk
+  GjkWarmStart warm_;
   double reach0_ = 0.0, reach1_ = 0.0;               // farthest point of each shape from its origin [m]
   bool apart_ = false;                               // gap_ was measured at X0_, X1_
   double gap_ = 0.0;

@@ -13,7 +13,9 @@
 // the closest-point threshold is added too) by kSeparationSafety_m. Bullet's algorithm is stateless between
 // calls but for its manifold, so its output for a left-out step would have been no point and no change: a world
 // steps bit for bit as it does without this. The first call always runs Bullet's algorithm, so every manifold is
-// created when it would be (the order of manifolds orders the solver's rows).
+// created when it would be (the order of manifolds orders the solver's rows). With `warm_started_gjk`, the pairs
+// that are tested go through sim/warm_gjk.hpp where Bullet would run GJK (unless both shapes are polytopes), and
+// the contacts agree with Bullet's to its tolerance instead.
 #include <BulletCollision/CollisionDispatch/btCollisionConfiguration.h>
 #include <BulletCollision/CollisionDispatch/btCollisionCreateFunc.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
@@ -26,18 +28,27 @@ constexpr double kSeparationSafety_m = 1e-3;
 // Creates Bullet's convex-convex algorithm (through `convex_convex`) wrapped in the skipping one, and counts calls.
 class SeparatedPairSkipping : public btCollisionAlgorithmCreateFunc {
  public:
-  explicit SeparatedPairSkipping(btCollisionAlgorithmCreateFunc* convex_convex) : convex_convex_(convex_convex) {}
+  // `warm_started_gjk`: pairs Bullet would answer by GJK go through sim/warm_gjk.hpp instead (contacts then
+  // agree with Bullet's to its tolerance, not bit for bit).
+  explicit SeparatedPairSkipping(btCollisionAlgorithmCreateFunc* convex_convex, bool warm_started_gjk = false)
+      : convex_convex_(convex_convex), warm_started_gjk_(warm_started_gjk) {}
   btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
                                                  const btCollisionObjectWrapper* body0,
                                                  const btCollisionObjectWrapper* body1) override;
   // Pair tests asked for, and those answered without Bullet's algorithm.
   long calls() const { return calls_; }
   long skipped() const { return skipped_; }
+  void set_warm_started_gjk(bool on) { warm_started_gjk_ = on; }  // before the first pair is created
+  // Pair tests answered by the warm-started GJK, those it handed to Bullet, and its support queries.
+  long warm_answered() const { return warm_answered_; }
+  long handed_to_bullet() const { return handed_to_bullet_; }
+  long gjk_iterations() const { return gjk_iterations_; }
 
  private:
   friend class SkippingConvexAlgorithm;
   btCollisionAlgorithmCreateFunc* convex_convex_;
-  long calls_ = 0, skipped_ = 0;
+  bool warm_started_gjk_;
+  long calls_ = 0, skipped_ = 0, warm_answered_ = 0, handed_to_bullet_ = 0, gjk_iterations_ = 0;
 };
 
 // Registers `skipping` in the dispatcher for every pair of shape types to which `config` gives its convex-convex

@@ -24,6 +24,7 @@ World::World(std::shared_ptr<const WorldModel> model, const WorldStart& start)
   s.m = model_.get();
   s.layout = body_layout(m, start);
   const BodyLayout& layout = s.layout;
+  s.skipping.set_warm_started_gjk(m.physics.warm_started_gjk);
   skip_separated_convex_pairs(s.dispatcher, s.config, s.skipping);
   s.world = std::make_unique<btMultiBodyDynamicsWorld>(&s.dispatcher, &s.broadphase, &s.solver, &s.config);
   s.world->setGravity(btVector3(0, 0, -m.physics.gravity_mps2));

@@ -78,7 +78,7 @@ TEST(Scenario, EveryKeyIsRead) {
       "grasps_per_type: true\n"
       "placement: {object_xy: [0.4, -0.1], table_top_z: 0.6}\n"
       "physics: {time_step: 0.001, solver_iterations: 30, gravity: 9.8, friction_anchors: false,\n"
-      "          self_collision: true, lock_spread_joints: false, base_tracking_gain: 0.25}\n"
+      "          self_collision: true, lock_spread_joints: false, warm_started_gjk: false, base_tracking_gain: 0.25}\n"
       "test:\n"
       "  grip_effort_fraction: 0.4\n"
       "  touch_effort_fraction: 0.3\n"
@@ -120,6 +120,7 @@ TEST(Scenario, EveryKeyIsRead) {
   EXPECT_FALSE(s.physics.friction_anchors);
   EXPECT_TRUE(s.physics.self_collision);
   EXPECT_FALSE(s.physics.lock_spread_joints);
+  EXPECT_FALSE(s.physics.warm_started_gjk);
   EXPECT_EQ(s.physics.base_tracking_gain, 0.25);
   const TrialSettings& t = s.trial;
   EXPECT_EQ(t.grip_effort_fraction, 0.4);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <vector>
 
@@ -17,7 +18,8 @@ namespace {
 // offset from its frame, as a link's collider is posed at its centre of mass) that approaches the object, presses
 // into it, slides along it, turns and leaves.
 struct Scene {
-  explicit Scene(bool skip) {
+  explicit Scene(bool skip, bool warm_started_gjk = false) {
+    skipping.set_warm_started_gjk(warm_started_gjk);
     if (skip) skip_separated_convex_pairs(dispatcher, config, skipping);
     const double pieces[3][2] = {{-0.03, 0.01}, {-0.01, 0.03}, {-0.02, 0.02}};
     for (const auto& x : pieces) {
@@ -101,6 +103,51 @@ TEST(SeparatedPairs, ContactsAreBulletsOwnBitForBitWhileFarPairsAreLeftOut) {
   EXPECT_GT(skipping.skipping.calls(), 1000);
   // The link spends most of its path centimetres from most pieces, the object a centimetre above the table.
   EXPECT_GT(skipping.skipping.skipped(), skipping.skipping.calls() / 2);
+}
+
+// With the warm-started GJK the contacts are no longer Bullet's bit for bit, but the same contacts: each
+// manifold's deepest point agrees with Bullet's in distance and normal to Bullet's own tolerance.
+TEST(SeparatedPairs, WarmStartedGjkMakesBulletsContactsInFewerSupportQueries) {
+  Scene bullet(false), warm(true, true);
+  int compared = 0;
+  double worst_distance = 0.0, worst_angle = 0.0;
+  for (int k = 0; k <= 600; ++k) {
+    for (Scene* s : {&bullet, &warm}) {
+      s->link.setWorldTransform(link_pose(k));
+      s->world.performDiscreteCollisionDetection();
+    }
+    ASSERT_EQ(bullet.dispatcher.getNumManifolds(), warm.dispatcher.getNumManifolds()) << "step " << k;
+    for (int m = 0; m < bullet.dispatcher.getNumManifolds(); ++m) {
+      const btPersistentManifold* a = bullet.dispatcher.getManifoldByIndexInternal(m);
+      const btPersistentManifold* b = warm.dispatcher.getManifoldByIndexInternal(m);
+      auto deepest = [](const btPersistentManifold* mf) {
+        int best = -1;
+        for (int p = 0; p < mf->getNumContacts(); ++p)
+          if (best < 0 || mf->getContactPoint(p).getDistance() < mf->getContactPoint(best).getDistance()) best = p;
+        return best;
+      };
+      const int pa = deepest(a), pb = deepest(b);
+      if (pa < 0 || pb < 0) {
+        // A point is kept up to the breaking threshold: only a pair at its edge may differ.
+        const btPersistentManifold* some = pa >= 0 ? a : b;
+        const int p = pa >= 0 ? pa : pb;
+        if (p >= 0) {
+          EXPECT_GT(some->getContactPoint(p).getDistance(), some->getContactBreakingThreshold() - 1e-5) << "step " << k;
+        }
+        continue;
+      }
+      ++compared;
+      worst_distance = std::max(worst_distance, std::abs(a->getContactPoint(pa).getDistance() - b->getContactPoint(pb).getDistance()));
+      worst_angle = std::max(worst_angle, a->getContactPoint(pa).m_normalWorldOnB.angle(b->getContactPoint(pb).m_normalWorldOnB));
+    }
+  }
+  std::printf("compared %d, worst distance %.3g m, normal %.3g rad; GJK support queries %ld for %ld pair tests\n", compared,
+              worst_distance, worst_angle, warm.skipping.gjk_iterations(), warm.skipping.warm_answered());
+  EXPECT_GT(compared, 200);
+  EXPECT_LT(worst_distance, 1e-5);
+  EXPECT_LT(worst_angle, 0.01);
+  EXPECT_GT(warm.skipping.warm_answered(), 100);
+  EXPECT_EQ(warm.skipping.handed_to_bullet(), 0);  // no core ever comes within a micrometre of another here
 }
 
 }  // namespace

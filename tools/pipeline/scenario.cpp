@@ -194,7 +194,7 @@ Scenario load_scenario(const std::string& path) {
   }
   if (const YAML::Node p = root["physics"]) {
     r.allow_keys(p, {"time_step", "solver_iterations", "gravity", "friction_anchors", "self_collision",
-                     "lock_spread_joints", "base_tracking_gain", "collider"},
+                     "lock_spread_joints", "warm_started_gjk", "base_tracking_gain", "collider"},
                  "physics");
     if (p["time_step"]) s.physics.time_step_s = r.positive(p["time_step"], "time_step");
     if (p["solver_iterations"])
@@ -203,6 +203,7 @@ Scenario load_scenario(const std::string& path) {
     if (p["friction_anchors"]) s.physics.friction_anchors = r.boolean(p["friction_anchors"], "friction_anchors");
     if (p["self_collision"]) s.physics.self_collision = r.boolean(p["self_collision"], "self_collision");
     if (p["lock_spread_joints"]) s.physics.lock_spread_joints = r.boolean(p["lock_spread_joints"], "lock_spread_joints");
+    if (p["warm_started_gjk"]) s.physics.warm_started_gjk = r.boolean(p["warm_started_gjk"], "warm_started_gjk");
     if (p["base_tracking_gain"]) {
       s.physics.base_tracking_gain = r.number(p["base_tracking_gain"], "base_tracking_gain");
       if (!(s.physics.base_tracking_gain > 0.0 && s.physics.base_tracking_gain <= 1.0))

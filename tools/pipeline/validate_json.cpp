@@ -36,7 +36,8 @@ json physics_json(const PhysicsSettings& p) {
           {"friction_anchors", p.friction_anchors},
           {"self_collision", p.self_collision},
           {"base_tracking_gain", p.base_tracking_gain},
-          {"lock_spread_joints", p.lock_spread_joints}};
+          {"lock_spread_joints", p.lock_spread_joints},
+          {"warm_started_gjk", p.warm_started_gjk}};
 }
 
 // pregrasp_backoff_m: the grasp pose solver's pre-grasp distance (a grasp's own may be shorter).

@@ -38,7 +38,8 @@ struct Setup {
 
 const char* kScannedCan = GRASPSIM_TESTDATA_DIR "/objects/ycb/005_tomato_soup_can/google_16k/textured.obj";
 
-Setup make_setup(bool floating, bool scanned = false) {
+// `warm_started_gjk` off: every convex pair test is Bullet's own GJK (the physics setting's reference).
+Setup make_setup(bool floating, bool scanned = false, bool warm_started_gjk = true) {
   Setup s;
   s.desc = load_robot_description(std::string(GRASPSIM_SOURCE_DIR) + "/robots/graspsim_arm_hand/graspsim_arm_hand.yaml");
   if (scanned) {
@@ -84,6 +85,7 @@ Setup make_setup(bool floating, bool scanned = false) {
   wopt.hand_links = subtree_links(s.desc.model, hand_root);
   wopt.X_WO = X_WO;
   wopt.table = placement;
+  wopt.physics.warm_started_gjk = warm_started_gjk;
   if (wopt.physics.lock_spread_joints) wopt.locked_joints = spread_joints(g, s.desc.model);  // as validate
   auto model = std::make_shared<WorldModel>(make_world_model(std::make_shared<RobotModel>(s.desc.model), s.object, wopt));
   s.start.q = pose.q;
@@ -144,6 +146,12 @@ BENCHMARK(BM_TrialWithArmOnScannedCan)->Unit(benchmark::kSecond)->Iterations(2)-
 void BM_TrialHandOnly(benchmark::State& state) { run_trials(state, true); }
 BENCHMARK(BM_TrialWithArm)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
 BENCHMARK(BM_TrialHandOnly)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
+// The hand-only trial with Bullet's own GJK for every pair: what the warm start saves.
+void BM_TrialHandOnlyWithBulletsGjk(benchmark::State& state) {
+  static const Setup s = make_setup(true, false, false);
+  run_setup(state, s);
+}
+BENCHMARK(BM_TrialHandOnlyWithBulletsGjk)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
 
 // Four hand-only trials on 1 thread, then on 2 (separate worlds sharing the read-only model).
 void BM_TrialsOnTwoThreads(benchmark::State& state) {
