@@ -91,7 +91,8 @@ struct TrialSettings {
   // kept when the object moves.
   double grip_stiffness_travel_rad = 0.1, grip_reanchor_s = 0.3;
   // From the squeeze to the end of the hold, each finger's torques (or target springs) are rescaled until its
-  // normal force is its target, with this time constant; the scales are then kept for the tests.
+  // normal force is its target, with this time constant, none more than 10% above the share of its target the
+  // weakest finger makes (the targets cancel only in their proportions); the scales are then kept for the tests.
   double grip_force_time_constant_s = 0.04;
   double lift_m = 0.15, lift_s = 1.0, hold_s = 2.0;  // the lift follows a quintic profile
   bool gravity_test = true;
