@@ -96,4 +96,15 @@ double squeeze_imbalance(const std::vector<GripContact>& contacts, const std::ve
   return total > 0.0 ? (A * l).norm() / total : 0.0;
 }
 
+std::vector<double> balanced_grip_targets(const std::vector<double>& target_n, const std::vector<double>& measured_n,
+                                          double slack) {
+  double weakest = 1.0;
+  for (std::size_t f = 0; f < target_n.size() && f < measured_n.size(); ++f)
+    if (target_n[f] > 0.0 && measured_n[f] > 0.0) weakest = std::min(weakest, measured_n[f] / target_n[f]);
+  const double share = std::min(1.0, weakest + slack);
+  std::vector<double> out(target_n.size());
+  for (std::size_t f = 0; f < target_n.size(); ++f) out[f] = target_n[f] * share;
+  return out;
+}
+
 }  // namespace graspsim

@@ -23,4 +23,12 @@ std::vector<double> balanced_squeeze(const std::vector<GripContact>& contacts, d
 // 0 when they cancel, 1 when they all push the same way.
 double squeeze_imbalance(const std::vector<GripContact>& contacts, const std::vector<double>& lambda);
 
+// What a grip drives each finger's normal force to while it calibrates: its target, but no more than `slack`
+// above the share of its own target that the weakest finger makes (fingers without a target, or not touching,
+// measured 0, take no part). Targets that cancel on the object cancel only in their proportions: a finger short
+// of its target while the others make theirs pushes the object, and squeezes a grasp that is not force closure
+// into holding. The weakest finger's own target is `slack` above what it makes, so it leads the others up.
+std::vector<double> balanced_grip_targets(const std::vector<double>& target_n, const std::vector<double>& measured_n,
+                                          double slack = 0.1);
+
 }  // namespace graspsim

@@ -21,7 +21,7 @@ namespace {
 // Bounds on a target spring grip's calibration: a finger presses with half to twice its J^T f preload (and never
 // past its first joint's effort limit).
 constexpr double kMinSpringGripScale = 0.5, kMaxSpringGripScale = 2.0;
-// How far above the weakest finger's share of its target another finger's force may run (balanced_targets).
+// How far above the weakest finger's share of its target another finger's force may run (balanced_grip_targets).
 constexpr double kGripBalanceSlack = 0.1;
 
 double smooth_step(double s) {
@@ -701,7 +701,9 @@ class TrialRunner {
   // first joint's effort limit; the scales are then kept for the tests.
   void calibrate_spring_grip() {
     const std::vector<double> measured = finger_normal_forces();
-    const std::vector<double> target = balanced_targets(g_.grip_normal_force_n, measured);
+    // Measured on the shipped suite and the evaluation set (seed 1): two non-force-closure grasps that held with
+    // each finger driven to its own target drop as predicted, no force-closure grasp is lost.
+    const std::vector<double> target = balanced_grip_targets(g_.grip_normal_force_n, measured, kGripBalanceSlack);
     for (std::size_t f = 0; f < g_.fingers.size(); ++f)
       rescale_toward_target(finger_force_scale_[f], target[f], measured[f], kMinSpringGripScale,
                             spring_scale_upper_[f]);
@@ -743,7 +745,7 @@ class TrialRunner {
     const std::vector<double> measured = finger_normal_forces();
     std::vector<double> ramped = g_.grip_normal_force_n;
     for (double& t : ramped) t *= grip_level_;
-    const std::vector<double> target = balanced_targets(ramped, measured);
+    const std::vector<double> target = balanced_grip_targets(ramped, measured, kGripBalanceSlack);
     for (std::size_t f = 0; f < g_.fingers.size(); ++f) {
       // No wind-up past the scale at which the finger's first joint reaches its limit (a little above it, so
       // that the strength ratio shows the hand was short).
@@ -761,23 +763,6 @@ class TrialRunner {
     for (const World::ContactPoint& c : world_.object_contact_points())
       if (finger_of_body_[c.body] >= 0) measured[finger_of_body_[c.body]] += c.normal_force_n;
     return measured;
-  }
-
-  // What the grip drives each finger's normal force to: its target, but no more than kGripBalanceSlack above the
-  // share of its own target that the weakest touching finger makes. The targets cancel on the object only in
-  // their proportions: a finger short of its target (at a joint limit, or on a face it cannot press square)
-  // while the others make theirs pushes the object, and squeezes a grasp that is not force closure into holding
-  // (measured on the shipped suite and the evaluation set, seed 1: two such grasps held with independent fingers
-  // and dropped as predicted with balanced ones, no force-closure grasp lost). The slack lets the weakest lead
-  // the others up.
-  std::vector<double> balanced_targets(const std::vector<double>& target, const std::vector<double>& measured) const {
-    double weakest = 1.0;
-    for (std::size_t f = 0; f < target.size(); ++f)
-      if (target[f] > 0.0 && measured[f] > 0.0) weakest = std::min(weakest, measured[f] / target[f]);
-    const double share = std::min(1.0, weakest + kGripBalanceSlack);
-    std::vector<double> out(target.size());
-    for (std::size_t f = 0; f < target.size(); ++f) out[f] = target[f] * share;
-    return out;
   }
 
   // One step of a multiplicative integrator that moves a finger's scale toward the one at which its measured

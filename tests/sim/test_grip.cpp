@@ -75,6 +75,36 @@ SimShape cylinder_along_z(double z_center, double r, double h) {
   return s;
 }
 
+// A thumb opposing two fingers, targets 10, 5 and 5 N.
+TEST(BalancedGripTargets, FingersThatMakeTheirTargetsKeepThem) {
+  const std::vector<double> t = balanced_grip_targets({10, 5, 5}, {10, 5, 5});
+  EXPECT_EQ(t, (std::vector<double>{10, 5, 5}));
+  EXPECT_EQ(balanced_grip_targets({10, 5, 5}, {9.5, 4.6, 5.2}), (std::vector<double>{10, 5, 5}));  // 0.92 + 0.1 > 1
+}
+
+TEST(BalancedGripTargets, AFingerShortOfItsTargetHoldsTheOthersAtItsShareAndLeadsThemUp) {
+  // F1 makes 40% of its target: every finger is driven to 50% of its own, F1 above what it makes, the others
+  // below, so the forces keep the proportions in which they cancel.
+  const std::vector<double> t = balanced_grip_targets({10, 5, 5}, {10, 2, 5});
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_DOUBLE_EQ(t[0], 5.0);
+  EXPECT_DOUBLE_EQ(t[1], 2.5);
+  EXPECT_DOUBLE_EQ(t[2], 2.5);
+  EXPECT_GT(t[1], 2.0);
+  // A wider slack lets the others run further ahead.
+  EXPECT_DOUBLE_EQ(balanced_grip_targets({10, 5, 5}, {10, 2, 5}, 0.3)[0], 7.0);
+}
+
+TEST(BalancedGripTargets, FingersNotTouchingOrWithoutATargetTakeNoPart) {
+  // F2 touches nothing (measured 0) and the palm-side finger has no target: the thumb and F1 make theirs.
+  EXPECT_EQ(balanced_grip_targets({10, 5, 5}, {10, 5, 0}), (std::vector<double>{10, 5, 5}));
+  const std::vector<double> t = balanced_grip_targets({10, 0, 5}, {6, 3, 3});
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_DOUBLE_EQ(t[0], 7.0);
+  EXPECT_EQ(t[1], 0.0);
+  EXPECT_DOUBLE_EQ(t[2], 3.5);
+}
+
 TEST(SimplifyShapes, ACylinderCappedByTwoSpheresOfItsRadiusIsOneCapsule) {
   const std::vector<SimShape> out =
       simplify_shapes({sphere_at({0, 0, 0}, 0.01), cylinder_along_z(0.035, 0.01, 0.07), sphere_at({0, 0, 0.07}, 0.01)});
