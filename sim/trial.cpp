@@ -701,8 +701,8 @@ class TrialRunner {
   // first joint's effort limit; the scales are then kept for the tests.
   void calibrate_spring_grip() {
     const std::vector<double> measured = finger_normal_forces();
-    // Measured on the shipped suite and the evaluation set (seed 1): two non-force-closure grasps that held with
-    // each finger driven to its own target drop as predicted, no force-closure grasp is lost.
+    // Held to the weakest finger's share (sim/README.md, "Grip": two non-force-closure grasps that held with each
+    // finger driven to its own target drop as predicted, no force-closure grasp is lost).
     const std::vector<double> target = balanced_grip_targets(g_.grip_normal_force_n, measured, kGripBalanceSlack);
     for (std::size_t f = 0; f < g_.fingers.size(); ++f)
       rescale_toward_target(finger_force_scale_[f], target[f], measured[f], kMinSpringGripScale,
