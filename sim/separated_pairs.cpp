@@ -7,7 +7,6 @@
 #include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
 #include <BulletCollision/CollisionDispatch/btManifoldResult.h>
 #include <BulletCollision/CollisionShapes/btConvexShape.h>
-#include <BulletCollision/CollisionShapes/btPolyhedralConvexShape.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
@@ -34,14 +33,12 @@ double reach_of(const btCollisionShape& shape) {
   return center.length() + radius + shape.getMargin();
 }
 
-// Pairs that Bullet's convex algorithm answers other than by GJK: capsule-capsule and capsule-sphere in closed
-// form, two polyhedra with precomputed features by clipping.
-bool bullet_answers_without_gjk(const btConvexShape& a, const btConvexShape& b) {
+// Pairs that Bullet's convex algorithm solves in closed form: capsule-capsule and capsule-sphere. (Two polyhedra
+// with precomputed features, which it clips, are polytope pairs, which keep Bullet's algorithm anyway.)
+bool bullet_solves_in_closed_form(const btConvexShape& a, const btConvexShape& b) {
   const int ta = a.getShapeType(), tb = b.getShapeType();
   if (ta == CAPSULE_SHAPE_PROXYTYPE && (tb == CAPSULE_SHAPE_PROXYTYPE || tb == SPHERE_SHAPE_PROXYTYPE)) return true;
-  if (ta == SPHERE_SHAPE_PROXYTYPE && tb == CAPSULE_SHAPE_PROXYTYPE) return true;
-  return a.isPolyhedral() && b.isPolyhedral() && static_cast<const btPolyhedralConvexShape&>(a).getConvexPolyhedron() &&
-         static_cast<const btPolyhedralConvexShape&>(b).getConvexPolyhedron();
+  return ta == SPHERE_SHAPE_PROXYTYPE && tb == CAPSULE_SHAPE_PROXYTYPE;
 }
 
 }  // namespace
@@ -73,7 +70,7 @@ class SkippingConvexAlgorithm : public btCollisionAlgorithm {
       // depends on where it starts; Bullet's fixed start returns the same one for the same poses, a warm start
       // the one nearest the last (measured: a box pinch then slid 10.0 mm in its gravity test instead of 8.6).
       // GJK converges on polytopes in a few iterations either way.
-      warm_started_ = counts_.warm_started_gjk_ && manifold_ && !bullet_answers_without_gjk(shape0, shape1) &&
+      warm_started_ = counts_.warm_started_gjk_ && manifold_ && !bullet_solves_in_closed_form(shape0, shape1) &&
                       !(shape0.isPolyhedral() && shape1.isPolyhedral());
       return;
     }

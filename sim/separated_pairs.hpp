@@ -28,17 +28,16 @@ constexpr double kSeparationSafety_m = 1e-3;
 // Creates Bullet's convex-convex algorithm (through `convex_convex`) wrapped in the skipping one, and counts calls.
 class SeparatedPairSkipping : public btCollisionAlgorithmCreateFunc {
  public:
-  // `warm_started_gjk`: pairs Bullet would answer by GJK go through sim/warm_gjk.hpp instead (contacts then
-  // agree with Bullet's to its tolerance, not bit for bit).
-  explicit SeparatedPairSkipping(btCollisionAlgorithmCreateFunc* convex_convex, bool warm_started_gjk = false)
-      : convex_convex_(convex_convex), warm_started_gjk_(warm_started_gjk) {}
+  explicit SeparatedPairSkipping(btCollisionAlgorithmCreateFunc* convex_convex) : convex_convex_(convex_convex) {}
   btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
                                                  const btCollisionObjectWrapper* body0,
                                                  const btCollisionObjectWrapper* body1) override;
   // Pair tests asked for, and those answered without Bullet's algorithm.
   long calls() const { return calls_; }
   long skipped() const { return skipped_; }
-  void set_warm_started_gjk(bool on) { warm_started_gjk_ = on; }  // before the first pair is created
+  // Pairs Bullet would answer by GJK go through sim/warm_gjk.hpp instead (contacts then agree with Bullet's to its
+  // tolerance, not bit for bit). Set before the first pair is created; off by default.
+  void set_warm_started_gjk(bool on) { warm_started_gjk_ = on; }
   // Pair tests answered by the warm-started GJK, those it handed to Bullet, and its support queries.
   long warm_answered() const { return warm_answered_; }
   long handed_to_bullet() const { return handed_to_bullet_; }
@@ -47,7 +46,7 @@ class SeparatedPairSkipping : public btCollisionAlgorithmCreateFunc {
  private:
   friend class SkippingConvexAlgorithm;
   btCollisionAlgorithmCreateFunc* convex_convex_;
-  bool warm_started_gjk_;
+  bool warm_started_gjk_ = false;
   long calls_ = 0, skipped_ = 0, warm_answered_ = 0, handed_to_bullet_ = 0, gjk_iterations_ = 0;
 };
 

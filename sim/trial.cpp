@@ -21,8 +21,6 @@ namespace {
 // Bounds on a target spring grip's calibration: a finger presses with half to twice its J^T f preload (and never
 // past its first joint's effort limit).
 constexpr double kMinSpringGripScale = 0.5, kMaxSpringGripScale = 2.0;
-// How far above the weakest finger's share of its target another finger's force may run (balanced_grip_targets).
-constexpr double kGripBalanceSlack = 0.1;
 
 double smooth_step(double s) {
   s = std::clamp(s, 0.0, 1.0);
@@ -703,7 +701,7 @@ class TrialRunner {
     const std::vector<double> measured = finger_normal_forces();
     // Held to the weakest finger's share (sim/README.md, "Grip": two non-force-closure grasps that held with each
     // finger driven to its own target drop as predicted, no force-closure grasp is lost).
-    const std::vector<double> target = balanced_grip_targets(g_.grip_normal_force_n, measured, kGripBalanceSlack);
+    const std::vector<double> target = balanced_grip_targets(g_.grip_normal_force_n, measured);
     for (std::size_t f = 0; f < g_.fingers.size(); ++f)
       rescale_toward_target(finger_force_scale_[f], target[f], measured[f], kMinSpringGripScale,
                             spring_scale_upper_[f]);
@@ -745,7 +743,7 @@ class TrialRunner {
     const std::vector<double> measured = finger_normal_forces();
     std::vector<double> ramped = g_.grip_normal_force_n;
     for (double& t : ramped) t *= grip_level_;
-    const std::vector<double> target = balanced_grip_targets(ramped, measured, kGripBalanceSlack);
+    const std::vector<double> target = balanced_grip_targets(ramped, measured);
     for (std::size_t f = 0; f < g_.fingers.size(); ++f) {
       // No wind-up past the scale at which the finger's first joint reaches its limit (a little above it, so
       // that the strength ratio shows the hand was short).
