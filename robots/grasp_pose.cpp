@@ -203,7 +203,7 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, GraspType grasp_type, s
   int thumb_contact = -1;
   PoseProblem problem = make_pose_problem(hand, contacts, &thumb_contact);
   problem.weights = {options.normal_weight_m, options.posture_weight_m, options.penetration_weight,
-                     options.max_penetration_m, options.unplanned_clearance_m};
+                     options.max_penetration_m, options.unplanned_clearance_m, options.flat_palm_weight};
   problem.floor_z = options.floor_z_W;
   const PosedObjectDistance geo(object, X_WO);
   problem.object = &geo;

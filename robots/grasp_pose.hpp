@@ -19,7 +19,7 @@
 //     contacts lie mirrored to the hand.
 //  2. Stage 1: Levenberg-Marquardt (forward-difference Jacobian) over the palm pose (6) and the hand's free
 //     joints, joint limits by projection: pads onto contacts, pad normals facing n_W (weight normal_weight_m),
-//     palm onto the palm contacts, a weak pull to the seed posture.
+//     palm onto the palm contacts (flat on those that share a plane), a weak pull to the seed posture.
 //  3. Stage 2, in order of cost, for seeds whose pads came within 2 x max_residual_m: a penalty on link surface
 //     samples inside the object or below the floor (with a dead zone of max_penetration_m / 4), then a polish
 //     with the normal and posture weights divided by 10.
@@ -61,6 +61,9 @@ struct GraspPoseOptions {
   double normal_weight_m = 0.01;      // least-squares weight of a unit normal difference, in metres
   double posture_weight_m = 0.0005;   // pull of the hand joints toward the seed, metres per radian
   double penetration_weight = 3.0;    // stage 2: residual per metre of depth of a link sample inside the object
+  // Palm contacts sharing a normal (a face, a cylinder's side): residual per metre by which one's gap above the
+  // palm patch exceeds the nearest one's, so the palm lies flat on them (within a few hundredths of a degree).
+  double flat_palm_weight = 10.0;
   // Stage 2: links that plan no contact (the proximal finger links, the palm of a pinch) are kept this far from
   // the object (on primitives; meshes give no distance outside), so that they do not reach it first when the
   // fingers close and take the squeeze meant for the pads. Off (0) by default: on our hand, 3 mm makes the

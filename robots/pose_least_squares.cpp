@@ -11,11 +11,13 @@
 namespace graspsim::pose_detail {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kCoplanarPalmCos = 0.9962;  // cos 5 degrees
 }  // namespace
 
 int PoseProblem::size(const std::vector<int>* active) const {
   const int n_samples = samples ? static_cast<int>(active ? active->size() : samples->size()) : 0;
-  return static_cast<int>(fingers.size()) * 6 + (palm_contacts.empty() ? 0 : 6) +
+  const int palm_rows = palm_contacts.empty() ? 0 : 6 + static_cast<int>(palm_contacts.size());
+  return static_cast<int>(fingers.size()) * 6 + palm_rows +
          static_cast<int>(hand->free_q.size()) + n_samples;
 }
 
@@ -92,6 +94,15 @@ Eigen::VectorXd PoseProblem::residual(const Eigen::Isometry3d& X_WP, const Eigen
     r[k + 2] = std::max(0.0, std::abs(lateral.dot(ey)) - desc.palm.patch_half_size.y());
     r.segment<3>(k + 3) = weights.normal_weight_m * (n_palm - normal.normalized());
     k += 6;
+    // Palm contacts that share the mean normal (a face, a cylinder's generator line) lie in one plane, which a
+    // flat palm touches all along: each one's gap above the patch plane is driven to the nearest one's. Tilted
+    // within the normal weight alone (1-4 degrees), a rigid palm touched a cylinder at one end of the patch,
+    // 20-25 mm from the plan.
+    const Eigen::Vector3d mean_normal = normal.normalized();
+    for (int i : palm_contacts) {
+      const bool coplanar = contacts[i].n_W.normalized().dot(mean_normal) > kCoplanarPalmCos;
+      r[k++] = coplanar ? weights.flat_palm_weight * (n_palm.dot(contacts[i].p_W - c_palm) - gap) : 0.0;
+    }
   }
   for (std::size_t i = 0; i < hand->free_q.size(); ++i, ++k)
     r[k] = weights.posture_weight_m * (q[hand->free_q[i]] - q_ref[hand->free_q[i]]);

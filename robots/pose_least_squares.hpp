@@ -5,10 +5,12 @@
 // Residual rows, in order: per finger target 3 rows pad point - contact point [m] and 3 rows
 // normal_weight_m * (pad outward normal - n_W); with palm contacts 6 rows (the gap of the palm contact highest
 // above the patch plane, the contacts' centroid outside the patch in ex and ey, normal_weight_m * (palm normal -
-// mean contact normal)); per free joint posture_weight_m * (q - q_ref); with link samples (stage 2) one row per
-// sample, penetration_weight * (depth in the object or below floor_z, minus a dead zone of max_penetration_m / 4);
-// a sample of a link that is to stay clear (keep_clear) is penalised from unplanned_clearance_m outside the object
-// on (on a primitive; a mesh gives no distance outside, so there only its depth counts).
+// mean contact normal)) and one per palm contact (flat_palm_weight * its gap less the nearest one's for a contact
+// whose normal is within 5 degrees of the mean, else 0); per free joint posture_weight_m * (q - q_ref); with link
+// samples (stage 2) one row per sample, penetration_weight * (depth in the object or below floor_z, minus a dead
+// zone of max_penetration_m / 4); a sample of a link that is to stay clear (keep_clear) is penalised from
+// unplanned_clearance_m outside the object on (on a primitive; a mesh gives no distance outside, so there only
+// its depth counts).
 // Frames: W world, P palm link. Contact normals n_W point into the object.
 #include <Eigen/Geometry>
 #include <limits>
@@ -41,6 +43,7 @@ struct LeastSquaresWeights {
   double penetration_weight = 3.0;
   double max_penetration_m = 0.002;  // sets the dead zone of the sample rows
   double unplanned_clearance_m = 0.0;  // see GraspPoseOptions
+  double flat_palm_weight = 10.0;
 };
 
 struct PoseProblem {

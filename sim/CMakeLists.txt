@@ -8,6 +8,7 @@ add_library(graspsim_sim
   world_contacts.cpp
   separated_pairs.cpp
   warm_gjk.cpp
+  flat_patch.cpp
   hull_shape.cpp
   joint_motor.cpp
   trial.cpp

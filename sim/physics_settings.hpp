@@ -40,6 +40,9 @@ struct PhysicsSettings {
   // answer (sim/warm_gjk.hpp) instead of Bullet's fixed axis: a pair at rest costs one support query, and the
   // contacts are closer to exact than Bullet's (false: Bullet's own, bit for bit).
   bool warm_started_gjk = true;
+  // A box face lying flat on a cylinder's or cone's side or end gets the corners of its contact patch besides
+  // GJK's one point (sim/flat_patch.hpp): a palm along a can touches it along a line, a can stands on its rim.
+  bool flat_contact_patches = true;
   ColliderSettings collider;  // the object's collider
 };
 

@@ -1,11 +1,13 @@
 #include "sim/separated_pairs.hpp"
 
+#include "sim/flat_patch.hpp"
 #include "sim/warm_gjk.hpp"
 
 #include <BulletCollision/BroadphaseCollision/btBroadphaseProxy.h>
 #include <BulletCollision/BroadphaseCollision/btCollisionAlgorithm.h>
 #include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
 #include <BulletCollision/CollisionDispatch/btManifoldResult.h>
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btConvexShape.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
@@ -72,6 +74,10 @@ class SkippingConvexAlgorithm : public btCollisionAlgorithm {
       // GJK converges on polytopes in a few iterations either way.
       warm_started_ = counts_.warm_started_gjk_ && manifold_ && !bullet_solves_in_closed_form(shape0, shape1) &&
                       !(shape0.isPolyhedral() && shape1.isPolyhedral());
+      const int type0 = shape0.getShapeType(), type1 = shape1.getShapeType();
+      flat_patch_ = counts_.flat_patches_ &&
+                    ((type0 == BOX_SHAPE_PROXYTYPE && has_flat_features(shape1)) ||
+                     (type1 == BOX_SHAPE_PROXYTYPE && has_flat_features(shape0)));
       return;
     }
     if (!manifold_ || manifold_->getNumContacts() > 0 || near_steps_ > 0) {
@@ -117,11 +123,28 @@ class SkippingConvexAlgorithm : public btCollisionAlgorithm {
 
  private:
   static constexpr int kNearSteps = 4;
+  // A feature counts as flat on the box face when its points lie within this of each other's height above it.
+  static constexpr double kFlatPatchTolerance_m = 2e-4;
 
   void run_bullet(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
                   const btDispatcherInfo& info, btManifoldResult* out) {
     apart_ = false;
     bullet_->processCollision(body0, body1, info, out);
+    if (flat_patch_ && out->getPersistentManifold()) {
+      // Bullet's algorithm does not say which point it added: the pair's normal comes from a GJK of its own.
+      btVoronoiSimplexSolver simplex;
+      const auto* shape0 = static_cast<const btConvexShape*>(body0->getCollisionShape());
+      const auto* shape1 = static_cast<const btConvexShape*>(body1->getCollisionShape());
+      btGjkPairDetector gjk(shape0, shape1, &simplex, nullptr);
+      btGjkPairDetector::ClosestPointInput input;
+      input.m_transformA = body0->getWorldTransform();
+      input.m_transformB = body1->getWorldTransform();
+      btPointCollector closest;
+      gjk.getClosestPoints(input, closest, nullptr);
+      const double threshold = out->getPersistentManifold()->getContactBreakingThreshold();
+      if (closest.m_hasResult && closest.m_distance < threshold + out->m_closestPointDistanceThreshold)
+        add_flat_patch(body0, body1, closest.m_normalOnBInWorld, threshold, out);
+    }
   }
 
   // What Bullet's convex algorithm does for a pair it answers by GJK (one closest-point pair into its own
@@ -145,8 +168,31 @@ class SkippingConvexAlgorithm : public btCollisionAlgorithm {
       return;
     }
     ++counts_.warm_answered_;
-    if (answer.kind == GjkAnswer::Kind::contact) out->addContactPoint(answer.normal_W, answer.point_on_B_W, answer.distance_m);
+    if (answer.kind == GjkAnswer::Kind::contact) {
+      out->addContactPoint(answer.normal_W, answer.point_on_B_W, answer.distance_m);
+      if (flat_patch_) add_flat_patch(body0, body1, answer.normal_W, manifold_->getContactBreakingThreshold(), out);
+    }
     out->refreshContactPoints();
+  }
+
+  // The corners of a box face's flat patch on a cylinder or cone (sim/flat_patch.hpp), beside GJK's point.
+  void add_flat_patch(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
+                      const btVector3& normal_on_B_W, double breaking_threshold, btManifoldResult* out) {
+    const bool box_is_A = body0->getCollisionShape()->getShapeType() == BOX_SHAPE_PROXYTYPE;
+    const btCollisionObjectWrapper* box = box_is_A ? body0 : body1;
+    const btCollisionObjectWrapper* round = box_is_A ? body1 : body0;
+    const btVector3 n_W = box_is_A ? normal_on_B_W : -normal_on_B_W;  // from the round shape toward the box
+    const double max_distance = breaking_threshold + out->m_closestPointDistanceThreshold;
+    const std::vector<PatchPoint> patch =
+        flat_patch(*static_cast<const btBoxShape*>(box->getCollisionShape()), box->getWorldTransform(),
+                   *static_cast<const btConvexShape*>(round->getCollisionShape()), round->getWorldTransform(), n_W,
+                   kFlatPatchTolerance_m, max_distance);
+    for (const PatchPoint& p : patch) {
+      if (box_is_A)
+        out->addContactPoint(normal_on_B_W, p.on_round_W, p.distance_m);
+      else
+        out->addContactPoint(normal_on_B_W, p.on_round_W - normal_on_B_W * p.distance_m, p.distance_m);
+    }
   }
 
   btCollisionAlgorithm* bullet_;
@@ -154,6 +200,7 @@ class SkippingConvexAlgorithm : public btCollisionAlgorithm {
   bool started_ = false;
   btPersistentManifold* manifold_ = nullptr;  // Bullet's algorithm's own, from its first call on
   bool warm_started_ = false;                  // its GJK pairs are answered by warm_started_gjk
+  bool flat_patch_ = false;                    // a box against a cylinder or cone: add_flat_patch
   GjkWarmStart warm_;
   double reach0_ = 0.0, reach1_ = 0.0;               // farthest point of each shape from its origin [m]
   bool apart_ = false;                               // gap_ was measured at X0_, X1_

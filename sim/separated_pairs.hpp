@@ -15,7 +15,8 @@
 // steps bit for bit as it does without this. The first call always runs Bullet's algorithm, so every manifold is
 // created when it would be (the order of manifolds orders the solver's rows). With `warm_started_gjk`, the pairs
 // that are tested go through sim/warm_gjk.hpp where Bullet would run GJK (unless both shapes are polytopes), and
-// the contacts agree with Bullet's to its tolerance instead.
+// the contacts agree with Bullet's to its tolerance instead. With `flat_patches`, a box against a cylinder or cone
+// also gets the corners of its contact patch (sim/flat_patch.hpp), so its contacts are Bullet's and more.
 #include <BulletCollision/CollisionDispatch/btCollisionConfiguration.h>
 #include <BulletCollision/CollisionDispatch/btCollisionCreateFunc.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
@@ -38,6 +39,9 @@ class SeparatedPairSkipping : public btCollisionAlgorithmCreateFunc {
   // Pairs Bullet would answer by GJK go through sim/warm_gjk.hpp instead (contacts then agree with Bullet's to its
   // tolerance, not bit for bit). Set before the first pair is created; off by default.
   void set_warm_started_gjk(bool on) { warm_started_gjk_ = on; }
+  // A box face lying flat on a cylinder's or cone's side or end gets the corners of its contact patch besides
+  // GJK's one point (sim/flat_patch.hpp). Set before the first pair is created; off by default.
+  void set_flat_patches(bool on) { flat_patches_ = on; }
   // Pair tests answered by the warm-started GJK, those it handed to Bullet, and its support queries.
   long warm_answered() const { return warm_answered_; }
   long handed_to_bullet() const { return handed_to_bullet_; }
@@ -46,7 +50,7 @@ class SeparatedPairSkipping : public btCollisionAlgorithmCreateFunc {
  private:
   friend class SkippingConvexAlgorithm;
   btCollisionAlgorithmCreateFunc* convex_convex_;
-  bool warm_started_gjk_ = false;
+  bool warm_started_gjk_ = false, flat_patches_ = false;
   long calls_ = 0, skipped_ = 0, warm_answered_ = 0, handed_to_bullet_ = 0, gjk_iterations_ = 0;
 };
 

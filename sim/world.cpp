@@ -25,6 +25,7 @@ World::World(std::shared_ptr<const WorldModel> model, const WorldStart& start)
   s.layout = body_layout(m, start);
   const BodyLayout& layout = s.layout;
   s.skipping.set_warm_started_gjk(m.physics.warm_started_gjk);
+  s.skipping.set_flat_patches(m.physics.flat_contact_patches);
   skip_separated_convex_pairs(s.dispatcher, s.config, s.skipping);
   s.world = std::make_unique<btMultiBodyDynamicsWorld>(&s.dispatcher, &s.broadphase, &s.solver, &s.config);
   s.world->setGravity(btVector3(0, 0, -m.physics.gravity_mps2));

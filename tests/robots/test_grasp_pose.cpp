@@ -180,6 +180,8 @@ TEST(GraspPose, PalmSupportedPinchOnACylinderTouchesThePalm) {
   ASSERT_EQ(g.residuals.size(), 5u);
   EXPECT_EQ(g.residuals[3].part, HandPart::palm);
   EXPECT_LE(std::min(std::abs(g.residuals[3].distance_m), std::abs(g.residuals[4].distance_m)), 0.003);
+  // Both palm contacts lie on one line of the can's side: the palm lies flat along it, not tilted onto one end.
+  EXPECT_NEAR(g.residuals[3].distance_m, g.residuals[4].distance_m, 1e-4);
   EXPECT_GT(g.approach_W.x(), 0.9);  // the palm comes from the robot's side, along +x
 }
 

@@ -117,6 +117,43 @@ TEST(Fidelity, TorqueOnABoxOnTheTableIsHeldBelowItsFrictionCoupleAndTurnsItAbove
   EXPECT_GT(turned, 5.0);
 }
 
+// A can standing on the table rests on its rim (sim/flat_patch.hpp gives four points of it; GJK alone gives one
+// point a step, and the manifold gathers others only as the can rocks): a torque about its axis is held up to
+// mu m g r, r the rim's radius less the 1 mm collision margin that rounds its edge. 0.9x is held, 1.1x turns it.
+TEST(Fidelity, TorqueOnACanStandingOnTheTableIsHeldBelowItsRimsFrictionCoupleAndTurnsItAbove) {
+  auto robot = std::make_shared<RobotModel>(testing::make_test_hand());
+  const double radius = 0.034, mass = 0.35, mu = 0.5;
+  ObjectModel can;
+  can.name = "can";
+  can.primitive = Primitive::cylinder(radius, 0.102);
+  can.mass_kg = mass;
+  WorldModelOptions opt;
+  opt.base_mode = BaseMode::floating;
+  opt.object_friction = mu;
+  opt.table_friction = 1.0;
+  testing::place_on_test_table(opt, can);
+  const auto model = std::make_shared<const WorldModel>(make_world_model(robot, can, opt));
+  WorldStart start;
+  start.X_WB0 = model->X_WO0;
+  start.X_WB0.translation() += Eigen::Vector3d(0.4, 0, 0.3);
+  const double limit = mu * mass * model->physics.gravity_mps2 * (radius - 0.001);
+  auto turned_deg = [&](double fraction) {
+    World w(model, start);
+    w.set_robot_object_collision(false);
+    w.set_base_target(start.X_WB0);
+    for (int i = 0; i < 100; ++i) w.step();
+    const Eigen::Vector3d x0 = w.object_pose().linear().col(0);
+    w.set_object_load(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, fraction * limit));
+    for (int i = 0; i < 250; ++i) w.step();
+    const Eigen::Vector3d x1 = w.object_pose().linear().col(0);
+    return std::atan2(x0.cross(x1).norm(), x0.dot(x1)) * 180.0 / 3.141592653589793;
+  };
+  const double held = turned_deg(0.9), turned = turned_deg(1.1);
+  std::cout << "0.9x: " << held << " deg, 1.1x: " << turned << " deg\n";
+  EXPECT_LT(held, 0.5);
+  EXPECT_GT(turned, 5.0);
+}
+
 // The shake is specified by its peak accelerations; the palm's measured peaks are within 10% of them, and the
 // held pinch survives it.
 TEST(Fidelity, SmoothShakeReachesItsNominalPeakAccelerationsWithinTenPercent) {

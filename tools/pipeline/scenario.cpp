@@ -194,7 +194,8 @@ Scenario load_scenario(const std::string& path) {
   }
   if (const YAML::Node p = root["physics"]) {
     r.allow_keys(p, {"time_step", "solver_iterations", "gravity", "friction_anchors", "self_collision",
-                     "lock_spread_joints", "warm_started_gjk", "base_tracking_gain", "collider"},
+                     "lock_spread_joints", "warm_started_gjk", "flat_contact_patches", "base_tracking_gain",
+                     "collider"},
                  "physics");
     if (p["time_step"]) s.physics.time_step_s = r.positive(p["time_step"], "time_step");
     if (p["solver_iterations"])
@@ -204,6 +205,8 @@ Scenario load_scenario(const std::string& path) {
     if (p["self_collision"]) s.physics.self_collision = r.boolean(p["self_collision"], "self_collision");
     if (p["lock_spread_joints"]) s.physics.lock_spread_joints = r.boolean(p["lock_spread_joints"], "lock_spread_joints");
     if (p["warm_started_gjk"]) s.physics.warm_started_gjk = r.boolean(p["warm_started_gjk"], "warm_started_gjk");
+    if (p["flat_contact_patches"])
+      s.physics.flat_contact_patches = r.boolean(p["flat_contact_patches"], "flat_contact_patches");
     if (p["base_tracking_gain"]) {
       s.physics.base_tracking_gain = r.number(p["base_tracking_gain"], "base_tracking_gain");
       if (!(s.physics.base_tracking_gain > 0.0 && s.physics.base_tracking_gain <= 1.0))

@@ -37,7 +37,8 @@ json physics_json(const PhysicsSettings& p) {
           {"self_collision", p.self_collision},
           {"base_tracking_gain", p.base_tracking_gain},
           {"lock_spread_joints", p.lock_spread_joints},
-          {"warm_started_gjk", p.warm_started_gjk}};
+          {"warm_started_gjk", p.warm_started_gjk},
+          {"flat_contact_patches", p.flat_contact_patches}};
 }
 
 // pregrasp_backoff_m: the grasp pose solver's pre-grasp distance (a grasp's own may be shorter).
