@@ -201,8 +201,9 @@ class TrialRunner {
         world_.set_velocity_target(j, sign(j) * ts_.close_speed_rad_s * ratio, touch_effort(j));
       }
     }
-    // A closing joint stops once a link it moves touches the object: it becomes a spring pushing with the touch
-    // effort where it touched, so the finger presses but does not keep curling (which squeezes objects out).
+    // A closing joint stops once a link it moves touches the object: it becomes a spring pressing lightly
+    // (touch_hold_fraction) where it touched, so the finger neither keeps curling (which squeezes objects out) nor
+    // pushes the object across the table before the other fingers arrive.
     // A proximal link touching first stops only the joints up to it: the distal joint closes on until its own
     // link touches, as a hand wraps rather than levering the object on one edge.
     std::map<int, std::vector<int>> moved_bodies;  // closing joint -> bodies of its finger from its child on
@@ -225,7 +226,7 @@ class TrialRunner {
         const bool touch = std::any_of(bodies.begin(), bodies.end(), [&](int b) {
           return std::find(touching.begin(), touching.end(), b) != touching.end();
         });
-        if (touch) hold_spring(j, ts_.touch_effort_fraction / ts_.grip_effort_fraction);
+        if (touch) hold_spring(j, ts_.touch_hold_fraction / ts_.grip_effort_fraction);
       }
       bool still = true;
       for (int j = 0; j < static_cast<int>(robot_.joints.size()); ++j)

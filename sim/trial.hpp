@@ -71,6 +71,10 @@ struct TrialSettings {
   // Closing ends (after close_min_s) once every closing joint has been slower than this for close_still_s.
   double close_still_speed_rad_s = 0.02, close_still_s = 0.1;
   double touch_effort_fraction = 0.2;  // of each closing joint's effort limit, while closing until contact
+  // Of each closing joint's effort limit: how hard a finger that has touched presses until the grip. Held with
+  // the touch effort, the first finger to arrive pushed the object 3-7 mm before the others did (on the suite,
+  // seed 1: 50 of 66 trials within 5 mm of plan; with 0.02, 55).
+  double touch_hold_fraction = 0.02;
   double squeeze_rad = 0.1;         // gripping joints are springs: this far from their target they push with
                                     // their grip torque
   double grip_time_constant_s = 0.02;  // how fast a gripping joint follows its spring when nothing resists

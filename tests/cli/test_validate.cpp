@@ -106,6 +106,7 @@ TEST(Validate, BadPhysicsAndGripSettingsNameTheKey) {
       {"physics: {base_tracking_gain: 2.0}", "base_tracking_gain"},
       {"physics: {lock_spread_joints: maybe}", "lock_spread_joints"},
       {"test: {touch_effort_fraction: -0.1}", "touch_effort_fraction"},
+      {"test: {touch_hold_fraction: 0}", "touch_hold_fraction"},
       {"test: {squeeze: 0}", "squeeze"},
       {"test: {balanced_grip: 3}", "balanced_grip"}};
   for (const auto& [line, key] : cases) {

@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -127,6 +128,35 @@ TEST(ValidateFidelity, SpringGripGivesEachFingerItsTargetOnTheCansSphericalGrasp
   }
   EXPECT_GE(checked, 4);
   EXPECT_EQ(summary["execution"]["grips_within_tolerance"], checked);
+}
+
+// The thumb-supported pinch on the can: the thumb, pressing on a side of its own, touches before F1 and F2 (which
+// face each other across the can). Pressing lightly once touched, it waits for them and the can stays where it
+// stood: every grip ends with the can within 2 mm of where the plan had it (0.3-0.8 mm measured). Pressing on with
+// the closing effort (touch_hold_fraction = touch_effort_fraction), the thumb pushed it 4.6-8.3 mm before the
+// others arrived.
+TEST(ValidateFidelity, TheFingerThatTouchesFirstDoesNotPushTheCanBeforeTheOthersArrive) {
+  const std::filesystem::path root = scratch("touch");
+  std::filesystem::create_directories(root);
+  auto offsets_mm = [&](const std::string& hold) {
+    const std::string name = "scenario" + hold + ".yaml";
+    std::ofstream(root / name) << "object: " << GRASPSIM_SOURCE_DIR << "/objects/examples/can.yaml\nmode: arm\n"
+                               << "types: [thumb_supported_pinch]\ngrasps: 6\nrejected_fraction: 0\nseed: 1\n"
+                               << "test: {gravity_test: false, torque_test: false, shake_test: false, hold: 0.2, "
+                               << "touch_hold_fraction: " << hold << "}\n";
+    json summary;
+    std::vector<double> out;
+    for (const json& r : validate_records((root / name).string(), root / ("out" + hold), summary))
+      if (r["outcome"] != "beyond_hand_strength")
+        out.push_back(1000.0 * r["observed"]["execution"]["object_offset_m"].get<double>());
+    return out;
+  };
+  const std::vector<double> light = offsets_mm("0.02"), firm = offsets_mm("0.2");
+  ASSERT_GE(light.size(), 2u);
+  double firmest = 0.0;
+  for (double mm : light) EXPECT_LT(mm, 2.0);
+  for (double mm : firm) firmest = std::max(firmest, mm);
+  EXPECT_GT(firmest, 4.0);
 }
 
 // Fixed pinches on the light box, simulated: the balanced one holds through every phase, the crisscrossed one

@@ -82,6 +82,7 @@ TEST(Scenario, EveryKeyIsRead) {
       "test:\n"
       "  grip_effort_fraction: 0.4\n"
       "  touch_effort_fraction: 0.3\n"
+      "  touch_hold_fraction: 0.04\n"
       "  balanced_grip: false\n"
       "  squeeze: 0.2\n"
       "  lift: 0.1\n"
@@ -125,6 +126,7 @@ TEST(Scenario, EveryKeyIsRead) {
   const TrialSettings& t = s.trial;
   EXPECT_EQ(t.grip_effort_fraction, 0.4);
   EXPECT_EQ(t.touch_effort_fraction, 0.3);
+  EXPECT_EQ(t.touch_hold_fraction, 0.04);
   EXPECT_FALSE(t.balanced_grip);
   EXPECT_EQ(t.squeeze_rad, 0.2);
   EXPECT_EQ(t.lift_m, 0.1);
