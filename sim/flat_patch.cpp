@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace graspsim::world_detail {
 
@@ -96,7 +97,7 @@ std::vector<PatchPoint> flat_patch(const btBoxShape& box, const btTransform& X_W
       support_W(round, X_W_round, d_W.rotate(U_W, -kFeatureTilt_rad)),
       support_W(round, X_W_round, d_W.rotate(V_W, kFeatureTilt_rad)),
       support_W(round, X_W_round, d_W.rotate(V_W, -kFeatureTilt_rad))};
-  double nearest = support[0].dot(N_W) - c_W.dot(N_W);
+  double nearest = std::numeric_limits<double>::infinity();
   for (const btVector3& q : support) nearest = std::min(nearest, (q - c_W).dot(N_W));
   std::vector<FacePoint> feature;
   for (const btVector3& q : support) {

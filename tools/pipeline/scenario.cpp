@@ -227,8 +227,8 @@ Scenario load_scenario(const std::string& path) {
   if (const YAML::Node t = root["test"]) {
     TrialSettings& ts = s.trial;
     r.allow_keys(t, {"grip_effort_fraction", "touch_effort_fraction", "touch_hold_fraction", "balanced_grip", "squeeze",
-                     "lift", "hold", "gravity_test", "gravity_phase", "shake_test", "shake", "drop", "approach", "home_to_pregrasp",
-                     "close_speed", "settle", "physics_failure", "torque_test", "torque_lever", "probe_phase",
+                     "lift", "hold", "gravity_test", "gravity_phase", "shake_test", "shake", "drop", "approach",
+                     "home_to_pregrasp", "close_speed", "settle", "physics_failure", "torque_test", "torque_lever", "probe_phase",
                      "breakaway_test", "grip"},
                  "test");
     if (t["grip_effort_fraction"]) ts.grip_effort_fraction = r.positive(t["grip_effort_fraction"], "grip_effort_fraction");

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -68,9 +69,10 @@ void trace_if_asked(std::size_t i, const TrialGrasp& grasp, TrialSettings& trial
     for (const World::ContactPair& p : w.contact_pairs())
       pairs += " [" + p.a + "|" + p.b + " " + std::to_string(p.points) + " " + std::to_string(p.penetration_m * 1000) + "mm]";
     const Eigen::Vector3d p_PO = X.inverse() * w.object_pose().translation();
-    const double turn_deg = Eigen::AngleAxisd(X_cmd.linear().transpose() * X.linear()).angle() * 180.0 / 3.141592653589793;
-    std::fprintf(stderr, "t=%.2f %s palm err %.1f mm %.2f deg obj z %.3f, in the palm frame [%.1f %.1f %.1f] mm%s\n", w.time(),
-                 phase.c_str(), (X.translation() - X_cmd.translation()).norm() * 1000, turn_deg, w.object_pose().translation().z(),
+    const double turn_deg = Eigen::AngleAxisd(X_cmd.linear().transpose() * X.linear()).angle() * 180.0 / std::numbers::pi;
+    std::fprintf(stderr, "t=%.2f %s palm err %.1f mm %.2f deg obj z %.3f, in the palm frame [%.1f %.1f %.1f] mm%s\n",
+                 w.time(), phase.c_str(), (X.translation() - X_cmd.translation()).norm() * 1000, turn_deg,
+                 w.object_pose().translation().z(),
                  p_PO.x() * 1000, p_PO.y() * 1000, p_PO.z() * 1000, pairs.c_str());
   };
 }
