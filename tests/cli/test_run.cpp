@@ -91,26 +91,38 @@ TEST_F(Run, RecordsOneLinePerTrialInCanonicalOrderWithoutWallTimes) {
 
 // The summary is built from the records read back: each scenario's execution figures count its records'.
 TEST_F(Run, EachScenariosExecutionFiguresCountItsRecords) {
-  std::map<std::string, std::array<int, 4>> counted;  // trials measured, contacts within, grips with targets, within
+  // trials measured, contacts within, grips with targets, within, unplanned links over the limit, inside at the
+  // plan, both
+  std::map<std::string, std::array<int, 7>> counted;
   for (const std::string& line : lines_of(read_file(reference_ / "results.jsonl"))) {
     const json r = json::parse(line);
     const json& e = r["observed"]["execution"];
     if (!e.is_object()) continue;
-    std::array<int, 4>& c = counted[r["scenario"].get<std::string>()];
+    std::array<int, 7>& c = counted[r["scenario"].get<std::string>()];
     ++c[0];
     c[1] += e["contacts_within_tolerance"].get<bool>();
     c[2] += !e["grip_delivered_ratio"].empty();
     c[3] += e["grip_within_tolerance"].get<bool>();
+    const bool over = e["unplanned_force_share"].get<double>() >= 0.2;
+    const json& clearance = r["predicted"]["unplanned_clearance_m"];  // null: nothing measurable, +inf
+    const bool inside = clearance.is_number() && clearance.get<double>() < 0.0;
+    c[4] += over;
+    c[5] += inside;
+    c[6] += over && inside;
   }
   const json summary = json::parse(read_file(reference_ / "summary.json"));
   int measured = 0;
   for (const json& scenario : summary["scenarios"]) {
     const json& e = scenario["summary"]["execution"];
-    const std::array<int, 4> c = counted[scenario["scenario"].get<std::string>()];
+    const std::array<int, 7> c = counted[scenario["scenario"].get<std::string>()];
     EXPECT_EQ(e["trials"], c[0]) << scenario["scenario"];
     EXPECT_EQ(e["contacts_within_tolerance"], c[1]);
     EXPECT_EQ(e["grips_with_targets"], c[2]);
     EXPECT_EQ(e["grips_within_tolerance"], c[3]);
+    EXPECT_EQ(e["unplanned_force_share_limit"], 0.2);
+    EXPECT_EQ(e["unplanned_over_limit"], c[4]);
+    EXPECT_EQ(e["unplanned_inside_at_plan"], c[5]);
+    EXPECT_EQ(e["unplanned_over_limit_inside_at_plan"], c[6]);
     if (c[0] > 0) {
       EXPECT_TRUE(e["median_unplanned_force_share"].is_number());
     }

@@ -23,10 +23,12 @@ namespace {
 using graspsim::test::read_file;
 using nlohmann::json;
 
-std::vector<json> validate_records(const std::string& scenario, const std::filesystem::path& dir, json& summary) {
+std::vector<json> validate_records(const std::string& scenario, const std::filesystem::path& dir, json& summary,
+                                   std::string* printed = nullptr) {
   std::filesystem::remove_all(dir);
   const auto r = graspsim::test::run_graspsim("validate " + scenario + " --jobs 2 --out " + dir.string(), dir.parent_path());
   EXPECT_EQ(r.status, 0) << r.err;
+  if (printed) *printed = r.out;
   std::vector<json> records;
   std::istringstream lines(read_file(dir / "results.jsonl"));
   for (std::string line; std::getline(lines, line);) records.push_back(json::parse(line));
@@ -145,10 +147,19 @@ TEST(ValidateFidelity, TheFingerThatTouchesFirstDoesNotPushTheCanBeforeTheOthers
                                << "test: {gravity_test: false, torque_test: false, shake_test: false, hold: 0.2, "
                                << "touch_hold_fraction: " << hold << "}\n";
     json summary;
+    std::string printed;
     std::vector<double> out;
-    for (const json& r : validate_records((root / name).string(), root / ("out" + hold), summary))
-      if (r["outcome"] != "beyond_hand_strength")
-        out.push_back(1000.0 * r["observed"]["execution"]["object_offset_m"].get<double>());
+    int within = 0;
+    for (const json& r : validate_records((root / name).string(), root / ("out" + hold), summary, &printed)) {
+      if (r["outcome"] == "beyond_hand_strength") continue;
+      out.push_back(1000.0 * r["observed"]["execution"]["object_offset_m"].get<double>());
+      within += r["observed"]["execution"]["contacts_within_tolerance"].get<bool>();
+    }
+    // The printed summary says how well the grasps were made.
+    EXPECT_NE(printed.find("  execution: contacts within 5 mm of plan in " + std::to_string(within) + "/" +
+                           std::to_string(out.size()) + "; links that plan no contact carry 20% or more"),
+              std::string::npos)
+        << printed;
     return out;
   };
   const std::vector<double> light = offsets_mm("0.02"), firm = offsets_mm("0.2");

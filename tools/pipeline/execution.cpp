@@ -134,4 +134,26 @@ ExecutionReport execution_report(const TrialJob& job, const TrialResult& result,
   return out;
 }
 
+ExecutionFigures execution_figures(std::span<const ExecutionReport> execution, std::span<const TrialJob> trials) {
+  ExecutionFigures f;
+  for (std::size_t i = 0; i < execution.size(); ++i) {
+    const ExecutionReport& e = execution[i];
+    if (!e.measured) continue;
+    ++f.trials;
+    f.contacts_within_tolerance += e.contacts_within_tolerance;
+    f.unplanned_force_shares.push_back(e.unplanned_force_share);
+    const bool over = e.unplanned_force_share >= kUnplannedForceShareLimit;
+    const bool inside = i < trials.size() && trials[i].pose.unplanned_clearance_m < 0.0;
+    f.unplanned_over_limit += over;
+    f.unplanned_inside_at_plan += inside;
+    f.unplanned_over_limit_inside_at_plan += over && inside;
+    if (!e.grip_delivered_ratio.empty()) {
+      ++f.grips_with_targets;
+      f.grips_within_tolerance += e.grip_within_tolerance;
+      f.min_grip_delivered_ratios.push_back(e.min_grip_delivered_ratio);
+    }
+  }
+  return f;
+}
+
 }  // namespace graspsim::pipeline

@@ -22,6 +22,8 @@ namespace graspsim::pipeline {
 
 // A planned contact is reached when its finger made a contact (the palm: its patch) within this distance of it.
 inline constexpr double kReachedDistance_m = 0.005;
+// Links that plan no contact carry no more than this share of the normal force in a grasp made as planned.
+inline constexpr double kUnplannedForceShareLimit = 0.2;
 // A finger's target below this share of the grip's largest finger target is none (its delivered ratio is not
 // reported).
 inline constexpr double kNegligibleTargetShare = 0.01;
@@ -51,5 +53,21 @@ struct ExecutionReport {
 
 ExecutionReport execution_report(const TrialJob& job, const TrialResult& result, const RobotDescription& robot,
                                  const WorldModel& world, int cone_edges = 8);
+
+// Execution fidelity over a run's trials that gripped (ExecutionReport::measured).
+struct ExecutionFigures {
+  int trials = 0;
+  int contacts_within_tolerance = 0;
+  int grips_with_targets = 0, grips_within_tolerance = 0;
+  // Links that plan no contact: trials where they carry kUnplannedForceShareLimit of the normal force or more;
+  // trials whose solved pose already put one inside the object (the pose solver's flag,
+  // GraspPose::unplanned_clearance_m < 0); trials that are both.
+  int unplanned_over_limit = 0, unplanned_inside_at_plan = 0, unplanned_over_limit_inside_at_plan = 0;
+  std::vector<double> unplanned_force_shares;     // per trial, in trial order
+  std::vector<double> min_grip_delivered_ratios;  // per trial with targets
+};
+
+// `execution` and `trials` index alike (trial order).
+ExecutionFigures execution_figures(std::span<const ExecutionReport> execution, std::span<const TrialJob> trials);
 
 }  // namespace graspsim::pipeline

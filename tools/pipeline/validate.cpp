@@ -254,6 +254,15 @@ std::string validate_summary_text(const ValidateRun& run) {
     << " compared, " << s.beyond_hand_strength << " beyond the hand's strength, " << s.physics_failures
     << " physics failures\n";
   o << "  agreement: " << agreement_line(s.agreement) << "\n";
+  const ExecutionFigures x = execution_figures(run.execution, run.plan.trials);
+  if (x.trials > 0) {
+    o << "  execution: contacts within " << std::lround(kReachedDistance_m * 1000) << " mm of plan in "
+      << x.contacts_within_tolerance << "/" << x.trials << "; links that plan no contact carry "
+      << std::lround(kUnplannedForceShareLimit * 100) << "% or more of the normal force in " << x.unplanned_over_limit
+      << " (" << x.unplanned_over_limit_inside_at_plan << " of them already inside the object at the planned pose, of "
+      << x.unplanned_inside_at_plan << " such poses); every finger within " << std::lround(kGripForceTolerance * 100)
+      << "% of its target in " << x.grips_within_tolerance << "/" << x.grips_with_targets << "\n";
+  }
   // Every type that was planned for physics: its agreement, or that none of its trials reached physics.
   std::set<GraspType> types;
   for (const auto& [type, a] : s.agreement_by_type) types.insert(type);

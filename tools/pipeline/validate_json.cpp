@@ -309,34 +309,30 @@ json summary_json(const ValidateRun& run, double wall_s) {
   json by_phase = json::object();
   for (const auto& [phase, a] : stats.force_limited_by_phase) by_phase[phase] = agreement_json(a);
   // Execution fidelity over the trials that gripped, and the breakaway loads against their predictions.
-  int gripped = 0, within = 0, with_targets = 0, grips_within = 0;
-  std::vector<double> unplanned_shares, breakaway_ratios, delivered;
+  const ExecutionFigures x = execution_figures(run.execution, plan.trials);
+  std::vector<double> breakaway_ratios;
   for (std::size_t i = 0; i < run.execution.size(); ++i) {
-    const ExecutionReport& e = run.execution[i];
-    if (!e.measured) continue;
-    ++gripped;
-    within += e.contacts_within_tolerance;
-    unplanned_shares.push_back(e.unplanned_force_share);
-    if (!e.grip_delivered_ratio.empty()) {
-      ++with_targets;
-      grips_within += e.grip_within_tolerance;
-      delivered.push_back(e.min_grip_delivered_ratio);
-    }
+    if (!run.execution[i].measured) continue;
     for (const BreakawayProbe& b : run.runs[i].result.breakaway) {
       const double predicted = breakaway_prediction(plan.trials[i], b);
       if (b.gave_way && predicted > 0.0 && std::isfinite(predicted)) breakaway_ratios.push_back(b.breakaway_weights / predicted);
     }
   }
   json execution = {
-      {"trials", gripped},
-      {"contacts_within_tolerance", within},
-      {"contacts_within_tolerance_rate", gripped ? json(double(within) / gripped) : json(nullptr)},
+      {"trials", x.trials},
+      {"contacts_within_tolerance", x.contacts_within_tolerance},
+      {"contacts_within_tolerance_rate",
+       x.trials ? json(double(x.contacts_within_tolerance) / x.trials) : json(nullptr)},
       {"tolerance_m", kReachedDistance_m},
-      {"median_unplanned_force_share", number_or_null(median(unplanned_shares))},
-      {"grips_with_targets", with_targets},
-      {"grips_within_tolerance", grips_within},
+      {"median_unplanned_force_share", number_or_null(median(x.unplanned_force_shares))},
+      {"unplanned_force_share_limit", kUnplannedForceShareLimit},
+      {"unplanned_over_limit", x.unplanned_over_limit},
+      {"unplanned_inside_at_plan", x.unplanned_inside_at_plan},
+      {"unplanned_over_limit_inside_at_plan", x.unplanned_over_limit_inside_at_plan},
+      {"grips_with_targets", x.grips_with_targets},
+      {"grips_within_tolerance", x.grips_within_tolerance},
       {"grip_tolerance", kGripForceTolerance},
-      {"median_min_grip_delivered_ratio", number_or_null(median(delivered))},
+      {"median_min_grip_delivered_ratio", number_or_null(median(x.min_grip_delivered_ratios))},
       {"breakaway_probes", breakaway_ratios.size()},
       {"median_breakaway_to_predicted", number_or_null(median(breakaway_ratios))}};
   json j_success = bins_json(stats.by_J);
