@@ -133,10 +133,10 @@ TEST(ValidateFidelity, SpringGripGivesEachFingerItsTargetOnTheCansSphericalGrasp
 }
 
 // The thumb-supported pinch on the can: the thumb, pressing on a side of its own, touches before F1 and F2 (which
-// face each other across the can). Pressing lightly once touched, it waits for them and the can stays where it
-// stood: every grip ends with the can within 2 mm of where the plan had it (0.3-0.8 mm measured). Pressing on with
-// the closing effort (touch_hold_fraction = touch_effort_fraction), the thumb pushed it 4.6-8.3 mm before the
-// others arrived.
+// face each other across the can). Pressing lightly once touched (touch_hold_fraction, 0.1 of its effort), it
+// waits for them and the can stays nearly where it stood: every grip ends with the can within 3 mm of where the
+// plan had it (1.7-2.0 mm measured; 0.3-0.8 at 0.02). Pressing on with the closing effort (0.2, as
+// touch_effort_fraction), the thumb pushed it 4.6-8.3 mm before the others arrived.
 TEST(ValidateFidelity, TheFingerThatTouchesFirstDoesNotPushTheCanBeforeTheOthersArrive) {
   const std::filesystem::path root = scratch("touch");
   std::filesystem::create_directories(root);
@@ -144,8 +144,8 @@ TEST(ValidateFidelity, TheFingerThatTouchesFirstDoesNotPushTheCanBeforeTheOthers
     const std::string name = "scenario" + hold + ".yaml";
     std::ofstream(root / name) << "object: " << GRASPSIM_SOURCE_DIR << "/objects/examples/can.yaml\nmode: arm\n"
                                << "types: [thumb_supported_pinch]\ngrasps: 6\nrejected_fraction: 0\nseed: 1\n"
-                               << "test: {gravity_test: false, torque_test: false, shake_test: false, hold: 0.2, "
-                               << "touch_hold_fraction: " << hold << "}\n";
+                               << "test: {gravity_test: false, torque_test: false, shake_test: false, hold: 0.2"
+                               << (hold.empty() ? "" : ", touch_hold_fraction: " + hold) << "}\n";
     json summary;
     std::string printed;
     std::vector<double> out;
@@ -162,10 +162,10 @@ TEST(ValidateFidelity, TheFingerThatTouchesFirstDoesNotPushTheCanBeforeTheOthers
         << printed;
     return out;
   };
-  const std::vector<double> light = offsets_mm("0.02"), firm = offsets_mm("0.2");
+  const std::vector<double> light = offsets_mm(""), firm = offsets_mm("0.2");
   ASSERT_GE(light.size(), 2u);
   double firmest = 0.0;
-  for (double mm : light) EXPECT_LT(mm, 2.0);
+  for (double mm : light) EXPECT_LT(mm, 3.0);
   for (double mm : firm) firmest = std::max(firmest, mm);
   EXPECT_GT(firmest, 4.0);
 }

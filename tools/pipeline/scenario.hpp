@@ -32,7 +32,7 @@
 //             lock_spread_joints: true, warm_started_gjk: true, flat_contact_patches: true, base_tracking_gain: 0.5,
 //             collider: {max_hull_vertices: 64, max_hulls: 8, decomposition_triangles: 400, concavity: 100}}
 //   test:                         # trial parameters (sim/trial.hpp TrialSettings), all optional
-//     touch_effort_fraction: 0.2  # closing until contact; touch_hold_fraction: 0.02 (pressing once touched)
+//     touch_effort_fraction: 0.2  # closing until contact; touch_hold_fraction: 0.1 (pressing once touched)
 //     grip_effort_fraction: 0.5   # gripping (the most loaded joint); balanced_grip: true; squeeze: 0.1 (rad)
 //     lift: 0.15                  # m
 //     hold: 2.0                   # s

@@ -1,2 +1,2 @@
-graspsim_add_benchmark(bench_sim_trial SOURCES bench_trial.cpp LIBS graspsim_sim graspsim_robots graspsim_objects)
+graspsim_add_benchmark(bench_sim_trial SOURCES bench_trial.cpp LIBS graspsim_pipeline graspsim_sim graspsim_robots graspsim_objects)
 graspsim_add_benchmark(bench_sim_collider SOURCES bench_collider.cpp LIBS graspsim_sim graspsim_objects)

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "objects/object_model.hpp"
+#include "pipeline/grip_plan.hpp"
 #include "robots/grasp_pose.hpp"
 #include "robots/hand_description.hpp"
 #include "robots/kinematics.hpp"
@@ -39,7 +40,9 @@ struct Setup {
 const char* kScannedCan = GRASPSIM_TESTDATA_DIR "/objects/ycb/005_tomato_soup_can/google_16k/textured.obj";
 
 // `warm_started_gjk` off: every convex pair test is Bullet's own GJK (the physics setting's reference).
-Setup make_setup(bool floating, bool scanned = false, bool warm_started_gjk = true) {
+// `targets`: the grip `validate` runs, springs preloaded to the planned contacts' targets (pipeline/grip_plan.hpp),
+// instead of the balanced spring grip without targets.
+Setup make_setup(bool floating, bool scanned = false, bool warm_started_gjk = true, bool targets = false) {
   Setup s;
   s.desc = load_robot_description(std::string(GRASPSIM_SOURCE_DIR) + "/robots/graspsim_arm_hand/graspsim_arm_hand.yaml");
   if (scanned) {
@@ -105,6 +108,15 @@ Setup make_setup(bool floating, bool scanned = false, bool warm_started_gjk = tr
       g.q_arm_pregrasp[i] = pose.q_pre_grasp[qi];
     }
   }
+  if (targets) {
+    const pipeline::GripPolicy policy;
+    const pipeline::GripPrediction grip =
+        pipeline::predict_grip(contacts, pose, s.desc, X_WO, model->X_OC.translation(), model->object_mass,
+                               model->physics.gravity_mps2, model->joint_effort, policy);
+    g.grip_normal_force_n = grip.finger_normal_force_n;
+    g.grip_control = GripControl::spring;
+    g.torque_lever_m = pipeline::torque_lever(contacts, model->X_OC.translation(), policy);
+  }
   s.model = model;
   return s;
 }
@@ -152,6 +164,17 @@ void BM_TrialHandOnlyWithBulletsGjk(benchmark::State& state) {
   run_setup(state, s);
 }
 BENCHMARK(BM_TrialHandOnlyWithBulletsGjk)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
+// The same trials gripped as `validate` grips them: to the planned contacts' targets.
+void BM_TrialWithArmGrippingToTargets(benchmark::State& state) {
+  static const Setup s = make_setup(false, false, true, true);
+  run_setup(state, s);
+}
+BENCHMARK(BM_TrialWithArmGrippingToTargets)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
+void BM_TrialHandOnlyGrippingToTargets(benchmark::State& state) {
+  static const Setup s = make_setup(true, false, true, true);
+  run_setup(state, s);
+}
+BENCHMARK(BM_TrialHandOnlyGrippingToTargets)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
 
 // Four hand-only trials on 1 thread, then on 2 (separate worlds sharing the read-only model).
 void BM_TrialsOnTwoThreads(benchmark::State& state) {
