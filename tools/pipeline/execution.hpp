@@ -22,7 +22,7 @@ namespace graspsim::pipeline {
 
 // A planned contact is reached when its finger made a contact (the palm: its patch) within this distance of it.
 inline constexpr double kReachedDistance_m = 0.005;
-// Links that plan no contact carry no more than this share of the normal force in a grasp made as planned.
+// In a grasp made as planned, links that plan no contact carry less than this share of the normal force.
 inline constexpr double kUnplannedForceShareLimit = 0.2;
 // A finger's target below this share of the grip's largest finger target is none (its delivered ratio is not
 // reported).
@@ -63,7 +63,7 @@ struct ExecutionFigures {
   // trials whose solved pose already put one inside the object (the pose solver's flag,
   // GraspPose::unplanned_clearance_m < 0); trials that are both.
   int unplanned_over_limit = 0, unplanned_inside_at_plan = 0, unplanned_over_limit_inside_at_plan = 0;
-  std::vector<double> unplanned_force_shares;     // per trial, in trial order
+  std::vector<double> unplanned_force_shares;     // per trial that gripped, in trial order
   std::vector<double> min_grip_delivered_ratios;  // per trial with targets
 };
 
