@@ -62,6 +62,11 @@ std::vector<FacePoint> clip(const std::vector<FacePoint>& polygon, bool along_x,
   return out;
 }
 
+template <typename Points, typename Position>
+bool near_any(const Points& points, const btVector3& p, Position position) {
+  return std::any_of(points.begin(), points.end(), [&](const auto& q) { return (position(q) - p).length() < kSamePoint_m; });
+}
+
 btVector3 support_W(const btConvexShape& shape, const btTransform& X_WS, const btVector3& direction_W) {
   return X_WS * shape.localGetSupportingVertex(direction_W * X_WS.getBasis());
 }
@@ -103,9 +108,8 @@ std::vector<PatchPoint> flat_patch(const btBoxShape& box, const btTransform& X_W
   for (const btVector3& q : support) {
     const double distance = (q - c_W).dot(N_W);
     if (distance > nearest + flat_tolerance_m || distance > max_distance_m) continue;
-    const bool known = std::any_of(feature.begin(), feature.end(),
-                                   [&](const FacePoint& f) { return (f.p_W - q).length() < kSamePoint_m; });
-    if (!known) feature.push_back({q, (q - c_W).dot(U_W), (q - c_W).dot(V_W)});
+    if (!near_any(feature, q, [](const FacePoint& f) { return f.p_W; }))
+      feature.push_back({q, (q - c_W).dot(U_W), (q - c_W).dot(V_W)});
   }
   if (feature.size() < 2) return {};
 
@@ -116,9 +120,8 @@ std::vector<PatchPoint> flat_patch(const btBoxShape& box, const btTransform& X_W
   patch = clip(patch, false, -1.0, half[b]);
   std::vector<PatchPoint> out;
   for (const FacePoint& f : patch) {
-    const bool known = std::any_of(out.begin(), out.end(),
-                                   [&](const PatchPoint& p) { return (p.on_round_W - f.p_W).length() < kSamePoint_m; });
-    if (!known) out.push_back({f.p_W, (f.p_W - c_W).dot(N_W)});
+    if (!near_any(out, f.p_W, [](const PatchPoint& p) { return p.on_round_W; }))
+      out.push_back({f.p_W, (f.p_W - c_W).dot(N_W)});
   }
   if (out.size() < 2) return {};
   return out;
