@@ -17,6 +17,7 @@ add_library(graspsim_planner
   # taxonomy, preformed grasps and the planning loop (paper section 3)
   taxonomy.cpp
   preformed_grasp.cpp
+  edge_reach.cpp
   planning.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/taxonomy_default.cpp
 )

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "objects/error.hpp"
+#include "planner/edge_reach.hpp"
 
 namespace graspsim {
 namespace {
@@ -163,6 +164,13 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
   const QualityOptions fast{.compute_epsilon = false};
   const QualityOptions full{.compute_epsilon = options.compute_epsilon};
 
+  // Hands from the top reach only so far below the real top edge (planner/edge_reach.hpp).
+  const double rim = rim_depth(object, vp, options.hand);
+  const auto from_top = [](GraspType type) { return type != GraspType::palm_supported_pinch; };
+  const auto contacts_out_of_reach = [&](GraspType type, std::span<const Contact> contacts) {
+    return from_top(type) ? beyond_edge_reach(object, vp, contacts, options.hand) : std::string();
+  };
+
   int accepted_total = 0;
   const auto done = [&] {
     return accepted_total >= options.grasps && result.rejected_not_force_closure >= options.rejected_wanted;
@@ -171,7 +179,7 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
     if (done()) break;  // later types are not needed (paper step 6)
     TypeReport& report = result.reports.emplace_back();
     report.type = type;
-    const PreformedGrasp pattern = make_preformed_grasp(type, vp, options.hand);
+    const PreformedGrasp pattern = make_preformed_grasp(type, vp, options.hand, from_top(type) ? rim : 0.0);
     if (!pattern.fits()) {
       report.skipped = pattern.unfit_reason;
       continue;
@@ -191,6 +199,8 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
       std::optional<std::vector<Contact>> contacts;
       if (prints.valid()) {
         contacts = shoot_finger_prints(object, vp, prints.prints, options.rays, contact_template, &why);
+        if (contacts) why = contacts_out_of_reach(type, *contacts);
+        if (!why.empty()) contacts.reset();
       } else {
         why = prints.invalid_reason;
       }
@@ -234,7 +244,7 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
   }
   if (options.probe_rejected && result.rejected_not_force_closure < options.rejected_wanted) {
     for (GraspType type : result.types) {
-      const PreformedGrasp pattern = make_preformed_grasp(type, vp, options.hand);
+      const PreformedGrasp pattern = make_preformed_grasp(type, vp, options.hand, from_top(type) ? rim : 0.0);
       if (!pattern.fits()) continue;
       for (int trial = 0; trial < options.trials && result.rejected_not_force_closure < options.rejected_wanted &&
                           static_cast<int>(result.rejected.size()) < options.max_rejected;
@@ -249,7 +259,7 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
         if (!prints.valid() || !displace_print(prints.prints, vp, part, turn)) continue;
         std::optional<std::vector<Contact>> contacts =
             shoot_finger_prints(object, vp, prints.prints, options.rays, contact_template, nullptr);
-        if (!contacts) continue;
+        if (!contacts || !contacts_out_of_reach(type, *contacts).empty()) continue;
         const Quality quality = evaluate_quality(*contacts, result.settings, fast);
         if (quality.force_closure) continue;
         ++result.probes;

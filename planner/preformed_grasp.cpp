@@ -75,11 +75,21 @@ std::string wider_than_aperture(const Primitive& p, const DepthRange& d, const H
   return "narrowest width " + metres(width) + " exceeds the hand's aperture " + metres(hand.max_aperture);
 }
 
-DepthRange top_approach_depths(const Primitive& p, const HandGeometry& hand, double min_room) {
+DepthRange top_approach_depths(const PreformedGrasp& g, double min_room) {
+  const Primitive& p = g.primitive;
+  const HandGeometry& hand = g.hand;
   const double H = 2 * top_z(p);
   DepthRange r{0.15 * H, std::min(0.85 * H, hand.finger_length)};
   if (p.kind == PrimitiveKind::sphere) r = {0.5 * p.radius, std::min(1.5 * p.radius, hand.finger_length)};
   if (p.kind == PrimitiveKind::cone) r.lo = std::max(r.lo, p.height * min_room / p.radius);
+  // A box's or a cylinder's top edge, every face past the straight fingers: the fingertips reach edge_reach below
+  // the rim; on a tall object the prints start within half of that below it.
+  const bool flat_top = p.kind == PrimitiveKind::box || p.kind == PrimitiveKind::cylinder;
+  const double below_rim = g.rim_depth + hand.edge_reach;
+  if (flat_top && room_min(p, 0.0) > hand.straight_half_width && below_rim < r.hi) {
+    r.hi = below_rim;
+    r.lo = std::min(r.lo, g.rim_depth + 0.5 * hand.edge_reach);
+  }
   return r;
 }
 
@@ -93,7 +103,7 @@ void make_pinch(PreformedGrasp& g) {
   const HandGeometry& hand = g.hand;
   const double tip = hand.fingertip_width;
   // Two fingers side by side need a lateral half-room of tip / 2 / kMaxOffsetFraction.
-  const DepthRange d = top_approach_depths(p, hand, tip / 2 / kMaxOffsetFraction);
+  const DepthRange d = top_approach_depths(g, tip / 2 / kMaxOffsetFraction);
   if (d.lo > d.hi) {
     g.unfit_reason = "no depth between " + metres(d.lo) + " and " + metres(d.hi) +
                      " from the top leaves room for the fingers within their reach";
@@ -114,7 +124,7 @@ void make_spherical(PreformedGrasp& g) {
   const Primitive& p = g.primitive;
   const HandGeometry& hand = g.hand;
   const double r_min = hand.fingertip_width / std::sqrt(3.0);  // three fingertips 120 deg apart, tip widths apart
-  DepthRange d = top_approach_depths(p, hand, r_min);
+  DepthRange d = top_approach_depths(g, r_min);
   if (p.kind == PrimitiveKind::cone) d.hi = std::min(d.hi, p.height * (hand.max_aperture / 2) / p.radius);
   if (d.lo > d.hi) {
     g.unfit_reason = "no depth between " + metres(d.lo) + " and " + metres(d.hi) +
@@ -138,7 +148,7 @@ void make_thumb_supported(PreformedGrasp& g) {
   const Primitive& p = g.primitive;
   const HandGeometry& hand = g.hand;
   const double r_min = hand.fingertip_width / std::sqrt(3.0);
-  const DepthRange d = top_approach_depths(p, hand, r_min);
+  const DepthRange d = top_approach_depths(g, r_min);
   if (d.lo > d.hi) {
     g.unfit_reason = "no depth between " + metres(d.lo) + " and " + metres(d.hi) +
                      " from the top leaves room for three fingers within their reach";
@@ -305,11 +315,13 @@ class Layout {
 
 }  // namespace
 
-PreformedGrasp make_preformed_grasp(GraspType type, const Primitive& virtual_primitive, const HandGeometry& hand) {
+PreformedGrasp make_preformed_grasp(GraspType type, const Primitive& virtual_primitive, const HandGeometry& hand,
+                                    double rim_depth) {
   PreformedGrasp g;
   g.type = type;
   g.primitive = virtual_primitive;
   g.hand = hand;
+  g.rim_depth = rim_depth;
   switch (type) {
     case GraspType::pinch: make_pinch(g); break;
     case GraspType::spherical: make_spherical(g); break;

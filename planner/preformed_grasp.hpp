@@ -34,11 +34,15 @@
 //   Cone {angle, depth, spacing, thumb_offset} (paper section 3.1 and Fig. 4(d)): the palm against the slanted
 //   side in u; F1, F2 = side prints in -u at the depth, side by side (lateral +-spacing/2); the thumb on the
 //   base disc at thumb_offset from the axis towards F1 and F2, pushing up into the base.
+// Past the top edge (box and cylinder, hands from the top): where every side face is farther than the hand's
+// straight_half_width from the axis, the depth range ends edge_reach below the rim (rim_depth below the top: 0 on
+// a primitive, a bottle's shoulder below its neck). planner/edge_reach.hpp checks each sample's real contacts.
 // Units: angles in radians, lengths in metres.
 //
 // Patterns that do not fit the object (wider than the hand opens, too small for two fingertips side by side,
 // too large to wrap) come back with unfit_reason set and no parameters.
 #include <Eigen/Core>
+#include <limits>
 #include <random>
 #include <span>
 #include <string>
@@ -57,6 +61,11 @@ struct HandGeometry {
   double finger_spacing = 0.05;   // between F1 and F2 side by side [m]: the widest pinch spacing
   double fingertip_width = 0.02;  // [m]: the closest two fingertip contacts can be
   double max_aperture = 0.20;     // widest distance between opposing contacts [m]
+  // Past a top edge: a finger whose side print lies on a face farther than straight_half_width from the palm's
+  // axis passes over the top edge on its way down, and its fingertip then reaches only edge_reach below that
+  // edge before a link nearer the palm (a knuckle, the proximal phalanx) rests on it [m]. Infinite: no limit.
+  double straight_half_width = std::numeric_limits<double>::infinity();
+  double edge_reach = std::numeric_limits<double>::infinity();
   // Grasp types this hand cannot form at all (its joint ranges cannot set the fingers in the pattern), each with
   // why: such patterns are unfit on every primitive. Empty for the default hand; measured on a robot by the
   // caller that knows it.
@@ -84,6 +93,7 @@ struct PreformedGrasp {
   GraspType type = GraspType::pinch;
   Primitive primitive;                    // the virtual primitive it is laid on
   HandGeometry hand;
+  double rim_depth = 0.0;                  // the real top edge below the primitive's top [m] (edge_reach.hpp)
   std::vector<ParameterRange> parameters;  // in the order of a parameter vector
   std::string unfit_reason;                // non-empty: the pattern does not fit this primitive, and why
 
@@ -91,7 +101,8 @@ struct PreformedGrasp {
 };
 
 // Lays a pattern on a virtual primitive: its parameters and ranges, or why it does not fit.
-PreformedGrasp make_preformed_grasp(GraspType type, const Primitive& virtual_primitive, const HandGeometry& hand = {});
+PreformedGrasp make_preformed_grasp(GraspType type, const Primitive& virtual_primitive, const HandGeometry& hand = {},
+                                    double rim_depth = 0.0);
 
 // A parameter vector drawn uniformly from the ranges (paper step 2).
 std::vector<double> sample_parameters(const PreformedGrasp& grasp, std::mt19937_64& rng);

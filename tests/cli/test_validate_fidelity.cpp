@@ -76,7 +76,7 @@ TEST(ValidateFidelity, SpringGripPressesWithTargetsThatScaleWithTheWeight) {
   const std::filesystem::path root = scratch("weight");
   std::filesystem::create_directories(root);
   std::vector<std::vector<double>> target_totals, measured_totals;
-  for (const double mass_kg : {0.25, 0.5}) {
+  for (const double mass_kg : {0.1, 0.2}) {
     const std::string name = "can_" + std::to_string(static_cast<int>(mass_kg * 1000));
     std::ofstream(root / (name + ".yaml")) << "name: " << name << "\nprimitive: {type: cylinder, radius: 0.034, "
                                            << "height: 0.102}\nmass: " << mass_kg << "\nfriction: 0.5\n";
@@ -132,25 +132,30 @@ TEST(ValidateFidelity, SpringGripGivesEachFingerItsTargetOnTheCansSphericalGrasp
   EXPECT_EQ(summary["execution"]["grips_within_tolerance"], checked);
 }
 
-// The thumb-supported pinch on the can: the thumb, pressing on a side of its own, touches before F1 and F2 (which
-// face each other across the can). Pressing lightly once touched (touch_hold_fraction, 0.1 of its effort), it
-// waits for them and the can stays nearly where it stood: every grip ends with the can within 3 mm of where the
-// plan had it (1.7-2.0 mm measured; 0.3-0.8 at 0.02). Pressing on with the closing effort (0.2, as
-// touch_effort_fraction), the thumb pushed it 4.6-8.3 mm before the others arrived.
+// The thumb-supported pinch on a 200 g can: the thumb, pressing on a side of its own, touches before F1 and F2
+// (which face each other across the can). Pressing lightly once touched (a tenth of its grip target:
+// touch_target_fraction), it waits for them and the can stays nearly where it stood: every grip ends with the can
+// within 3 mm of where the plan had it (1.7-2.2 mm measured). Pressing with a tenth of its effort instead
+// (touch_hold_fraction, the target share lifted), the thumb pushed it 3.7-5.7 mm before the others arrived.
+// (The shipped 350 g can is beyond the hand's strength for this pinch no deeper than the fingertips reach below
+// the rim.)
 TEST(ValidateFidelity, TheFingerThatTouchesFirstDoesNotPushTheCanBeforeTheOthersArrive) {
   const std::filesystem::path root = scratch("touch");
   std::filesystem::create_directories(root);
-  auto offsets_mm = [&](const std::string& hold) {
-    const std::string name = "scenario" + hold + ".yaml";
-    std::ofstream(root / name) << "object: " << GRASPSIM_SOURCE_DIR << "/objects/examples/can.yaml\nmode: arm\n"
+  std::ofstream(root / "light_can.yaml") << "name: light_can\nprimitive: {type: cylinder, radius: 0.034, "
+                                         << "height: 0.102}\nmass: 0.2\nfriction: 0.5\n";
+  auto offsets_mm = [&](const std::string& target_fraction) {
+    const std::string name = "scenario" + target_fraction + ".yaml";
+    std::ofstream(root / name) << "object: light_can.yaml\nmode: arm\n"
                                << "types: [thumb_supported_pinch]\ngrasps: 6\nrejected_fraction: 0\nseed: 1\n"
                                << "test: {gravity_test: false, torque_test: false, shake_test: false, hold: 0.2"
-                               << (hold.empty() ? "" : ", touch_hold_fraction: " + hold) << "}\n";
+                               << (target_fraction.empty() ? "" : ", touch_target_fraction: " + target_fraction)
+                               << "}\n";
     json summary;
     std::string printed;
     std::vector<double> out;
     int within = 0;
-    for (const json& r : validate_records((root / name).string(), root / ("out" + hold), summary, &printed)) {
+    for (const json& r : validate_records((root / name).string(), root / ("out" + target_fraction), summary, &printed)) {
       if (r["outcome"] == "beyond_hand_strength") continue;
       out.push_back(1000.0 * r["observed"]["execution"]["object_offset_m"].get<double>());
       within += r["observed"]["execution"]["contacts_within_tolerance"].get<bool>();
@@ -162,7 +167,7 @@ TEST(ValidateFidelity, TheFingerThatTouchesFirstDoesNotPushTheCanBeforeTheOthers
         << printed;
     return out;
   };
-  const std::vector<double> light = offsets_mm(""), firm = offsets_mm("0.2");
+  const std::vector<double> light = offsets_mm(""), firm = offsets_mm("10");
   ASSERT_GE(light.size(), 2u);
   double firmest = 0.0;
   for (double mm : light) EXPECT_LT(mm, 3.0);

@@ -115,7 +115,9 @@ int run_robot(const RobotArgs& args) {
   if (d.has_hand())
     out["planner_hand"] = {{"finger_length_m", hand.finger_length}, {"max_aperture_m", hand.max_aperture},
                            {"finger_spacing_m", hand.finger_spacing}, {"palm_width_m", hand.palm_width},
-                           {"fingertip_width_m", hand.fingertip_width}};
+                           {"fingertip_width_m", hand.fingertip_width},
+                           {"straight_half_width_m", number_or_null(hand.straight_half_width)},
+                           {"edge_reach_m", number_or_null(hand.edge_reach)}};
 
   nlohmann::json fingers = nlohmann::json::array();
   int hand_dof = 0, hand_joint_count = 0;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "robots/kinematics.hpp"
+#include "robots/link_samples.hpp"
 
 namespace graspsim::pipeline {
 
@@ -33,6 +34,55 @@ GraspPose solve_planned_grasp(const RobotDescription& robot, const GraspCandidat
   }
   return pose;
 }
+
+namespace {
+
+// HandGeometry::straight_half_width and edge_reach from the fingers' collision surfaces (palm frame, heights along
+// the palm normal from the palm patch):
+// - straight_half_width: the nearest the fingers' surfaces come to the palm's axis, straight (joints at q0);
+// - edge_reach: over each finger's closing grid with its pad facing the axis within kLevelPadDeg of level, the
+//   deepest the pad lies beyond every surface point of the finger's other links (the edge must pass above those);
+//   the least over the fingers.
+template <class FingerJoints, class Grid>
+void measure_edge_reach(const RobotDescription& robot, const Eigen::VectorXd& q0, const FingerJoints& finger_joints,
+                        const Grid& for_each_grid_point, HandGeometry& hand) {
+  constexpr double kSampleSpacing = 0.003;  // [m]
+  constexpr double kLevelPadDeg = 10.0;
+  const RobotModel& model = robot.model;
+  const Eigen::Vector3d up = robot.palm.normal.normalized();
+  const Eigen::Vector3d centre = robot.palm.patch_center;
+  auto level = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d { return v - v.dot(up) * up; };
+  const std::vector<Eigen::Isometry3d> X0 = forward_kinematics(model, expand_mimic(model, q0));
+  const Eigen::Isometry3d X_PW0 = X0[robot.palm.link].inverse();
+  double straight = std::numeric_limits<double>::infinity(), reach = std::numeric_limits<double>::infinity();
+  for (const FingerDescription& f : robot.fingers) {
+    std::vector<int> links;
+    for (int j : f.joints) {
+      const int link = model.joints[j].child_link;
+      if (std::find(links.begin(), links.end(), link) == links.end()) links.push_back(link);
+    }
+    const std::vector<LinkSample> samples = sample_links(model, links, kSampleSpacing);
+    for (const LinkSample& s : samples) straight = std::min(straight, level(X_PW0 * X0[s.link] * s.p_L - centre).norm());
+    double deepest = -std::numeric_limits<double>::infinity();
+    for_each_grid_point(finger_joints(f, true), [&](const Eigen::VectorXd& q) {
+      const std::vector<Eigen::Isometry3d> X = forward_kinematics(model, q);
+      const Eigen::Isometry3d X_PW = X[robot.palm.link].inverse();
+      const Eigen::Isometry3d X_PT = X_PW * X[f.tip_link];
+      const Eigen::Vector3d pad = X_PT * f.pad_offset, normal = (X_PT.linear() * f.pad_normal).normalized();
+      if (std::abs(normal.dot(up)) > std::sin(kLevelPadDeg * std::numbers::pi / 180.0)) return;
+      if (level(normal).dot(level(centre - pad)) <= 0.0) return;  // facing away from the axis
+      double beyond = -std::numeric_limits<double>::infinity();
+      for (const LinkSample& s : samples)
+        if (s.link != f.tip_link) beyond = std::max(beyond, (X_PW * X[s.link] * s.p_L - centre).dot(up));
+      deepest = std::max(deepest, (pad - centre).dot(up) - beyond);
+    });
+    if (deepest > 0.0) reach = std::min(reach, deepest);
+  }
+  if (std::isfinite(straight)) hand.straight_half_width = straight;
+  if (std::isfinite(reach)) hand.edge_reach = std::min(reach, hand.finger_length);
+}
+
+}  // namespace
 
 HandGeometry hand_geometry(const RobotDescription& robot) {
   constexpr int kSteps = 21;  // grid values per closing joint
@@ -129,6 +179,7 @@ HandGeometry hand_geometry(const RobotDescription& robot) {
     });
     hand.fingertip_width = std::max(hand.fingertip_width, std::min(closest, hand.finger_spacing));
   }
+  measure_edge_reach(robot, q0, finger_joints, for_each_grid_point, hand);
   hand.cannot_make = unmakeable_grasp_types(robot);
   return hand;
 }

@@ -1,0 +1,114 @@
+#include "planner/edge_reach.hpp"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "objects/mesh.hpp"
+#include "planner/planning.hpp"
+
+namespace graspsim {
+namespace {
+
+using Eigen::Vector3d;
+
+// graspsim's hand as the robot layer measures it: the straight fingers' inner surfaces 28 mm from the palm's
+// axis, the pads 33 mm beyond the knuckles.
+HandGeometry measured_hand() {
+  HandGeometry hand;
+  hand.straight_half_width = 0.028;
+  hand.edge_reach = 0.033;
+  return hand;
+}
+
+Contact side_contact(HandPart part, const Vector3d& position, const Vector3d& normal) {
+  Contact c;
+  c.part = part;
+  c.position = position;
+  c.normal = normal.normalized();
+  return c;
+}
+
+// A bottle of two boxes: a body 70 mm square and 100 mm tall, a neck 20 mm square and 40 mm tall on it.
+ObjectModel stepped_bottle() {
+  TriangleMesh mesh = primitive_mesh(Primitive::box({0.035, 0.035, 0.05}, Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.05))));
+  const TriangleMesh neck = primitive_mesh(Primitive::box({0.01, 0.01, 0.02}, Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.12))));
+  const int base = static_cast<int>(mesh.vertices.size());
+  mesh.vertices.insert(mesh.vertices.end(), neck.vertices.begin(), neck.vertices.end());
+  for (const Eigen::Vector3i& t : neck.triangles) mesh.triangles.push_back(t + Eigen::Vector3i::Constant(base));
+  return make_mesh_object(std::make_shared<const TriangleMesh>(std::move(mesh)), "stepped_bottle", PrimitiveKind::box);
+}
+
+// The box of the paper's experiments (70 x 160 x 200 mm): its faces 35 and 80 mm from the axis lie beyond the
+// straight fingers, so a contact may lie as deep below the top as the pads reach past the knuckles, and no deeper.
+TEST(EdgeReach, ABoxFaceBeyondTheStraightFingersIsReachedNoDeeperThanThePadsBelowTheTopEdge) {
+  const Primitive box = Primitive::box({0.035, 0.08, 0.1});
+  const ObjectModel object = make_primitive_object(box, "box");
+  const HandGeometry hand = measured_hand();
+  EXPECT_NEAR(rim_depth(object, box, hand), 0.0, 1e-9);
+  const Vector3d in(-1, 0, 0);
+  const Contact shallow = side_contact(HandPart::thumb, Vector3d(0.035, 0.0, 0.1 - 0.032), in);
+  const Contact deep = side_contact(HandPart::finger1, Vector3d(0.035, 0.0, 0.1 - 0.034), in);
+  EXPECT_EQ(beyond_edge_reach(object, box, std::vector<Contact>{shallow}, hand), "");
+  const std::string why = beyond_edge_reach(object, box, std::vector<Contact>{shallow, deep}, hand);
+  EXPECT_NE(why.find("F1 lies 34.0 mm below the surface"), std::string::npos) << why;
+  // The palm's contacts (a hand from the side) and caps are not the fingers' to reach over.
+  Contact palm = deep;
+  palm.part = HandPart::palm;
+  EXPECT_EQ(beyond_edge_reach(object, box, std::vector<Contact>{palm}, hand), "");
+  const Contact cap = side_contact(HandPart::thumb, Vector3d(0.0, 0.0, -0.1), Vector3d(0, 0, 1));
+  EXPECT_EQ(beyond_edge_reach(object, box, std::vector<Contact>{cap}, hand), "");
+}
+
+// A face nearer the axis than the straight fingers stand lets them pass beside the top: any depth. A hand with no
+// measured reach (the planner's default) has no limit either.
+TEST(EdgeReach, AFaceTheStraightFingersPassBesideIsReachedAtAnyDepth) {
+  const Primitive slim = Primitive::box({0.025, 0.08, 0.1});
+  const ObjectModel object = make_primitive_object(slim, "slim box");
+  const Contact deep = side_contact(HandPart::finger2, Vector3d(-0.025, 0.0, -0.05), Vector3d(1, 0, 0));
+  EXPECT_EQ(beyond_edge_reach(object, slim, std::vector<Contact>{deep}, measured_hand()), "");
+  const Primitive box = Primitive::box({0.035, 0.08, 0.1});
+  const Contact wide = side_contact(HandPart::finger2, Vector3d(-0.035, 0.0, -0.05), Vector3d(1, 0, 0));
+  EXPECT_EQ(beyond_edge_reach(make_primitive_object(box, "box"), box, std::vector<Contact>{wide}, HandGeometry{}), "");
+}
+
+// On the stepped bottle the virtual primitive's top is the neck's: the edge the fingers pass over on the way to
+// the body is its shoulder, 40 mm lower (rim_depth), and the body's contacts count their depth from there.
+TEST(EdgeReach, TheEdgeIsTheRealSurfaceAboveTheContactNotTheVirtualPrimitivesTop) {
+  const ObjectModel bottle = stepped_bottle();
+  const Primitive& vp = bottle.virtual_primitive.primitive;
+  ASSERT_EQ(vp.kind, PrimitiveKind::box);
+  ASSERT_NEAR(vp.origin().z() + vp.half_extents.z(), 0.14, 0.002);
+  EXPECT_NEAR(rim_depth(bottle, vp, measured_hand()), 0.04, 0.002);
+  const HandGeometry hand = measured_hand();
+  const Vector3d in(-1, 0, 0);
+  EXPECT_EQ(beyond_edge_reach(bottle, vp, std::vector<Contact>{side_contact(HandPart::thumb, {0.035, 0, 0.08}, in)}, hand), "");
+  EXPECT_NE(beyond_edge_reach(bottle, vp, std::vector<Contact>{side_contact(HandPart::thumb, {0.035, 0, 0.06}, in)}, hand), "");
+  // The neck is narrower than the straight fingers stand: pinched anywhere along it.
+  EXPECT_EQ(beyond_edge_reach(bottle, vp, std::vector<Contact>{side_contact(HandPart::thumb, {0.01, 0, 0.105}, in)}, hand), "");
+}
+
+// Planned with the measured hand, every pinch of the box keeps its contacts within the pads' reach below the top,
+// and the depth range ends there: the edge check rejects none of the samples.
+TEST(EdgeReach, PlannedPinchesOfTheBoxStayWithinReachOfItsTopEdge) {
+  const Primitive box = Primitive::box({0.035, 0.08, 0.1});
+  const ObjectModel object = make_primitive_object(box, "box");
+  PlanOptions options;
+  options.hand = measured_hand();
+  options.types = {GraspType::pinch};
+  options.grasps = 5;
+  std::mt19937_64 rng(3);
+  const PlanResult result = plan_grasps(object, default_taxonomy(), options, rng);
+  ASSERT_FALSE(result.grasps.empty());
+  for (const PlannedGrasp& g : result.grasps)
+    for (const Contact& c : g.candidate.contacts) EXPECT_GE(c.position.z(), 0.1 - 0.033 - 1e-9);
+  ASSERT_EQ(result.reports.size(), 1u);
+  EXPECT_EQ(result.reports[0].invalid, 0);
+  const PreformedGrasp pinch = make_preformed_grasp(GraspType::pinch, box, options.hand);
+  EXPECT_DOUBLE_EQ(pinch.parameters[1].max, 0.033);
+  // The same box 40 mm below the real top edge (a shoulder under a neck): the range follows it down.
+  EXPECT_DOUBLE_EQ(make_preformed_grasp(GraspType::pinch, box, options.hand, 0.04).parameters[1].max, 0.073);
+}
+
+}  // namespace
+}  // namespace graspsim
