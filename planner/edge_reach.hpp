@@ -18,11 +18,12 @@
 
 namespace graspsim {
 
-// How far below the virtual primitive's top the edge lies that fingers pass over on their way to its side faces:
-// in each of 12 directions about the axis, the highest surface just inward of the face (as for a contact at the
-// top), the deepest of those. About 0 when the object is the primitive; a bottle's shoulder below its neck; 0 when
-// every face is nearer than straight_half_width (or the hand has none).
-double rim_depth(const ObjectModel& object, const Primitive& virtual_primitive, const HandGeometry& hand);
+// The deepest below the virtual primitive's top (down to max_depth, in 2 mm steps) at which side contacts in two
+// opposite directions (of 12 about the axis) are both within the fingertips' reach (beyond_edge_reach): every
+// pattern from the top opposes fingers across the object, so deeper samples need not be drawn. +infinity when the
+// hand sets no limit.
+double deepest_reachable_depth(const ObjectModel& object, const Primitive& virtual_primitive,
+                               const HandGeometry& hand, double max_depth);
 
 // Why a contact lies beyond the fingertips' reach past the edge above it; empty when every one is within it.
 std::string beyond_edge_reach(const ObjectModel& object, const Primitive& virtual_primitive,

@@ -82,13 +82,10 @@ DepthRange top_approach_depths(const PreformedGrasp& g, double min_room) {
   DepthRange r{0.15 * H, std::min(0.85 * H, hand.finger_length)};
   if (p.kind == PrimitiveKind::sphere) r = {0.5 * p.radius, std::min(1.5 * p.radius, hand.finger_length)};
   if (p.kind == PrimitiveKind::cone) r.lo = std::max(r.lo, p.height * min_room / p.radius);
-  // A box's or a cylinder's top edge, every face past the straight fingers: the fingertips reach edge_reach below
-  // the rim; on a tall object the prints start within half of that below it.
-  const bool flat_top = p.kind == PrimitiveKind::box || p.kind == PrimitiveKind::cylinder;
-  const double below_rim = g.rim_depth + hand.edge_reach;
-  if (flat_top && room_min(p, 0.0) > hand.straight_half_width && below_rim < r.hi) {
-    r.hi = below_rim;
-    r.lo = std::min(r.lo, g.rim_depth + 0.5 * hand.edge_reach);
+  // No deeper than the fingertips reach on the real object; on a tall object the prints start within half of it.
+  if (g.max_depth < r.hi) {
+    r.hi = g.max_depth;
+    r.lo = std::min(r.lo, 0.5 * g.max_depth);
   }
   return r;
 }
@@ -316,12 +313,12 @@ class Layout {
 }  // namespace
 
 PreformedGrasp make_preformed_grasp(GraspType type, const Primitive& virtual_primitive, const HandGeometry& hand,
-                                    double rim_depth) {
+                                    double max_depth) {
   PreformedGrasp g;
   g.type = type;
   g.primitive = virtual_primitive;
   g.hand = hand;
-  g.rim_depth = rim_depth;
+  g.max_depth = max_depth;
   switch (type) {
     case GraspType::pinch: make_pinch(g); break;
     case GraspType::spherical: make_spherical(g); break;
@@ -332,6 +329,14 @@ PreformedGrasp make_preformed_grasp(GraspType type, const Primitive& virtual_pri
     if (unmade == type) g.unfit_reason = "the hand cannot make it: " + why;
   if (!g.fits()) g.parameters.clear();
   return g;
+}
+
+double edge_reach_at(const HandGeometry& hand, double overhang) {
+  if (!(overhang > 0.0) || hand.edge_reach.empty() || !std::isfinite(hand.straight_half_width))
+    return std::numeric_limits<double>::infinity();
+  const auto at = std::lower_bound(hand.edge_reach_overhang.begin(), hand.edge_reach_overhang.end(), overhang);
+  if (at == hand.edge_reach_overhang.end()) return 0.0;
+  return hand.edge_reach[static_cast<std::size_t>(at - hand.edge_reach_overhang.begin())];
 }
 
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }

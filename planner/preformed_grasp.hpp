@@ -34,13 +34,10 @@
 //   Cone {angle, depth, spacing, thumb_offset} (paper section 3.1 and Fig. 4(d)): the palm against the slanted
 //   side in u; F1, F2 = side prints in -u at the depth, side by side (lateral +-spacing/2); the thumb on the
 //   base disc at thumb_offset from the axis towards F1 and F2, pushing up into the base.
-// Past the top edge (box and cylinder, hands from the top): where every side face is farther than the hand's
-// straight_half_width from the axis, the depth range ends edge_reach below the rim (rim_depth below the top: 0 on
-// a primitive, a bottle's shoulder below its neck). planner/edge_reach.hpp checks each sample's real contacts.
-// Units: angles in radians, lengths in metres.
-//
-// Patterns that do not fit the object (wider than the hand opens, too small for two fingertips side by side,
-// too large to wrap) come back with unfit_reason set and no parameters.
+// Past the top edge (hands from the top): a finger reaching a face beyond the straight fingers passes over the
+// object's top, and its fingertip reaches only so far below it (HandGeometry::edge_reach; each sample's real
+// contacts are checked in planner/edge_reach.hpp). max_depth, measured there on the real object, ends the depth
+// range of the patterns from the top.
 #include <Eigen/Core>
 #include <limits>
 #include <random>
@@ -62,10 +59,12 @@ struct HandGeometry {
   double fingertip_width = 0.02;  // [m]: the closest two fingertip contacts can be
   double max_aperture = 0.20;     // widest distance between opposing contacts [m]
   // Past a top edge: a finger whose side print lies on a face farther than straight_half_width from the palm's
-  // axis passes over the top edge on its way down, and its fingertip then reaches only edge_reach below that
-  // edge before a link nearer the palm (a knuckle, the proximal phalanx) rests on it [m]. Infinite: no limit.
+  // axis passes over the top edge on its way down, and its fingertip then reaches only so far below that edge
+  // before a link nearer the palm (a knuckle, the proximal phalanx) rests on it: edge_reach[i] for faces at least
+  // edge_reach_overhang[i] beyond straight_half_width (overhangs increasing, reaches decreasing) [m]. Empty, or
+  // straight_half_width infinite: no limit (edge_reach_at).
   double straight_half_width = std::numeric_limits<double>::infinity();
-  double edge_reach = std::numeric_limits<double>::infinity();
+  std::vector<double> edge_reach_overhang, edge_reach;
   // Grasp types this hand cannot form at all (its joint ranges cannot set the fingers in the pattern), each with
   // why: such patterns are unfit on every primitive. Empty for the default hand; measured on a robot by the
   // caller that knows it.
@@ -93,7 +92,7 @@ struct PreformedGrasp {
   GraspType type = GraspType::pinch;
   Primitive primitive;                    // the virtual primitive it is laid on
   HandGeometry hand;
-  double rim_depth = 0.0;                  // the real top edge below the primitive's top [m] (edge_reach.hpp)
+  double max_depth = std::numeric_limits<double>::infinity();  // deepest print from the top [m] (edge_reach.hpp)
   std::vector<ParameterRange> parameters;  // in the order of a parameter vector
   std::string unfit_reason;                // non-empty: the pattern does not fit this primitive, and why
 
@@ -102,7 +101,12 @@ struct PreformedGrasp {
 
 // Lays a pattern on a virtual primitive: its parameters and ranges, or why it does not fit.
 PreformedGrasp make_preformed_grasp(GraspType type, const Primitive& virtual_primitive, const HandGeometry& hand = {},
-                                    double rim_depth = 0.0);
+                                    double max_depth = std::numeric_limits<double>::infinity());
+
+// How deep below an edge the fingertips reach on a face `overhang` beyond straight_half_width [m]: the reach
+// tabulated at the first overhang at least that far (+infinity without a table or for overhang <= 0; 0 past its
+// end: no finger pose puts a pad that far out).
+double edge_reach_at(const HandGeometry& hand, double overhang);
 
 // A parameter vector drawn uniformly from the ranges (paper step 2).
 std::vector<double> sample_parameters(const PreformedGrasp& grasp, std::mt19937_64& rng);

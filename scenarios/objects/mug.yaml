@@ -5,4 +5,5 @@ object: ../../objects/examples/set/mug.yaml
 mode: arm
 grasps: 3
 seed: 1
-expect: {found: [pinch], min_j: 2.5}   # regression checks (graspsim run)
+# Regression checks (graspsim run): pinches no deeper than the fingertips reach below the rim reach J 1.8.
+expect: {found: [pinch], min_j: 1.8}

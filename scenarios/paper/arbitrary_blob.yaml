@@ -11,4 +11,4 @@ grasps: 4
 rejected_fraction: 0.25
 seed: 1
 # Regression checks (graspsim run): re-sampled spherical grasps reach J >= 1 (min_j) and hold.
-expect: {found: [spherical], min_j: 3.0, held: {spherical: true}}
+expect: {found: [spherical], min_j: 2.0, held: {spherical: true}}

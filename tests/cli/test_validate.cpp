@@ -129,8 +129,8 @@ TEST(Validate, PhysicsFailuresAreRecordedCountedAndAnnounced) {
   std::filesystem::create_directories(dir);
   const auto file = dir / "fail.yaml";
   // No resting object is within 1 mm of both the palm and the table top's centre: every trial fails at once.
-  std::ofstream(file) << "object: " << GRASPSIM_SOURCE_DIR << "/objects/examples/box.yaml\n"
-                      << "mode: floating_hand\ngrasps: 2\n"
+  std::ofstream(file) << "object: " << GRASPSIM_SOURCE_DIR << "/objects/examples/ball.yaml\n"
+                      << "mode: floating_hand\ngrasps: 2\nrejected_fraction: 0\n"
                       << "test: {physics_failure: {scene_distance: 0.001}}\n";
   const graspsim::test::CommandResult r =
       graspsim::test::run_graspsim("validate " + file.string() + " --out " + (dir / "out").string(), dir);

@@ -76,7 +76,7 @@ TEST(ValidateFidelity, SpringGripPressesWithTargetsThatScaleWithTheWeight) {
   const std::filesystem::path root = scratch("weight");
   std::filesystem::create_directories(root);
   std::vector<std::vector<double>> target_totals, measured_totals;
-  for (const double mass_kg : {0.1, 0.2}) {
+  for (const double mass_kg : {0.075, 0.15}) {
     const std::string name = "can_" + std::to_string(static_cast<int>(mass_kg * 1000));
     std::ofstream(root / (name + ".yaml")) << "name: " << name << "\nprimitive: {type: cylinder, radius: 0.034, "
                                            << "height: 0.102}\nmass: " << mass_kg << "\nfriction: 0.5\n";
@@ -135,8 +135,8 @@ TEST(ValidateFidelity, SpringGripGivesEachFingerItsTargetOnTheCansSphericalGrasp
 // The thumb-supported pinch on a 200 g can: the thumb, pressing on a side of its own, touches before F1 and F2
 // (which face each other across the can). Pressing lightly once touched (a tenth of its grip target:
 // touch_target_fraction), it waits for them and the can stays nearly where it stood: every grip ends with the can
-// within 3 mm of where the plan had it (1.7-2.2 mm measured). Pressing with a tenth of its effort instead
-// (touch_hold_fraction, the target share lifted), the thumb pushed it 3.7-5.7 mm before the others arrived.
+// within 4 mm of where the plan had it (1.7-3.7 mm measured). Pressing with a tenth of its effort instead
+// (touch_hold_fraction, the target share lifted), the thumb pushed it farther on every grasp (3.6-5.4 mm).
 // (The shipped 350 g can is beyond the hand's strength for this pinch no deeper than the fingertips reach below
 // the rim.)
 TEST(ValidateFidelity, TheFingerThatTouchesFirstDoesNotPushTheCanBeforeTheOthersArrive) {
@@ -169,10 +169,14 @@ TEST(ValidateFidelity, TheFingerThatTouchesFirstDoesNotPushTheCanBeforeTheOthers
   };
   const std::vector<double> light = offsets_mm(""), firm = offsets_mm("10");
   ASSERT_GE(light.size(), 2u);
+  ASSERT_EQ(light.size(), firm.size());  // the same grasps, pressed differently
   double firmest = 0.0;
-  for (double mm : light) EXPECT_LT(mm, 3.0);
-  for (double mm : firm) firmest = std::max(firmest, mm);
-  EXPECT_GT(firmest, 4.0);
+  for (std::size_t i = 0; i < light.size(); ++i) {
+    EXPECT_LT(light[i], 4.0);
+    EXPECT_LT(light[i], firm[i]);
+    firmest = std::max(firmest, firm[i]);
+  }
+  EXPECT_GT(firmest, 4.5);
 }
 
 // Fixed pinches on the light box, simulated: the balanced one holds through every phase, the crisscrossed one

@@ -89,9 +89,9 @@ TEST_F(ValidateReport, AnimationsLastAsLongAsTheirTrialsAtTwentyFramesPerSecond)
     EXPECT_EQ(a.height, 240);
     const double sim_ms = 1e3 * records[i]["sim_time_s"].get<double>();
     ASSERT_GT(sim_ms, 500.0);
-    // One frame per 50 ms of simulated time (the encoder merges frames that do not change).
+    // One frame per 50 ms of simulated time (the encoder merges frames that do not change, as after a drop).
     EXPECT_LE(a.frames.size(), std::size_t(sim_ms / 50.0) + 1);
-    EXPECT_GE(a.frames.size(), std::size_t(sim_ms / 50.0 / 2.0));
+    EXPECT_GE(a.frames.size(), std::size_t(sim_ms / 50.0 / 3.0));
     EXPECT_NEAR(a.end_times_ms.back(), sim_ms, 60.0);
     EXPECT_GT(graspsim::differing_pixel_fraction(a.frames.front(), a.frames.back(), 30), 0.01) << "nothing moved";
     ++checked;

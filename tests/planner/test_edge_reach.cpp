@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <memory>
 
 #include "objects/mesh.hpp"
@@ -17,7 +18,8 @@ using Eigen::Vector3d;
 HandGeometry measured_hand() {
   HandGeometry hand;
   hand.straight_half_width = 0.028;
-  hand.edge_reach = 0.033;
+  hand.edge_reach_overhang = {0.06};
+  hand.edge_reach = {0.033};
   return hand;
 }
 
@@ -45,7 +47,8 @@ TEST(EdgeReach, ABoxFaceBeyondTheStraightFingersIsReachedNoDeeperThanThePadsBelo
   const Primitive box = Primitive::box({0.035, 0.08, 0.1});
   const ObjectModel object = make_primitive_object(box, "box");
   const HandGeometry hand = measured_hand();
-  EXPECT_NEAR(rim_depth(object, box, hand), 0.0, 1e-9);
+  EXPECT_NEAR(deepest_reachable_depth(object, box, hand, 0.2), 0.033, 0.002);
+  EXPECT_EQ(deepest_reachable_depth(object, box, HandGeometry{}, 0.2), std::numeric_limits<double>::infinity());
   const Vector3d in(-1, 0, 0);
   const Contact shallow = side_contact(HandPart::thumb, Vector3d(0.035, 0.0, 0.1 - 0.032), in);
   const Contact deep = side_contact(HandPart::finger1, Vector3d(0.035, 0.0, 0.1 - 0.034), in);
@@ -73,13 +76,14 @@ TEST(EdgeReach, AFaceTheStraightFingersPassBesideIsReachedAtAnyDepth) {
 }
 
 // On the stepped bottle the virtual primitive's top is the neck's: the edge the fingers pass over on the way to
-// the body is its shoulder, 40 mm lower (rim_depth), and the body's contacts count their depth from there.
+// the body is its shoulder, 40 mm lower, and the body's contacts count their depth from there. So far below the
+// top, the fingertips reach 73 mm below the neck's top on the body, and only down to the shoulder on the neck.
 TEST(EdgeReach, TheEdgeIsTheRealSurfaceAboveTheContactNotTheVirtualPrimitivesTop) {
   const ObjectModel bottle = stepped_bottle();
   const Primitive& vp = bottle.virtual_primitive.primitive;
   ASSERT_EQ(vp.kind, PrimitiveKind::box);
   ASSERT_NEAR(vp.origin().z() + vp.half_extents.z(), 0.14, 0.002);
-  EXPECT_NEAR(rim_depth(bottle, vp, measured_hand()), 0.04, 0.002);
+  EXPECT_NEAR(deepest_reachable_depth(bottle, vp, measured_hand(), 0.14), 0.073, 0.0025);
   const HandGeometry hand = measured_hand();
   const Vector3d in(-1, 0, 0);
   EXPECT_EQ(beyond_edge_reach(bottle, vp, std::vector<Contact>{side_contact(HandPart::thumb, {0.035, 0, 0.08}, in)}, hand), "");
@@ -104,10 +108,10 @@ TEST(EdgeReach, PlannedPinchesOfTheBoxStayWithinReachOfItsTopEdge) {
     for (const Contact& c : g.candidate.contacts) EXPECT_GE(c.position.z(), 0.1 - 0.033 - 1e-9);
   ASSERT_EQ(result.reports.size(), 1u);
   EXPECT_EQ(result.reports[0].invalid, 0);
-  const PreformedGrasp pinch = make_preformed_grasp(GraspType::pinch, box, options.hand);
+  // The depth range ends at the deepest reachable depth, and starts within half of it on the tall box.
+  const PreformedGrasp pinch = make_preformed_grasp(GraspType::pinch, box, options.hand, 0.033);
   EXPECT_DOUBLE_EQ(pinch.parameters[1].max, 0.033);
-  // The same box 40 mm below the real top edge (a shoulder under a neck): the range follows it down.
-  EXPECT_DOUBLE_EQ(make_preformed_grasp(GraspType::pinch, box, options.hand, 0.04).parameters[1].max, 0.073);
+  EXPECT_DOUBLE_EQ(pinch.parameters[1].min, 0.0165);
 }
 
 }  // namespace

@@ -174,7 +174,8 @@ int run_plan(const PlanArgs& args) {
         {"rejected_not_force_closure", result.rejected_not_force_closure}, {"probes", result.probes}}},
       {"rejected", rejected},
       {"robot", robot ? json({{"description", a.robot}, {"name", robot->name}, {"floating_hand", a.floating_hand},
-                              {"infeasible", infeasible}, {"types", pipeline::robot_types_json(run.robot_types)}})
+                              {"infeasible", infeasible}, {"types", pipeline::robot_types_json(run.robot_types)},
+                              {"planned_past_edge_reach", run.planned_past_edge_reach}})
                       : json(nullptr)},
       {"timing",
        {{"total_ms", 1e3 * result.timing.total_s},

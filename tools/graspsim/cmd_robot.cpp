@@ -32,6 +32,14 @@ const char* type_name(JointType type) {
 
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
+// [[overhang_m, depth_m], ...]: how deep the fingertips reach below an edge on faces that far beyond the straight
+// fingers.
+nlohmann::json edge_reach_table(const HandGeometry& hand) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (std::size_t i = 0; i < hand.edge_reach.size(); ++i) rows.push_back({hand.edge_reach_overhang[i], hand.edge_reach[i]});
+  return rows;
+}
+
 nlohmann::json vec(const Eigen::VectorXd& v) {
   nlohmann::json out = nlohmann::json::array();
   for (int i = 0; i < v.size(); ++i) out.push_back(v[i]);
@@ -117,7 +125,7 @@ int run_robot(const RobotArgs& args) {
                            {"finger_spacing_m", hand.finger_spacing}, {"palm_width_m", hand.palm_width},
                            {"fingertip_width_m", hand.fingertip_width},
                            {"straight_half_width_m", number_or_null(hand.straight_half_width)},
-                           {"edge_reach_m", number_or_null(hand.edge_reach)}};
+                           {"edge_reach", edge_reach_table(hand)}};
 
   nlohmann::json fingers = nlohmann::json::array();
   int hand_dof = 0, hand_joint_count = 0;

@@ -113,6 +113,21 @@ PlanRun run_plan(const PlanRequest& a) {
       std::move(more.poses.begin(), more.poses.end(), std::back_inserter(filter.poses));
       std::move(more.infeasible.begin(), more.infeasible.end(), std::back_inserter(filter.infeasible));
     }
+    // Nothing the robot makes within the fingertips' reach below the top edge: plan past it (links nearer the palm
+    // may then rest on the edge) rather than give nothing.
+    if (filter.feasible.empty() && !options.hand.edge_reach.empty()) {
+      PlanOptions past_edge = options;
+      past_edge.hand.edge_reach.clear();
+      past_edge.hand.edge_reach_overhang.clear();
+      std::mt19937_64 past_rng(a.seed);
+      const PlanResult past = plan_grasps(run.object, taxonomy, past_edge, past_rng);
+      RobotFilter more = filter_for_robot(*run.robot, run.object, past.grasps, a.grasps, X_WO, pose_options);
+      note(more);
+      run.planned_past_edge_reach = !more.feasible.empty();
+      std::move(more.feasible.begin(), more.feasible.end(), std::back_inserter(filter.feasible));
+      std::move(more.poses.begin(), more.poses.end(), std::back_inserter(filter.poses));
+      std::move(more.infeasible.begin(), more.infeasible.end(), std::back_inserter(filter.infeasible));
+    }
     run.robot_types = robot_type_reports(run.result, planned_alone, tried);
     run.result.grasps = std::move(filter.feasible);
     run.robot_poses = std::move(filter.poses);

@@ -67,6 +67,9 @@ struct PlanRun {
   std::vector<GraspPose> robot_poses;     // with a robot: one per result.grasps entry
   std::vector<RobotInfeasibleGrasp> infeasible;
   std::vector<RobotTypeReport> robot_types;  // with a robot: per type, what the robot made of it (fall-through)
+  // With a robot: no grasp within the fingertips' reach below the top edge was feasible, and some planned past it
+  // were (HandGeometry::edge_reach).
+  bool planned_past_edge_reach = false;
 };
 
 // Objects larger than 5 m or smaller than 5 mm across (their bounding box's longest side) are likely in the wrong

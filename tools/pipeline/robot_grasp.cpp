@@ -37,49 +37,88 @@ GraspPose solve_planned_grasp(const RobotDescription& robot, const GraspCandidat
 
 namespace {
 
-// HandGeometry::straight_half_width and edge_reach from the fingers' collision surfaces (palm frame, heights along
-// the palm normal from the palm patch):
+// HandGeometry::straight_half_width and the edge_reach table, from the fingers' collision surfaces (palm frame,
+// heights along the palm normal):
 // - straight_half_width: the nearest the fingers' surfaces come to the palm's axis, straight (joints at q0);
-// - edge_reach: over each finger's closing grid with its pad facing the axis within kLevelPadDeg of level, the
-//   deepest the pad lies beyond every surface point of the finger's other links (the edge must pass above those);
-//   the least over the fingers.
-template <class FingerJoints, class Grid>
-void measure_edge_reach(const RobotDescription& robot, const Eigen::VectorXd& q0, const FingerJoints& finger_joints,
-                        const Grid& for_each_grid_point, HandGeometry& hand) {
-  constexpr double kSampleSpacing = 0.003;  // [m]
-  constexpr double kLevelPadDeg = 10.0;
+// - edge_reach at an overhang e: over each finger's closing grid, the poses whose pad faces the axis within
+//   kLevelPadDeg of level on a face at least e beyond straight_half_width; of those, the deepest the pad lies
+//   beyond every surface point of the finger's other links that is over the object (on the axis' side of that
+//   face); the least over the fingers.
+void measure_edge_reach(const RobotDescription& robot, const Eigen::VectorXd& q0, HandGeometry& hand) {
+  constexpr double kSampleSpacing = 0.003;        // [m]
+  constexpr double kLevelPadDeg = 3.0;  // about what the pose solver tilts a pad by
+  constexpr double kOverhangStep = 0.002;         // [m] between the table's overhangs
+  constexpr int kOverhangs = 30;                  // 2 to 60 mm
+  constexpr double kClearance = 0.002;  // [m] the links stay this far out of the face's plane (the squeeze)
   const RobotModel& model = robot.model;
   const Eigen::Vector3d up = robot.palm.normal.normalized();
   const Eigen::Vector3d centre = robot.palm.patch_center;
+  const double sin_level = std::sin(kLevelPadDeg * std::numbers::pi / 180.0);
   auto level = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d { return v - v.dot(up) * up; };
-  const std::vector<Eigen::Isometry3d> X0 = forward_kinematics(model, expand_mimic(model, q0));
+  const Eigen::VectorXd q_straight = expand_mimic(model, q0);
+  const std::vector<Eigen::Isometry3d> X0 = forward_kinematics(model, q_straight);
   const Eigen::Isometry3d X_PW0 = X0[robot.palm.link].inverse();
-  double straight = std::numeric_limits<double>::infinity(), reach = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<LinkSample>> samples;
+  double straight = std::numeric_limits<double>::infinity();
   for (const FingerDescription& f : robot.fingers) {
     std::vector<int> links;
     for (int j : f.joints) {
       const int link = model.joints[j].child_link;
       if (std::find(links.begin(), links.end(), link) == links.end()) links.push_back(link);
     }
-    const std::vector<LinkSample> samples = sample_links(model, links, kSampleSpacing);
-    for (const LinkSample& s : samples) straight = std::min(straight, level(X_PW0 * X0[s.link] * s.p_L - centre).norm());
-    double deepest = -std::numeric_limits<double>::infinity();
-    for_each_grid_point(finger_joints(f, true), [&](const Eigen::VectorXd& q) {
-      const std::vector<Eigen::Isometry3d> X = forward_kinematics(model, q);
+    samples.push_back(sample_links(model, links, kSampleSpacing));
+    for (const LinkSample& s : samples.back())
+      straight = std::min(straight, level(X_PW0 * X0[s.link] * s.p_L - centre).norm());
+  }
+  if (!std::isfinite(straight)) return;
+  std::vector<double> reach(kOverhangs, std::numeric_limits<double>::infinity());
+  for (std::size_t fi = 0; fi < robot.fingers.size(); ++fi) {
+    const FingerDescription& f = robot.fingers[fi];
+    std::vector<int> closing;
+    for (std::size_t k = 0; k < f.joints.size(); ++k) {
+      const Joint& j = model.joints[f.joints[k]];
+      if (f.closing_sign[k] != 0 && !j.mimic && j.lower < j.upper) closing.push_back(f.joints[k]);
+    }
+    const int steps = closing.size() <= 2 ? 41 : 13;  // a finer grid where it stays small
+    std::vector<double> deepest(kOverhangs, -std::numeric_limits<double>::infinity());
+    std::vector<int> index(closing.size(), 0);
+    while (true) {
+      Eigen::VectorXd q = q0;
+      for (std::size_t i = 0; i < closing.size(); ++i) {
+        const Joint& j = model.joints[closing[i]];
+        q[j.q_index] = j.lower + (j.upper - j.lower) * index[i] / (steps - 1);
+      }
+      const std::vector<Eigen::Isometry3d> X = forward_kinematics(model, expand_mimic(model, q));
       const Eigen::Isometry3d X_PW = X[robot.palm.link].inverse();
       const Eigen::Isometry3d X_PT = X_PW * X[f.tip_link];
       const Eigen::Vector3d pad = X_PT * f.pad_offset, normal = (X_PT.linear() * f.pad_normal).normalized();
-      if (std::abs(normal.dot(up)) > std::sin(kLevelPadDeg * std::numbers::pi / 180.0)) return;
-      if (level(normal).dot(level(centre - pad)) <= 0.0) return;  // facing away from the axis
-      double beyond = -std::numeric_limits<double>::infinity();
-      for (const LinkSample& s : samples)
-        if (s.link != f.tip_link) beyond = std::max(beyond, (X_PW * X[s.link] * s.p_L - centre).dot(up));
-      deepest = std::max(deepest, (pad - centre).dot(up) - beyond);
-    });
-    if (deepest > 0.0) reach = std::min(reach, deepest);
+      const Eigen::Vector3d inward = level(normal).normalized();
+      const double overhang = -(pad - centre).dot(inward) - straight;
+      if (std::abs(normal.dot(up)) <= sin_level && level(centre - pad).dot(inward) > 0.0 && overhang > 0.0) {
+        // The edge passes above the finger's other links where they are over the object, and below the palm.
+        double edge = 0.0;
+        for (const LinkSample& s : samples[fi]) {
+          const Eigen::Vector3d p = X_PW * X[s.link] * s.p_L;
+          if (s.link != f.tip_link && (p - pad).dot(inward) > -kClearance) edge = std::max(edge, (p - centre).dot(up));
+        }
+        const double depth = (pad - centre).dot(up) - edge;
+        for (int k = 0; k < kOverhangs && (k + 1) * kOverhangStep <= overhang; ++k)
+          deepest[k] = std::max(deepest[k], depth);
+      }
+      std::size_t i = 0;
+      while (i < index.size() && ++index[i] == steps) index[i++] = 0;
+      if (i == index.size()) break;
+    }
+    for (int k = 0; k < kOverhangs; ++k) reach[k] = std::min(reach[k], std::max(0.0, deepest[k]));
   }
-  if (std::isfinite(straight)) hand.straight_half_width = straight;
-  if (std::isfinite(reach)) hand.edge_reach = std::min(reach, hand.finger_length);
+  hand.straight_half_width = straight;
+  hand.edge_reach_overhang.clear();
+  hand.edge_reach.clear();
+  for (int k = 0; k < kOverhangs; ++k) {
+    hand.edge_reach_overhang.push_back((k + 1) * kOverhangStep);
+    hand.edge_reach.push_back(std::min(reach[k], hand.finger_length));
+    if (reach[k] <= 0.0) break;  // no pad that far out
+  }
 }
 
 }  // namespace
@@ -179,7 +218,7 @@ HandGeometry hand_geometry(const RobotDescription& robot) {
     });
     hand.fingertip_width = std::max(hand.fingertip_width, std::min(closest, hand.finger_spacing));
   }
-  measure_edge_reach(robot, q0, finger_joints, for_each_grid_point, hand);
+  measure_edge_reach(robot, q0, hand);
   hand.cannot_make = unmakeable_grasp_types(robot);
   return hand;
 }

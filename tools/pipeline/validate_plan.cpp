@@ -106,6 +106,21 @@ ValidatePlan plan_validate_trials(const ObjectModel& object, const RobotDescript
         }
       }
     }
+    // Nothing the robot makes within the fingertips' reach below the top edge: plan past it (links nearer the palm
+    // may then rest on the edge) rather than test nothing.
+    if (accepted_here == 0 && n_accepted_wanted > 0 && !group_options.hand.edge_reach.empty()) {
+      PlanOptions past_edge = group_options;
+      past_edge.hand.edge_reach.clear();
+      past_edge.hand.edge_reach_overhang.clear();
+      std::mt19937_64 past_rng(policy.seed + 0x9e3779b97f4a7c15ULL * group);
+      const PlanResult past = plan_grasps(object, taxonomy, past_edge, past_rng);
+      out.planner_samples += past.samples;
+      for (const PlannedGrasp& pg : past.grasps) {
+        if (accepted_here >= n_accepted_wanted) break;
+        if (try_candidate(pg.candidate, pg.quality, CandidateSource::accepted)) ++accepted_here;
+      }
+      out.planned_past_edge_reach = out.planned_past_edge_reach || accepted_here > 0;
+    }
     const std::vector<RobotTypeReport> reports = robot_type_reports(plan, planned_alone, tried);
     out.robot_types.insert(out.robot_types.end(), reports.begin(), reports.end());
     tried.clear();

@@ -79,6 +79,9 @@ struct ValidatePlan {
   int accepted_used = 0, rejected_used = 0;      // over all groups
   // Planner totals over the groups (extra_samples: of the extra draws for rejected samples).
   int planner_accepted = 0, planner_rejected = 0, planner_probes = 0, planner_samples = 0, extra_samples = 0;
+  // No grasp within the fingertips' reach below the top edge (HandGeometry::edge_reach) was feasible, and some
+  // planned without that limit were.
+  bool planned_past_edge_reach = false;
 };
 
 // The grasp pose options of a validate run: the table top as the floor, the arm solved unless floating.

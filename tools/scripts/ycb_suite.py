@@ -7,7 +7,7 @@
 
 `make` writes the scenario files into a folder of their own (the test data is referenced where it lies, never
 copied): every `objects/ycb/<id>/<name>.relative.urdf` (the scan as the surface, its V-HACD pieces as the
-collider), each as `ycb_<id>_arm.yaml` and `ycb_<id>_floating_hand.yaml`. `--quick`: one grasp per scenario and
+collider), each as `ycb_<id>_arm.yaml` and `ycb_<id>_floating_hand.yaml`. `--quick`: three grasps per scenario and
 no gravity or shake phases (the ctest `ycb_suite_fast`); `--objects ID,...` keeps those. Status 77 (a skip for
 ctest) with a message when the test data has no YCB objects.
 
@@ -40,7 +40,7 @@ def make(args):
         return 77
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    grasps = 1 if args.quick else args.grasps
+    grasps = 3 if args.quick else args.grasps  # of three, one is within the hand's strength on the soup can
     test = "{hold: 0.3, gravity_test: false, shake_test: false}" if args.quick else "{hold: 0.5, gravity_phase: 0.3}"
     for urdf in urdfs:
         for mode in MODES:
