@@ -9,7 +9,6 @@
 #include <functional>
 #include <limits>
 #include <map>
-#include <optional>
 #include <numbers>
 #include <stdexcept>
 
@@ -22,8 +21,6 @@ namespace {
 // Bounds on a target spring grip's calibration: a finger presses with half to twice its J^T f preload (and never
 // past its first joint's effort limit).
 constexpr double kMinSpringGripScale = 0.5, kMaxSpringGripScale = 2.0;
-// The least a touched finger presses, as a share of its grip effort: enough to stay on the object.
-constexpr double kMinTouchShare = 0.01;
 
 double smooth_step(double s) {
   s = std::clamp(s, 0.0, 1.0);
@@ -224,22 +221,12 @@ class TrialRunner {
       step();
       const double t = world_.time() - t0;
       const std::vector<int> touching = world_.object_contact_bodies();
-      std::optional<std::map<int, double>> touch_targets;  // this step's J^T f, once a joint needs it
       for (auto& [j, bodies] : moved_bodies) {
         if (springs_.count(j)) continue;
         const bool touch = std::any_of(bodies.begin(), bodies.end(), [&](int b) {
           return std::find(touching.begin(), touching.end(), b) != touching.end();
         });
-        if (!touch) continue;
-        double share = ts_.touch_hold_fraction / ts_.grip_effort_fraction;
-        if (!g_.grip_normal_force_n.empty()) {
-          if (!touch_targets) touch_targets = target_torques();
-          const auto target = touch_targets->find(j);
-          if (target != touch_targets->end())
-            share = std::clamp(ts_.touch_target_fraction * std::abs(target->second) / grip_effort(j),
-                               kMinTouchShare, share);
-        }
-        hold_spring(j, share);
+        if (touch) hold_spring(j, ts_.touch_hold_fraction / ts_.grip_effort_fraction);
       }
       bool still = true;
       for (int j = 0; j < static_cast<int>(robot_.joints.size()); ++j)

@@ -76,10 +76,6 @@ struct TrialSettings {
   // seed 1: 50 of 66 trials within 5 mm of plan; with 0.1, 53; with 0.02, 55, but the benchmark pinch then
   // closes on 9 contact points instead of 7 and its hand-only trial runs 20% slower).
   double touch_hold_fraction = 0.1;
-  // With grip targets (TrialGrasp::grip_normal_force_n), a touched finger presses with at most this fraction of
-  // its own target (J^T f at the contacts it made), so that the press scales with the object's weight: at a tenth
-  // of the effort the thumb still pushed a 200 g can 4-6 mm before F1 and F2 arrived.
-  double touch_target_fraction = 0.1;
   double squeeze_rad = 0.1;         // gripping joints are springs: this far from their target they push with
                                     // their grip torque
   double grip_time_constant_s = 0.02;  // how fast a gripping joint follows its spring when nothing resists
