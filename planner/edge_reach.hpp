@@ -3,10 +3,12 @@
 // pinch) place their contacts, on the real surface (HandGeometry::straight_half_width and edge_reach).
 //
 // A finger that reaches a side contact on a face farther than straight_half_width from the virtual primitive's
-// axis passes over the object's top on its way down: its knuckle and proximal phalanx stay above the surface just
-// inward of the contact, so the contact lies at most edge_reach below the highest point of the surface there.
-// "Just inward" is every offset up to the face's distance beyond straight_half_width (where the straight fingers
-// stand). Contacts on nearer faces, and on caps (normals within 60 degrees of the axis), always pass.
+// axis (by an overhang e) passes over the object's top on its way down. Its links run from the knuckle,
+// edge_reach_at(hand, e) above the contact, up to where the straight fingers stand, above the highest surface
+// there; the surface inward of the contact (sampled at 6 offsets from 2 mm, at most e / 2, to e) must stay below
+// that line. On a flat top this is: the contact lies at most edge_reach_at(hand, e) below the edge; on a rising
+// one (a vase's shoulder) deeper contacts may pass. Contacts on faces less than 0.5 mm beyond the straight
+// fingers, and on caps (normals within 60 degrees of the axis), always pass.
 //
 // Frames: the object frame O (contacts, the virtual primitive's pose; its axis points to the top). Units: m.
 #include <span>

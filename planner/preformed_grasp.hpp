@@ -60,9 +60,9 @@ struct HandGeometry {
   double max_aperture = 0.20;     // widest distance between opposing contacts [m]
   // Past a top edge: a finger whose side print lies on a face farther than straight_half_width from the palm's
   // axis passes over the top edge on its way down, and its fingertip then reaches only so far below that edge
-  // before a link nearer the palm (a knuckle, the proximal phalanx) rests on it: edge_reach[i] for faces at least
-  // edge_reach_overhang[i] beyond straight_half_width (overhangs increasing, reaches decreasing) [m]. Empty, or
-  // straight_half_width infinite: no limit (edge_reach_at).
+  // before a link nearer the palm (a knuckle, the proximal phalanx) rests on it: at least edge_reach[i] on faces up
+  // to edge_reach_overhang[i] beyond straight_half_width (overhangs increasing, reaches not increasing) [m].
+  // Empty, or straight_half_width infinite: no limit (edge_reach_at).
   double straight_half_width = std::numeric_limits<double>::infinity();
   std::vector<double> edge_reach_overhang, edge_reach;
   // Grasp types this hand cannot form at all (its joint ranges cannot set the fingers in the pattern), each with
