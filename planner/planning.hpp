@@ -5,7 +5,9 @@
 //  2. a preformed grasp from the taxonomy, its parameters sampled in their ranges (planner/preformed_grasp.hpp);
 //  3. rays from the finger-prints to the real surface: by default towards the object origin (the virtual
 //     primitive's origin, paper step 3), optionally towards the axis point at the print's own depth; the first
-//     hit of each ray, with the surface normal there, is a contact (a ray that misses makes the sample invalid);
+//     hit of each ray, with the surface normal there, is a contact (a ray that misses makes the sample invalid,
+//     and so does, for a hand from the top, a finger contact deeper below the edge above it than the fingertips
+//     reach: planner/edge_reach.hpp, HandGeometry::edge_reach);
 //  4. force closure and J of the contacts (planner/quality.hpp);
 //  5. not force closure, or J below min_J: re-sample by perturbing the previous parameters (small Gaussian steps
 //     in angle, depth, ...), as in paper Figs. 5 and 10; after an accepted grasp, a fresh uniform sample;

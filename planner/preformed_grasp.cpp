@@ -319,6 +319,10 @@ PreformedGrasp make_preformed_grasp(GraspType type, const Primitive& virtual_pri
   g.primitive = virtual_primitive;
   g.hand = hand;
   g.max_depth = max_depth;
+  if (!(max_depth > 0.0)) {
+    g.unfit_reason = "no side of the object within the fingertips' reach below its top edge";
+    return g;
+  }
   switch (type) {
     case GraspType::pinch: make_pinch(g); break;
     case GraspType::spherical: make_spherical(g); break;

@@ -146,6 +146,18 @@ TEST(CmdRobot, PlannerHandGeometryIsMeasuredOnTheRobot) {
   // A spread turns a finger about its own axis, swinging its pad (9 mm off the axis) toward the other's.
   EXPECT_NEAR(hand["fingertip_width_m"].get<double>(), 0.05 - 2 * 0.009, 0.003);
   EXPECT_NEAR(hand["palm_width_m"].get<double>(), 0.09, 0.01);
+  // Straight, the proximal phalanges (10 mm capsules on knuckles 38 mm out) stand 28 mm from the palm's axis.
+  EXPECT_NEAR(hand["straight_half_width_m"].get<double>(), 0.038 - 0.010, 0.0005);
+  // Past an edge the pad (42 mm up its distal link) reaches below the knuckle's 10 mm capsule and a 2 mm margin,
+  // less as the face lies farther out.
+  const nlohmann::json& reach = hand["edge_reach"];
+  ASSERT_GE(reach.size(), 10u);
+  EXPECT_GT(reach[0][1].get<double>(), 0.042 - 0.010 - 0.002);
+  EXPECT_LT(reach[0][1].get<double>(), 0.042);
+  for (std::size_t i = 1; i < reach.size(); ++i) {
+    EXPECT_GT(reach[i][0].get<double>(), reach[i - 1][0].get<double>());
+    EXPECT_LE(reach[i][1].get<double>(), reach[i - 1][1].get<double>());
+  }
 }
 
 // The BarrettHand: shorter reach, and a spread that only parts F1 and F2 (never closer than 5 cm).

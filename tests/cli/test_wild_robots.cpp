@@ -175,17 +175,22 @@ TEST(WildRobots, PatternsTheSpreadCannotMakeAreSkippedWithTheReason) {
   for (const auto& g : plan["grasps"]) EXPECT_TRUE(g["type"] == "pinch" || g["type"] == "palm_supported_pinch");
 }
 
+// Its three-link fingers make no pinch of the box within their reach below its top edge (every one is out of the
+// arm's reach or puts a link inside the box), so plan and validate both plan past that reach, and say so.
 TEST(WildRobots, TheWildHandOnAnotherArmPlansAndValidates) {
   const fs::path dir = scratch("wild_validate");
   const std::string robot = test::robots_data("arm6_wild_hand.yaml");
   const nlohmann::json plan = run_json("plan " + object("box.yaml") + " --robot " + robot + " --grasps 2", dir);
   EXPECT_GE(feasible_grasps_or_reasons(plan), 1);
+  EXPECT_EQ(plan["robot"]["planned_past_edge_reach"], true);
   const test::CommandResult r = test::run_graspsim(
       "validate " + validate_scenario(dir, object("box.yaml"), robot) + " --jobs 2 --out " + (dir / "out").string(),
       dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_GE(held_or_reasons(dir / "out"), 1);
   expect_finger_forces_within_the_policy_bound(dir / "out");  // the spring grip
+  const nlohmann::json summary = nlohmann::json::parse(test::read_file(dir / "out" / "summary.json"));
+  EXPECT_EQ(summary["planner"]["planned_past_edge_reach"], true);
 }
 
 // A hand with 100 N m joints (0.5 x its limit would be 50 N m, hundreds of newtons at the pads) grips a 0.4 kg box

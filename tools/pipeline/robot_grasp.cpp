@@ -42,14 +42,14 @@ namespace {
 // - straight_half_width: the nearest the fingers' surfaces come to the palm's axis, straight (joints at q0);
 // - edge_reach at an overhang e: over each finger's closing grid, the poses whose pad faces the axis within
 //   kLevelPadDeg of level on a face at least e beyond straight_half_width; of those, the deepest the pad lies
-//   beyond every surface point of the finger's other links that is over the object (on the axis' side of that
-//   face); the least over the fingers.
+//   beyond every surface point of the finger's other links over the object (on the axis' side of that face, or
+//   within kClearance of it) and below the palm patch; the least over the fingers.
 void measure_edge_reach(const RobotDescription& robot, const Eigen::VectorXd& q0, HandGeometry& hand) {
-  constexpr double kSampleSpacing = 0.003;        // [m]
-  constexpr double kLevelPadDeg = 3.0;  // about what the pose solver tilts a pad by
-  constexpr double kOverhangStep = 0.002;         // [m] between the table's overhangs
-  constexpr int kOverhangs = 30;                  // 2 to 60 mm
-  constexpr double kClearance = 0.002;  // [m] the links stay this far out of the face's plane (the squeeze)
+  constexpr double kSampleSpacing = 0.003;  // [m]
+  constexpr double kLevelPadDeg = 3.0;      // about what the pose solver tilts a pad by
+  constexpr double kOverhangStep = 0.002;   // [m] between the table's overhangs
+  constexpr int kOverhangs = 30;            // 2 to 60 mm
+  constexpr double kClearance = 0.002;      // [m] the links stay this far out of the face's plane (the squeeze)
   const RobotModel& model = robot.model;
   const Eigen::Vector3d up = robot.palm.normal.normalized();
   const Eigen::Vector3d centre = robot.palm.patch_center;
