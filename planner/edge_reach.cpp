@@ -103,6 +103,11 @@ std::string beyond_edge_reach(const ObjectModel& object, const Primitive& p, std
     if (beyond_straight <= kLeastOverhang) continue;
     const double nearest = std::min(kNearestInward, 0.5 * beyond_straight);
     const double reach = edge_reach_at(hand, beyond_straight);
+    auto too_deep = [&](double depth, double at, const char* side) {
+      return std::string(to_string(c.part)) + " lies " + millimetres(depth) + " below the surface " + millimetres(at) +
+             " " + side + " of it, which its finger passes over: on a face " + millimetres(beyond_straight) +
+             " beyond the straight fingers the fingertips reach " + millimetres(reach) + " below an edge";
+    };
     std::array<double, kInwardOffsets> offsets{}, above{};  // inward of the contact; the surface's height above it
     double highest = reach;
     for (int k = 0; k < kInwardOffsets; ++k) {
@@ -114,11 +119,13 @@ std::string beyond_edge_reach(const ObjectModel& object, const Primitive& p, std
     // stand, above the highest surface there: the surface in between must stay below that line.
     for (int k = 0; k < kInwardOffsets; ++k) {
       const double line = reach + (highest - reach) * offsets[k] / beyond_straight;
-      if (above[k] > line + 1e-9)
-        return std::string(to_string(c.part)) + " lies " + millimetres(above[k]) + " below the surface " +
-               millimetres(offsets[k]) + " inward of it, which its finger passes over: on a face " +
-               millimetres(beyond_straight) + " beyond the straight fingers the fingertips reach " +
-               millimetres(reach) + " below an edge";
+      if (above[k] > line + 1e-9) return too_deep(above[k], offsets[k], "inward");
+    }
+    // A rim that leans out over the contact (a tapered cup's) is passed over too: just outward of the contact,
+    // the surface above it stays below the knuckle.
+    for (const double s : {kNearestInward, 2.0 * kNearestInward}) {
+      const double over = surface_height(object, p, c.position - s * inward, height) - height;
+      if (over > reach + 1e-9) return too_deep(over, s, "outward");
     }
   }
   return {};

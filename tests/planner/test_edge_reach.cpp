@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "objects/mesh.hpp"
+#include "objects/object_model.hpp"
 #include "planner/planning.hpp"
 
 namespace graspsim {
@@ -90,6 +91,32 @@ TEST(EdgeReach, TheEdgeIsTheRealSurfaceAboveTheContactNotTheVirtualPrimitivesTop
   EXPECT_NE(beyond_edge_reach(bottle, vp, std::vector<Contact>{side_contact(HandPart::thumb, {0.035, 0, 0.06}, in)}, hand), "");
   // The neck is narrower than the straight fingers stand: pinched anywhere along it.
   EXPECT_EQ(beyond_edge_reach(bottle, vp, std::vector<Contact>{side_contact(HandPart::thumb, {0.01, 0, 0.105}, in)}, hand), "");
+}
+
+// The side contact on the real surface in direction u (virtual primitive frame) at `depth` below the primitive's top.
+Contact side_contact_at(const ObjectModel& object, double depth, const Vector3d& u_P) {
+  const Primitive& vp = object.virtual_primitive.primitive;
+  const Vector3d u = vp.pose.linear() * u_P;
+  const Vector3d axis_point = vp.origin() + (vp.height / 2 - depth) * vp.axis();
+  const std::optional<RayHit> hit = cast_ray(object, Ray{axis_point + 0.2 * u, -u, 0.2});
+  EXPECT_TRUE(hit.has_value());
+  if (!hit) return side_contact(HandPart::finger1, Vector3d::Zero(), Vector3d::UnitX());
+  return side_contact(HandPart::finger1, hit->point, -hit->normal);
+}
+
+// Our cup (a 3.5 mm shell 84 mm across at the rim, 64 at the foot) widens upward: its rim leans out over the
+// contacts on its side, and inward of them is the open inside. Reached over the rim, a contact 20 mm below it
+// passes; 45 mm below, the rim just outward of it is farther above than the fingertips reach.
+TEST(EdgeReach, ARimThatLeansOutOverTheContactIsAnEdgeToo) {
+  const ObjectModel cup = load_object(std::string(GRASPSIM_SOURCE_DIR) + "/objects/examples/set/cup.yaml");
+  ASSERT_EQ(cup.virtual_primitive.primitive.kind, PrimitiveKind::cylinder);
+  const HandGeometry hand = measured_hand();
+  const Primitive& vp = cup.virtual_primitive.primitive;
+  for (const Vector3d& u : {Vector3d(1, 0, 0), Vector3d(0, -1, 0)}) {
+    EXPECT_EQ(beyond_edge_reach(cup, vp, std::vector<Contact>{side_contact_at(cup, 0.02, u)}, hand), "");
+    const std::string why = beyond_edge_reach(cup, vp, std::vector<Contact>{side_contact_at(cup, 0.045, u)}, hand);
+    EXPECT_NE(why.find("outward of it"), std::string::npos) << why;
+  }
 }
 
 // Planned with the measured hand, every pinch of the box keeps its contacts within the pads' reach below the top,
