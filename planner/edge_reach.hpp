@@ -8,8 +8,8 @@
 // there; the surface inward of the contact (sampled at 6 offsets from 2 mm, at most e / 2, to e) must stay below
 // that line. On a flat top this is: the contact lies at most edge_reach_at(hand, e) below the edge; on a rising
 // one (a vase's shoulder) deeper contacts may pass. A rim that leans out over the contact (a tapered cup's) counts
-// too: 2 and 4 mm outward of the contact, the surface stays within that reach above it. Contacts on faces less than 0.5 mm beyond the straight
-// fingers, and on caps (normals within 60 degrees of the axis), always pass.
+// too: 2 and 4 mm outward of the contact, the surface stays within that reach above it. Contacts on faces less
+// than 0.5 mm beyond the straight fingers, and on caps (normals within 60 degrees of the axis), always pass.
 //
 // Frames: the object frame O (contacts, the virtual primitive's pose; its axis points to the top). Units: m.
 #include <span>

@@ -169,6 +169,7 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
   const double reachable = deepest_reachable_depth(object, vp, options.hand, 2.0 * characteristic_size(vp));
   constexpr double kNoLimit = std::numeric_limits<double>::infinity();
   const auto from_top = [](GraspType type) { return type != GraspType::palm_supported_pinch; };
+  const auto depth_limit = [&](GraspType type) { return from_top(type) ? reachable : kNoLimit; };
   const auto contacts_out_of_reach = [&](GraspType type, std::span<const Contact> contacts) {
     return from_top(type) ? beyond_edge_reach(object, vp, contacts, options.hand) : std::string();
   };
@@ -181,7 +182,7 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
     if (done()) break;  // later types are not needed (paper step 6)
     TypeReport& report = result.reports.emplace_back();
     report.type = type;
-    const PreformedGrasp pattern = make_preformed_grasp(type, vp, options.hand, from_top(type) ? reachable : kNoLimit);
+    const PreformedGrasp pattern = make_preformed_grasp(type, vp, options.hand, depth_limit(type));
     if (!pattern.fits()) {
       report.skipped = pattern.unfit_reason;
       continue;
@@ -246,7 +247,7 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
   }
   if (options.probe_rejected && result.rejected_not_force_closure < options.rejected_wanted) {
     for (GraspType type : result.types) {
-      const PreformedGrasp pattern = make_preformed_grasp(type, vp, options.hand, from_top(type) ? reachable : kNoLimit);
+      const PreformedGrasp pattern = make_preformed_grasp(type, vp, options.hand, depth_limit(type));
       if (!pattern.fits()) continue;
       for (int trial = 0; trial < options.trials && result.rejected_not_force_closure < options.rejected_wanted &&
                           static_cast<int>(result.rejected.size()) < options.max_rejected;

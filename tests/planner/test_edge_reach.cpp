@@ -14,8 +14,8 @@ namespace {
 
 using Eigen::Vector3d;
 
-// graspsim's hand as the robot layer measures it: the straight fingers' inner surfaces 28 mm from the palm's
-// axis, the pads 33 mm beyond the knuckles.
+// graspsim's hand, simplified: the straight fingers' inner surfaces 28 mm from the palm's axis, the pads reaching
+// 33 mm below an edge on faces up to 60 mm beyond them.
 HandGeometry measured_hand() {
   HandGeometry hand;
   hand.straight_half_width = 0.028;
@@ -34,8 +34,9 @@ Contact side_contact(HandPart part, const Vector3d& position, const Vector3d& no
 
 // A bottle of two boxes: a body 70 mm square and 100 mm tall, a neck 20 mm square and 40 mm tall on it.
 ObjectModel stepped_bottle() {
-  TriangleMesh mesh = primitive_mesh(Primitive::box({0.035, 0.035, 0.05}, Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.05))));
-  const TriangleMesh neck = primitive_mesh(Primitive::box({0.01, 0.01, 0.02}, Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.12))));
+  auto at_height = [](double z) { return Eigen::Isometry3d(Eigen::Translation3d(0, 0, z)); };
+  TriangleMesh mesh = primitive_mesh(Primitive::box({0.035, 0.035, 0.05}, at_height(0.05)));
+  const TriangleMesh neck = primitive_mesh(Primitive::box({0.01, 0.01, 0.02}, at_height(0.12)));
   const int base = static_cast<int>(mesh.vertices.size());
   mesh.vertices.insert(mesh.vertices.end(), neck.vertices.begin(), neck.vertices.end());
   for (const Eigen::Vector3i& t : neck.triangles) mesh.triangles.push_back(t + Eigen::Vector3i::Constant(base));
@@ -85,12 +86,14 @@ TEST(EdgeReach, TheEdgeIsTheRealSurfaceAboveTheContactNotTheVirtualPrimitivesTop
   ASSERT_EQ(vp.kind, PrimitiveKind::box);
   ASSERT_NEAR(vp.origin().z() + vp.half_extents.z(), 0.14, 0.002);
   EXPECT_NEAR(deepest_reachable_depth(bottle, vp, measured_hand(), 0.14), 0.073, 0.0025);
-  const HandGeometry hand = measured_hand();
-  const Vector3d in(-1, 0, 0);
-  EXPECT_EQ(beyond_edge_reach(bottle, vp, std::vector<Contact>{side_contact(HandPart::thumb, {0.035, 0, 0.08}, in)}, hand), "");
-  EXPECT_NE(beyond_edge_reach(bottle, vp, std::vector<Contact>{side_contact(HandPart::thumb, {0.035, 0, 0.06}, in)}, hand), "");
+  auto why = [&](const Vector3d& p_O) {
+    return beyond_edge_reach(bottle, vp, std::vector<Contact>{side_contact(HandPart::thumb, p_O, {-1, 0, 0})},
+                             measured_hand());
+  };
+  EXPECT_EQ(why({0.035, 0, 0.08}), "");
+  EXPECT_NE(why({0.035, 0, 0.06}), "");
   // The neck is narrower than the straight fingers stand: pinched anywhere along it.
-  EXPECT_EQ(beyond_edge_reach(bottle, vp, std::vector<Contact>{side_contact(HandPart::thumb, {0.01, 0, 0.105}, in)}, hand), "");
+  EXPECT_EQ(why({0.01, 0, 0.105}), "");
 }
 
 // The side contact on the real surface in direction u (virtual primitive frame) at `depth` below the primitive's top.

@@ -36,7 +36,8 @@ nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::js
 // fingers.
 nlohmann::json edge_reach_table(const HandGeometry& hand) {
   nlohmann::json rows = nlohmann::json::array();
-  for (std::size_t i = 0; i < hand.edge_reach.size(); ++i) rows.push_back({hand.edge_reach_overhang[i], hand.edge_reach[i]});
+  for (std::size_t i = 0; i < hand.edge_reach.size(); ++i)
+    rows.push_back({hand.edge_reach_overhang[i], hand.edge_reach[i]});
   return rows;
 }
 
