@@ -12,17 +12,6 @@ namespace {
 
 using Eigen::Vector3d;
 
-// The primitive's top above its origin, along its axis [m].
-double top_height(const Primitive& p) {
-  switch (p.kind) {
-    case PrimitiveKind::box: return p.half_extents.z();
-    case PrimitiveKind::sphere: return p.radius;
-    case PrimitiveKind::cylinder:
-    case PrimitiveKind::cone: return p.height / 2;
-  }
-  return 0.0;
-}
-
 // Rays come down from this far above the top, so that they start outside a mesh that pokes above its fit.
 double clearance_above(const Primitive& p) { return 0.25 * top_height(p) + 0.01; }
 

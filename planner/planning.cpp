@@ -166,9 +166,11 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
   const QualityOptions full{.compute_epsilon = options.compute_epsilon};
 
   // Hands from the top reach only so far below the real top edge (planner/edge_reach.hpp).
-  const double reachable = deepest_reachable_depth(object, vp, options.hand, 2.0 * characteristic_size(vp));
   constexpr double kNoLimit = std::numeric_limits<double>::infinity();
   const auto from_top = [](GraspType type) { return type != GraspType::palm_supported_pinch; };
+  const double reachable = std::any_of(result.types.begin(), result.types.end(), from_top)
+                               ? deepest_reachable_depth(object, vp, options.hand, 2.0 * characteristic_size(vp))
+                               : kNoLimit;
   const auto depth_limit = [&](GraspType type) { return from_top(type) ? reachable : kNoLimit; };
   const auto contacts_out_of_reach = [&](GraspType type, std::span<const Contact> contacts) {
     return from_top(type) ? beyond_edge_reach(object, vp, contacts, options.hand) : std::string();

@@ -26,20 +26,11 @@ std::string metres(double value) {
   return out.str();
 }
 
-double top_z(const Primitive& p) {
-  switch (p.kind) {
-    case PrimitiveKind::box: return p.half_extents.z();
-    case PrimitiveKind::sphere: return p.radius;
-    case PrimitiveKind::cylinder:
-    case PrimitiveKind::cone: return p.height / 2;
-  }
-  return 0.0;
-}
 
 // Horizontal distance from the axis to the surface at depth d: the smallest over directions (box: the nearer
 // side face) and the largest.
 double room_min(const Primitive& p, double depth) {
-  const double z = top_z(p) - depth;
+  const double z = top_height(p) - depth;
   switch (p.kind) {
     case PrimitiveKind::box: return std::min(p.half_extents.x(), p.half_extents.y());
     case PrimitiveKind::sphere: return std::sqrt(std::max(0.0, p.radius * p.radius - z * z));
@@ -78,7 +69,7 @@ std::string wider_than_aperture(const Primitive& p, const DepthRange& d, const H
 DepthRange top_approach_depths(const PreformedGrasp& g, double min_room) {
   const Primitive& p = g.primitive;
   const HandGeometry& hand = g.hand;
-  const double H = 2 * top_z(p);
+  const double H = 2 * top_height(p);
   DepthRange r{0.15 * H, std::min(0.85 * H, hand.finger_length)};
   if (p.kind == PrimitiveKind::sphere) r = {0.5 * p.radius, std::min(1.5 * p.radius, hand.finger_length)};
   if (p.kind == PrimitiveKind::cone) r.lo = std::max(r.lo, p.height * min_room / p.radius);
@@ -167,7 +158,7 @@ void make_palm_supported(PreformedGrasp& g) {
   const Primitive& p = g.primitive;
   const HandGeometry& hand = g.hand;
   const double tip = hand.fingertip_width;
-  const double H = 2 * top_z(p);
+  const double H = 2 * top_height(p);
   if (p.kind == PrimitiveKind::cone) {
     // Near the wide base (the flask held low, thumb under it), where F1 and F2 fit side by side at every depth.
     const DepthRange d{std::max(0.5 * H, p.height * (tip / 2 / kMaxOffsetFraction) / p.radius), 0.85 * H};
@@ -208,7 +199,7 @@ void make_palm_supported(PreformedGrasp& g) {
 // Lays finger-prints in the primitive's local frame and maps them to the object frame.
 class Layout {
  public:
-  explicit Layout(const PreformedGrasp& g) : g_(g), local_(g.primitive), top_(top_z(g.primitive)) {
+  explicit Layout(const PreformedGrasp& g) : g_(g), local_(g.primitive), top_(top_height(g.primitive)) {
     local_.pose = Eigen::Isometry3d::Identity();
   }
 
@@ -335,6 +326,22 @@ PreformedGrasp make_preformed_grasp(GraspType type, const Primitive& virtual_pri
   return g;
 }
 
+double top_height(const Primitive& p) {
+  switch (p.kind) {
+    case PrimitiveKind::box: return p.half_extents.z();
+    case PrimitiveKind::sphere: return p.radius;
+    case PrimitiveKind::cylinder:
+    case PrimitiveKind::cone: return p.height / 2;
+  }
+  return 0.0;
+}
+
+HandGeometry without_edge_reach(HandGeometry hand) {
+  hand.edge_reach.clear();
+  hand.edge_reach_overhang.clear();
+  return hand;
+}
+
 double edge_reach_at(const HandGeometry& hand, double overhang) {
   if (!(overhang > 0.0) || hand.edge_reach.empty() || !std::isfinite(hand.straight_half_width))
     return std::numeric_limits<double>::infinity();
@@ -411,7 +418,7 @@ FingerPrints lay_finger_prints(const PreformedGrasp& grasp, std::span<const doub
       break;
     case GraspType::palm_supported_pinch: {
       const Primitive& p = grasp.primitive;
-      const double H = 2 * top_z(p);
+      const double H = 2 * top_height(p);
       const double half = parameters[2] / 2;
       if (p.kind == PrimitiveKind::cone) {
         const double across = angle + kPi;

@@ -103,6 +103,12 @@ struct PreformedGrasp {
 PreformedGrasp make_preformed_grasp(GraspType type, const Primitive& virtual_primitive, const HandGeometry& hand = {},
                                     double max_depth = std::numeric_limits<double>::infinity());
 
+// The same hand with no limit below an edge.
+HandGeometry without_edge_reach(HandGeometry hand);
+
+// The primitive's top (the +z end of its frame P) above its origin [m]: half its height, a sphere's radius.
+double top_height(const Primitive& primitive);
+
 // How deep below an edge the fingertips reach on a face `overhang` beyond straight_half_width [m]: the reach
 // tabulated at the first overhang at least that far (+infinity without a table or for overhang <= 0; 0 past its
 // end: no finger pose puts a pad that far out).

@@ -100,7 +100,7 @@ TEST(EdgeReach, TheEdgeIsTheRealSurfaceAboveTheContactNotTheVirtualPrimitivesTop
 Contact side_contact_at(const ObjectModel& object, double depth, const Vector3d& u_P) {
   const Primitive& vp = object.virtual_primitive.primitive;
   const Vector3d u = vp.pose.linear() * u_P;
-  const Vector3d axis_point = vp.origin() + (vp.height / 2 - depth) * vp.axis();
+  const Vector3d axis_point = vp.origin() + (top_height(vp) - depth) * vp.axis();
   const std::optional<RayHit> hit = cast_ray(object, Ray{axis_point + 0.2 * u, -u, 0.2});
   EXPECT_TRUE(hit.has_value());
   if (!hit) return side_contact(HandPart::finger1, Vector3d::Zero(), Vector3d::UnitX());

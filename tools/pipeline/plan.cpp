@@ -117,8 +117,7 @@ PlanRun run_plan(const PlanRequest& a) {
     // may then rest on the edge) rather than give nothing.
     if (filter.feasible.empty() && !options.hand.edge_reach.empty()) {
       PlanOptions past_edge = options;
-      past_edge.hand.edge_reach.clear();
-      past_edge.hand.edge_reach_overhang.clear();
+      past_edge.hand = without_edge_reach(options.hand);
       std::mt19937_64 past_rng(a.seed);
       const PlanResult past = plan_grasps(run.object, taxonomy, past_edge, past_rng);
       RobotFilter more = filter_for_robot(*run.robot, run.object, past.grasps, a.grasps, X_WO, pose_options);

@@ -110,8 +110,7 @@ ValidatePlan plan_validate_trials(const ObjectModel& object, const RobotDescript
     // may then rest on the edge) rather than test nothing.
     if (accepted_here == 0 && n_accepted_wanted > 0 && !group_options.hand.edge_reach.empty()) {
       PlanOptions past_edge = group_options;
-      past_edge.hand.edge_reach.clear();
-      past_edge.hand.edge_reach_overhang.clear();
+      past_edge.hand = without_edge_reach(group_options.hand);
       std::mt19937_64 past_rng(policy.seed + 0x9e3779b97f4a7c15ULL * group);
       const PlanResult past = plan_grasps(object, taxonomy, past_edge, past_rng);
       out.planner_samples += past.samples;
