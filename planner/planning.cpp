@@ -27,13 +27,21 @@ void count_reason(TypeReport& report, const std::string& reason) {
   report.invalid_reasons.emplace_back(reason, 1);
 }
 
+// Probe samples (PlanOptions::probe_rejected): turns tried in steps up to the largest, and the margin past the
+// first that breaks force closure [rad].
+constexpr double kDegree = std::numbers::pi / 180.0;
+constexpr double kProbeTurnStep = 5.0 * kDegree;
+constexpr double kProbeTurnMax = 150.0 * kDegree;
+constexpr double kProbeMarginMin = 10.0 * kDegree;
+constexpr double kProbeMarginMax = 25.0 * kDegree;
+
 bool accepted(const Quality& q, double min_J) {
   return q.force_closure && (q.J_unbounded || (q.J && *q.J >= min_J));
 }
 
-// One finger's print turned by `angle` about the virtual primitive's axis (through its origin) and moved out
-// beyond the primitive, so that its ray finds the surface again wherever the turn put it (a box's other face).
-bool displace_print(std::vector<FingerPrint>& prints, const Primitive& vp, HandPart part, double angle) {
+}  // namespace
+
+bool turn_finger_print(std::vector<FingerPrint>& prints, const Primitive& vp, HandPart part, double angle) {
   for (FingerPrint& f : prints) {
     if (f.part != part) continue;
     const Eigen::Vector3d axis = vp.axis(), origin = vp.origin();
@@ -48,8 +56,6 @@ bool displace_print(std::vector<FingerPrint>& prints, const Primitive& vp, HandP
   }
   return false;
 }
-
-}  // namespace
 
 std::string_view to_string(RayTarget target) { return target == RayTarget::origin ? "origin" : "axis"; }
 
@@ -258,12 +264,27 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
         // other (thumb-supported pinch) or three fingers 120 degrees apart need one of the others turned.
         const HandPart part = kHandFingers[trial % 3];
         const std::vector<double> params = sample_parameters(pattern, rng);
-        const double turn = (uniform01(rng) < 0.5 ? -1.0 : 1.0) * (30.0 + 120.0 * uniform01(rng)) * std::numbers::pi / 180.0;
+        const double sign = uniform01(rng) < 0.5 ? -1.0 : 1.0;
+        const double margin = kProbeMarginMin + (kProbeMarginMax - kProbeMarginMin) * uniform01(rng);
         ++result.samples;
-        FingerPrints prints = lay_finger_prints(pattern, params);
-        if (!prints.valid() || !displace_print(prints.prints, vp, part, turn)) continue;
-        std::optional<std::vector<Contact>> contacts =
-            shoot_finger_prints(object, vp, prints.prints, options.rays, contact_template, nullptr);
+        const FingerPrints prints = lay_finger_prints(pattern, params);
+        if (!prints.valid()) continue;
+        // The least turn that breaks force closure, then a margin past it: the fingers still nearly face their
+        // contacts, as a hand can make them (a print turned far round the axis leaves its pad tilted away from
+        // the surface), and the polyhedral cones' conservatism is not what decides the prediction.
+        const auto turned = [&](double angle) -> std::optional<std::vector<Contact>> {
+          std::vector<FingerPrint> moved = prints.prints;
+          if (!turn_finger_print(moved, vp, part, angle)) return std::nullopt;
+          return shoot_finger_prints(object, vp, moved, options.rays, contact_template, nullptr);
+        };
+        std::optional<double> breaking;
+        for (double angle = kProbeTurnStep; angle <= kProbeTurnMax && !breaking; angle += kProbeTurnStep) {
+          const std::optional<std::vector<Contact>> c = turned(sign * angle);
+          if (c && !evaluate_quality(*c, result.settings, fast).force_closure) breaking = angle;
+        }
+        if (!breaking) continue;
+        const double turn = sign * (*breaking + margin);
+        std::optional<std::vector<Contact>> contacts = turned(turn);
         if (!contacts || !contacts_out_of_reach(type, *contacts).empty()) continue;
         const Quality quality = evaluate_quality(*contacts, result.settings, fast);
         if (quality.force_closure) continue;

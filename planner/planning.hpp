@@ -100,12 +100,19 @@ struct PlanOptions {
   // not-force-closure samples are kept as well; grasps accepted beyond K meanwhile are dropped.
   int rejected_wanted = 0;
   // When the patterns' own samples leave rejected_wanted unmet (on exact cylinders, cones and spheres every
-  // preform closes), probe samples: a pattern's prints with one finger's (the thumb's, F1's, F2's in turn) moved
-  // round the primitive's axis by 30-150 degrees, so that the fingers no longer oppose. Up to N per type; kept
-  // only when not force closure, with the extra parameter "<finger>_displacement" [rad].
+  // preform closes), probe samples: a pattern's prints with one finger's (the thumb's, F1's, F2's in turn) turned
+  // round the primitive's axis (turn_finger_print) by the least turn that breaks force closure (tried in steps of
+  // 5 degrees up to 150) and a margin of 10-25 degrees past it, so that the fingers no longer oppose but still
+  // nearly face their contacts. Up to N per type; kept only when not force closure, with the extra parameter
+  // "<finger>_displacement" [rad].
   bool probe_rejected = true;
   HandGeometry hand;
 };
+
+// One finger's print turned by `angle` [rad] about the virtual primitive's axis (through its origin) and moved out
+// beyond the primitive, so that a ray shot from it finds the surface wherever the turn put it (a box's other
+// face): the probe samples' displacement. false when `part` has no print or its print lies on the axis.
+bool turn_finger_print(std::vector<FingerPrint>& prints, const Primitive& vp, HandPart part, double angle);
 
 // Checks the options; throws InputError("", ...) on a value out of range (negative friction, K < 1, ...).
 void validate(const PlanOptions& options);

@@ -97,6 +97,37 @@ std::string out_of_reach(const RobotDescription& desc, const Eigen::Isometry3d& 
          format_mm(reach);
 }
 
+// The arm links that stand over the table at the arm's seed posture (a pedestal below the top does not) kept
+// above it by options.arm_table_clearance_m at the grasp and at the pre-grasp, so that the approach between them
+// does not drag the wrist over the table. Returns the reason of a failure, empty when clear.
+std::string arm_below_table(const CheckContext& context, const std::vector<int>& arm_links,
+                            const Eigen::VectorXd& q_seed, const GraspPose& g) {
+  const GraspPoseOptions& options = *context.options;
+  if (!std::isfinite(options.floor_z_W)) return "";
+  const RobotModel& model = context.hand->desc->model;
+  const std::vector<LinkSample> samples = sample_links(model, arm_links, 2 * options.sample_spacing_m);
+  const std::vector<Eigen::Isometry3d> X_seed = forward_kinematics(model, q_seed);
+  std::vector<LinkSample> over_table;
+  for (int link : arm_links) {
+    std::vector<LinkSample> own;
+    for (const LinkSample& sample : samples)
+      if (sample.link == link) own.push_back(sample);
+    int lowest = -1;
+    if (!own.empty() && lowest_sample_z(own, X_seed, &lowest) > options.floor_z_W + options.arm_table_clearance_m)
+      over_table.insert(over_table.end(), own.begin(), own.end());
+  }
+  for (const auto& [q, where] : {std::pair{&g.q, "the grasp"}, std::pair{&g.q_pre_grasp, "the pre-grasp"}}) {
+    int link = -1;
+    const double z = lowest_sample_z(over_table, forward_kinematics(model, *q), &link);
+    const double height = z - options.floor_z_W;
+    if (height < options.arm_table_clearance_m)
+      return "table: at " + std::string(where) + " arm link " + model.links[link].name + " is " +
+             (height < 0.0 ? format_mm(-height) + " below" : "only " + format_mm(height) + " above") +
+             " the table top (min " + format_mm(options.arm_table_clearance_m) + " above)";
+  }
+  return "";
+}
+
 // The arm for the grasp and the pre-grasp (backed off the full distance, or, where the arm cannot get there, 60% or
 // 30% of it), then the arm links against the object; appends the arm joints' margins. Returns the reason of a
 // failure, empty when the arm reaches both.
@@ -160,6 +191,7 @@ std::string solve_arm(const CheckContext& context, const Eigen::Isometry3d& X_LT
       }
       if (d > options.max_penetration_m)
         reason = "penetration: " + link + " " + mm(d) + " inside the object (max " + mm(options.max_penetration_m) + ")";
+      if (reason.empty()) reason = arm_below_table(context, arm_links, seed, g);
     }
   }
   for (int qi : desc.arm_q_indices()) {

@@ -25,7 +25,8 @@
 //     with the normal and posture weights divided by 10.
 //  4. Checks, in this order, giving the reason of the first failure: pad residuals (with the joint at its limit,
 //     if one is), the palm touching, penetration, the table, self-collision of the hand, arm IK of the grasp
-//     and of the pre-grasp (backed off 100%, 60% or 30% of pre_grasp_distance_m), arm links in the object. A pad
+//     and of the pre-grasp (backed off 100%, 60% or 30% of pre_grasp_distance_m), arm links in the object, arm
+//     links over the table at the grasp and the pre-grasp (arm_table_clearance_m). A pad
 //     off its contact is explained by a polish without the penetration penalty: a pad that does not reach even so
 //     names the limit (a joint at its limit, a spread a finger mimics included); when every pad reaches, the hand
 //     was kept out of the object at the pads' expense and the reason is "penetration: with every pad on its
@@ -76,6 +77,9 @@ struct GraspPoseOptions {
   double sample_spacing_m = 0.004;    // link surface samples for the penetration checks (final check: half)
   // A horizontal plane (e.g. the table top, TablePlacement::table_top_z) that no hand link may go below; -inf: none.
   double floor_z_W = -std::numeric_limits<double>::infinity();
+  // Arm links over the table stay this far above floor_z_W at the grasp and at the pre-grasp: the approach
+  // between the two, tracked with some lag, must not drag the wrist over the table.
+  double arm_table_clearance_m = 0.005;
   double pre_grasp_distance_m = 0.10; // pre-grasp: palm backed off along the approach direction by this
   double pre_grasp_opening_rad = 0.35;  // pre-grasp: flexion joints opened by this (within limits)
   bool solve_arm = true;              // run the arm IK (ignored when the description has no arm joints)

@@ -4,12 +4,15 @@
 // scaled down.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "objects/scene.hpp"
 #include "pipeline/grip_plan.hpp"
+#include "planner/force_limited.hpp"
 
 namespace graspsim::pipeline {
 namespace {
@@ -55,9 +58,19 @@ const CanPinch& can_pinch() {
 }
 
 GripPrediction predict(const CanPinch& s, double mass_kg, const std::vector<double>& effort,
-                       const std::vector<Contact>& contacts) {
+                       const std::vector<Contact>& contacts, const GripPolicy& policy = {}) {
   return predict_grip(contacts, s.pose, s.robot, s.X_WO, s.can.virtual_primitive.primitive.pose.translation(), mass_kg,
-                      9.81, effort, GripPolicy{});
+                      9.81, effort, policy);
+}
+
+// The contacts with one of them turned by `degrees` about the can's axis (a probe of the planner's kind).
+std::vector<Contact> turned(const CanPinch& s, std::size_t which, double degrees) {
+  std::vector<Contact> out = s.contacts;
+  const Eigen::Vector3d c = s.can.virtual_primitive.primitive.pose.translation();
+  const Eigen::AngleAxisd turn(degrees * M_PI / 180.0, Eigen::Vector3d::UnitZ());
+  out[which].position = c + turn * (out[which].position - c);
+  out[which].normal = turn * out[which].normal;
+  return out;
 }
 
 TEST(PredictGrip, TargetsScaleWithTheWeightAndResistEveryLoadWithTheMargin) {
@@ -138,6 +151,71 @@ TEST(PredictGrip, AForceClosureGraspWhoseSqueezeNeedsMoreThanTheReducedFrictionI
   EXPECT_TRUE(shallow.squeeze_cancels);
   EXPECT_FALSE(shallow.beyond_hand_strength) << shallow.strength_reason;
   EXPECT_GE(shallow.min_resisted_scale, 2.0 - 1e-9);
+}
+
+TEST(PredictGrip, ASqueezeThatCannotCancelPushesTheObjectNoMoreThanTheTableHolds) {
+  const CanPinch& s = can_pinch();
+  ASSERT_TRUE(s.pose.feasible) << s.pose.reason;
+  // The thumb turned 60 degrees: its push along the can's side is more than the pads' friction can take.
+  const std::vector<Contact> contacts = turned(s, 0, 60.0);
+  const double mass = 0.1, weight = mass * 9.81;
+  GripPolicy on_table;
+  on_table.table_friction = 0.5;
+  const GripPrediction free = predict(s, mass, s.effort, contacts);
+  const GripPrediction held = predict(s, mass, s.effort, contacts, on_table);
+  ASSERT_EQ(held.loads.back().name, "weak_direction");  // not force closure
+  EXPECT_FALSE(held.squeeze_cancels);
+  // The net push of the targets, as the forces that push least with those normal forces.
+  const auto net_push = [&](const GripPrediction& p) {
+    std::vector<Contact> reduced = contacts;
+    for (Contact& c : reduced) c.friction *= on_table.friction_factor;
+    const BalancingForces b = least_push_squeeze(reduced, p.contact_normal_force_n, on_table.cone_edges,
+                                                 s.can.virtual_primitive.primitive.pose.translation());
+    Eigen::Vector3d net_W = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& f : b.forces) net_W += s.X_WO.linear() * f;
+    return net_W;
+  };
+  const Eigen::Vector3d push_held = net_push(held), push_free = net_push(free);
+  const double slides = on_table.unbalanced_push_fraction * on_table.table_friction *
+                        (weight + std::max(-push_held.z(), 0.0));
+  EXPECT_LE(push_held.head<2>().norm(), slides * (1.0 + 1e-6));
+  EXPECT_LE(push_held.z(), on_table.unbalanced_push_fraction * weight * (1.0 + 1e-6));
+  EXPECT_GT(push_free.head<2>().norm(), 2.0 * push_held.head<2>().norm());  // without the table: a harder shove
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_NEAR(held.contact_normal_force_n[i] / free.contact_normal_force_n[i],
+                held.contact_normal_force_n[0] / free.contact_normal_force_n[0], 1e-9);  // the same shape
+}
+
+TEST(PredictGrip, EveryFingerOfTheSqueezePressesAShareOfTheGrip) {
+  const CanPinch& s = can_pinch();
+  ASSERT_TRUE(s.pose.feasible) << s.pose.reason;
+  // A probe the planner made on this can: the thumb and F1 nearly opposed, F2 turned 105 degrees towards F1 and
+  // 13 mm lower. Its push cancels only through the others' friction about a lever of a fraction of a millimetre.
+  const Eigen::Vector3d c = s.can.virtual_primitive.primitive.pose.translation();
+  std::vector<Contact> probe = s.contacts;
+  const Eigen::Vector3d p[] = {{0.031020616615883085, -0.013918381542779983, 0.02689175992958057},
+                               {-0.033874163379505134, -0.002922508398378628, 0.026891759929580577},
+                               {-0.02112920017282103, -0.026637509269015012, 0.014206537628361996}};
+  const Eigen::Vector3d n[] = {{-0.9123710769377378, 0.40936416302294065, 0.0},
+                               {0.9962989229266215, 0.08595612936407729, 0.0},
+                               {0.6214470639065005, 0.7834561549710294, 0.0}};
+  for (std::size_t i = 0; i < 3; ++i) {
+    probe[i].position = c + p[i];
+    probe[i].normal = n[i];
+  }
+  const GripPolicy policy;
+  GripPolicy unbounded;
+  unbounded.max_squeeze_ratio = std::numeric_limits<double>::infinity();
+  const GripPrediction bounded = predict(s, 0.1, s.effort, probe, policy);
+  const GripPrediction lopsided = predict(s, 0.1, s.effort, probe, unbounded);
+  const auto spread = [](const GripPrediction& g) {
+    const auto [least, most] = std::minmax_element(g.contact_normal_force_n.begin(), g.contact_normal_force_n.end());
+    return *most / *least;
+  };
+  EXPECT_TRUE(lopsided.squeeze_cancels);
+  EXPECT_GT(spread(lopsided), policy.max_squeeze_ratio);  // F2 would press with next to nothing
+  EXPECT_FALSE(bounded.squeeze_cancels);
+  EXPECT_LE(spread(bounded), policy.max_squeeze_ratio);
 }
 
 }  // namespace

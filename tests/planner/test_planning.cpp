@@ -268,20 +268,47 @@ TEST(Planning, ProbesForRejectedSamplesWhereEveryPreformCloses) {
   EXPECT_EQ(r.grasps.size(), 2u);
   EXPECT_EQ(r.rejected_not_force_closure, 4);
   EXPECT_EQ(r.probes, 4);
+  int closing_below = 0;
   for (const RejectedSample& s : r.rejected) {
     EXPECT_FALSE(s.quality.force_closure);
     ASSERT_FALSE(s.candidate.params.empty());
     const GraspParameter& turn = s.candidate.params.back();
     EXPECT_TRUE(turn.name == "thumb_displacement" || turn.name == "F1_displacement" || turn.name == "F2_displacement")
         << turn.name;
-    EXPECT_GE(std::abs(turn.value), 30.0 * std::numbers::pi / 180.0 - 1e-12);
-    EXPECT_LE(std::abs(turn.value), 150.0 * std::numbers::pi / 180.0 + 1e-12);
+    // The least turn in 5-degree steps that breaks force closure, and a margin of 10-25 degrees past it: at the
+    // step below (the turn less the largest margin, rounded down) the fingers still close.
+    constexpr double kDegree = std::numbers::pi / 180.0;
+    const double turned = std::abs(turn.value) / kDegree;
+    EXPECT_GE(turned, 15.0 - 1e-9);
+    EXPECT_LE(turned, 175.0 + 1e-9);
+    const double below = 5.0 * std::floor((turned - 25.0) / 5.0);
+    if (below >= 5.0) {
+      const PreformedGrasp pattern = make_preformed_grasp(s.candidate.type, can.virtual_primitive.primitive);
+      std::vector<double> params;
+      for (std::size_t i = 0; i + 1 < s.candidate.params.size(); ++i) params.push_back(s.candidate.params[i].value);
+      FingerPrints prints = lay_finger_prints(pattern, params);
+      ASSERT_TRUE(prints.valid());
+      const HandPart part = turn.name == "thumb_displacement" ? HandPart::thumb
+                            : turn.name == "F1_displacement"  ? HandPart::finger1
+                                                              : HandPart::finger2;
+      ASSERT_TRUE(turn_finger_print(prints.prints, can.virtual_primitive.primitive, part,
+                                    std::copysign(below * kDegree, turn.value)));
+      Contact like = s.candidate.contacts.front();
+      const auto closer = shoot_finger_prints(can, can.virtual_primitive.primitive, prints.prints, RayTarget::origin,
+                                              like, nullptr);
+      if (closer) {
+        EXPECT_TRUE(evaluate_quality(*closer, r.settings, QualityOptions{.compute_epsilon = false}).force_closure)
+            << turn.name << " turned " << below << " of " << turned << " degrees";
+        ++closing_below;
+      }
+    }
     // The contacts are still on the real surface (normals point inward).
     for (const Contact& c : s.candidate.contacts) {
       EXPECT_TRUE(contains(*can.primitive, c.position, 1e-9));
       EXPECT_FALSE(contains(*can.primitive, c.position - 1e-6 * c.normal, 0.0));
     }
   }
+  EXPECT_GT(closing_below, 0);
   // Deterministic.
   const PlanResult again = plan(can, options, 5);
   ASSERT_EQ(again.rejected.size(), r.rejected.size());

@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <random>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -94,6 +96,45 @@ TEST(GraspPose, PinchOnASixCentimetreBoxReachesEveryContact) {
   expect_good_grasp(g, d, contacts, true);
   // Approached from above or the side, never from under the table.
   EXPECT_LT(g.approach_W.z(), 0.3);
+}
+
+TEST(GraspPose, AnArmLinkNearerTheTableThanItsClearanceMakesTheGraspInfeasible) {
+  const RobotDescription& d = robot();
+  const ObjectModel box = make_primitive_object(Primitive::box(Eigen::Vector3d(0.03, 0.03, 0.03)), "box");
+  const TablePlacement table;
+  const Eigen::Isometry3d X_WO = place_object_on_table(box, table);
+  const auto contacts = box_pinch(0.03, 0.03, 0.0);
+  GraspPoseOptions options;
+  options.floor_z_W = table.table_top_z;
+  const GraspPose clear = solve_grasp_pose(d, GraspType::pinch, contacts, box, X_WO, options);
+  ASSERT_TRUE(clear.feasible) << clear.reason;
+  // The lowest arm link sample at the grasp, of the links standing over the table at the seed posture.
+  const auto in_hand = [&d](int link) {  // the palm or below it
+    for (;;) {
+      if (link == d.palm.link) return true;
+      const auto parent = std::find_if(d.model.joints.begin(), d.model.joints.end(),
+                                       [link](const Joint& j) { return j.child_link == link; });
+      if (parent == d.model.joints.end()) return false;
+      link = parent->parent_link;
+    }
+  };
+  const auto X_seed = forward_kinematics(d.model, default_arm_posture(d));
+  const auto X_grasp = forward_kinematics(d.model, clear.q);
+  double wrist_z = std::numeric_limits<double>::infinity();
+  for (int l = 0; l < static_cast<int>(d.model.links.size()); ++l) {
+    if (in_hand(l)) continue;
+    const std::vector<LinkSample> samples = sample_links(d.model, {l}, 2 * options.sample_spacing_m);
+    int link = -1;
+    if (samples.empty() || lowest_sample_z(samples, X_seed, &link) <= table.table_top_z + 0.005) continue;  // pedestal
+    wrist_z = std::min(wrist_z, lowest_sample_z(samples, X_grasp, &link));
+  }
+  ASSERT_GT(wrist_z, table.table_top_z + options.arm_table_clearance_m);
+  // A clearance the arm cannot keep at this grasp: every pose the solver finds brings some arm link nearer.
+  options.arm_table_clearance_m = wrist_z - table.table_top_z + 0.15;
+  const GraspPose near = solve_grasp_pose(d, GraspType::pinch, contacts, box, X_WO, options);
+  EXPECT_FALSE(near.feasible);
+  EXPECT_NE(near.reason.find("table: at the "), std::string::npos) << near.reason;
+  EXPECT_NE(near.reason.find("above the table top (min"), std::string::npos) << near.reason;
 }
 
 TEST(GraspPose, SphericalOnACylinderReachesEveryContact) {

@@ -31,6 +31,19 @@ std::vector<double> limits_of(std::span<const Contact> contacts, std::span<const
   return limits;
 }
 
+// The largest multiple of a net push (world frame, z up) that the object bears on the table, with the margin
+// unbalanced_push_fraction: lifted by at most that fraction of its weight, slid by at most that fraction of the
+// friction under its weight and the push's downward part. Torques are left to the table's support and friction.
+double scale_the_table_holds(const Eigen::Vector3d& push_W, double weight_n, const GripPolicy& policy) {
+  const double margin = policy.unbalanced_push_fraction;
+  double scale = std::numeric_limits<double>::infinity();
+  if (push_W.z() > 0.0) scale = std::min(scale, margin * weight_n / push_W.z());
+  // s |F_h| <= margin mu (m g + s max(-F_z, 0))
+  const double sliding = push_W.head<2>().norm() - margin * policy.table_friction * std::max(-push_W.z(), 0.0);
+  if (sliding > 0.0) scale = std::min(scale, margin * policy.table_friction * weight_n / sliding);
+  return scale;
+}
+
 }  // namespace
 
 std::vector<TestLoad> default_test_loads(const Eigen::Isometry3d& X_OP, double mass_kg, double gravity_mps2,
@@ -93,14 +106,23 @@ GripPrediction predict_grip(std::span<const Contact> contacts, const GraspPose& 
     if (contacts[i].part == HandPart::palm) minimum[i] = 0.0;
   const std::vector<Contact> reduced = with_friction_factor(contacts, policy.friction_factor);
   std::vector<double> shape(minimum);
+  Eigen::Vector3d net_push_W = Eigen::Vector3d::Zero();  // of the shape, when it does not cancel [relative units]
   if (std::any_of(minimum.begin(), minimum.end(), [](double m) { return m > 0.0; })) {
-    if (const auto squeeze = internal_squeeze(reduced, minimum, policy.cone_edges, p_OC)) {
+    const std::optional<BalancingForces> squeeze = internal_squeeze(reduced, minimum, policy.cone_edges, p_OC);
+    // A squeeze that cancels only with some finger pressing far harder than another (a finger whose push the
+    // others can only meet through a lever of a fraction of a millimetre) is none a hand gives.
+    double hardest = 0.0;  // the hardest-pressing finger (the palm presses as balance needs)
+    for (std::size_t i = 0; squeeze && i < n; ++i)
+      if (minimum[i] > 0.0) hardest = std::max(hardest, squeeze->normal_forces[i]);
+    if (squeeze && hardest <= policy.max_squeeze_ratio) {
       shape = squeeze->normal_forces;
       out.squeeze_cancels = true;
     } else {
       // None cancels: the forces that push the object least, so that the fingers do not shove it along the
       // table before the lift tests what they can hold.
-      shape = least_push_squeeze(reduced, minimum, policy.cone_edges, p_OC).normal_forces;
+      const BalancingForces push = least_push_squeeze(reduced, minimum, policy.cone_edges, p_OC);
+      shape = push.normal_forces;
+      for (const Eigen::Vector3d& f : push.forces) net_push_W += X_WO.linear() * f;
     }
   }
   // Scaled so that the weakest resisted load is resisted at safety_factor (friction reduced).
@@ -114,7 +136,8 @@ GripPrediction predict_grip(std::span<const Contact> contacts, const GraspPose& 
     if (reduced_scales[k] > 0.0) weakest = std::min(weakest, reduced_scales[k]);
     else if (unresisted.empty()) unresisted = out.loads[k].name;
   }
-  const double scale = std::isfinite(weakest) ? policy.safety_factor / weakest : weight;
+  double scale = std::isfinite(weakest) ? policy.safety_factor / weakest : weight;
+  if (policy.table_friction > 0.0) scale = std::min(scale, scale_the_table_holds(net_push_W, weight, policy));
   out.contact_normal_force_n.resize(n);
   for (std::size_t i = 0; i < n; ++i) out.contact_normal_force_n[i] = scale * shape[i];
 

@@ -10,7 +10,9 @@
 // taken as kPassiveSupportFactor x the largest finger force). s >= 1 predicts a held grasp. Targets beyond the
 // hand's strength are scaled down to it (GripPrediction::scaled_to_strength); a force-closure grasp that needs
 // them is beyond the hand's strength, and so is one for which no targets exist: a test load that the contacts
-// cannot resist at all with friction_factor x mu (force closure only with more of its friction).
+// cannot resist at all with friction_factor x mu (force closure only with more of its friction). Where no forces
+// cancel, the ones that push the object least (least_push_squeeze), scaled down to what the object bears on the
+// table (GripPolicy::unbalanced_push_fraction).
 //
 // Test loads (object frame O, newtons and newton-metres about the centre of mass, physical units):
 //   gravity_+x_palm ... gravity_-z_palm: the weight m g along each palm axis (the gravity phase);
@@ -42,6 +44,16 @@ struct GripPolicy {
   double friction_factor = 0.8;      // ...with friction taken as this fraction of mu
   double torque_lever_fraction = 0.25;  // of the contacts' mean distance from the centre of mass
   double max_normal_force_n = 60.0;  // a sane bound per finger: targets above it are beyond the hand's strength
+  // A squeeze that cannot cancel pushes the object before the lift. Its targets are scaled down so that the net
+  // force they leave lifts the object by at most this fraction of its weight and slides it by at most this
+  // fraction of what the table's friction holds (table_friction x its weight and the push's downward part): the
+  // object stays where the fingers were planned while they squeeze, and the lift tests what they hold.
+  // table_friction is the product mu of table and object; 0 (default): no table, no such limit.
+  double unbalanced_push_fraction = 0.5;
+  // A squeeze in which some finger presses more than this multiple of the least each finger must (1) does not
+  // count as one that cancels: the forces that push least are used instead.
+  double max_squeeze_ratio = 100.0;
+  double table_friction = 0.0;
   int cone_edges = 8;
 };
 
@@ -71,8 +83,8 @@ struct GripPrediction {
   std::vector<TestLoad> loads;                 // the default loads, then weak_direction when there is one
   std::vector<double> resisted_scale;          // per load: at mu with the targets as limits
   double min_resisted_scale = 0.0;
-  bool squeeze_cancels = false;  // the targets cancel on the object (false: no internal squeeze exists; every
-                                 // finger gets the same force)
+  bool squeeze_cancels = false;  // the targets cancel on the object (false: no squeeze within max_squeeze_ratio
+                                 // exists; the targets are the forces that push least)
   double strength_ratio = 0.0;   // largest (|J^T f| + mu N |J_t|) / effort limit over the closing joints at the
                                  // grasp (J_t: the pad's motion along the surface), for the targets with the
                                  // safety margin

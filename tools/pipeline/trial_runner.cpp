@@ -39,9 +39,11 @@ void plan_grips(std::vector<TrialJob>& trials, const RobotDescription& desc, con
                 const Eigen::Isometry3d& X_WO, const GripPolicy& policy) {
   const WorldModel& m = *world.model;
   const Eigen::Vector3d p_OC = m.X_OC.translation();
+  GripPolicy on_table = policy;
+  on_table.table_friction = m.table_friction * m.object_friction;
   for (TrialJob& job : trials) {
     job.grip = predict_grip(job.candidate.contacts, job.pose, desc, X_WO, p_OC, m.object_mass, m.physics.gravity_mps2,
-                            m.joint_effort, policy);
+                            m.joint_effort, on_table);
     TrialGrasp& g = job.start.grasp;
     g.torque_lever_m = torque_lever(job.candidate.contacts, p_OC, policy);
     if (job.grip.loads.back().name == "weak_direction") g.weak_probe_O = job.grip.loads.back().w_O;
