@@ -34,6 +34,7 @@ constexpr double kProbeTurnStep = 5.0 * kDegree;
 constexpr double kProbeTurnMax = 150.0 * kDegree;
 constexpr double kProbeMarginMin = 10.0 * kDegree;
 constexpr double kProbeMarginMax = 25.0 * kDegree;
+constexpr double kProbeWideMin = 30.0 * kDegree;
 
 bool accepted(const Quality& q, double min_J) {
   return q.force_closure && (q.J_unbounded || (q.J && *q.J >= min_J));
@@ -266,6 +267,7 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
         const std::vector<double> params = sample_parameters(pattern, rng);
         const double sign = uniform01(rng) < 0.5 ? -1.0 : 1.0;
         const double margin = kProbeMarginMin + (kProbeMarginMax - kProbeMarginMin) * uniform01(rng);
+        const double wide = uniform01(rng);
         ++result.samples;
         const FingerPrints prints = lay_finger_prints(pattern, params);
         if (!prints.valid()) continue;
@@ -277,13 +279,17 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
           if (!turn_finger_print(moved, vp, part, angle)) return std::nullopt;
           return shoot_finger_prints(object, vp, moved, options.rays, contact_template, nullptr);
         };
+        // Every other probe is turned by a uniform 30-150 degrees instead: where the least turn brings the finger
+        // against another (three fingers round a ball), those reach past it.
         std::optional<double> breaking;
-        for (double angle = kProbeTurnStep; angle <= kProbeTurnMax && !breaking; angle += kProbeTurnStep) {
-          const std::optional<std::vector<Contact>> c = turned(sign * angle);
-          if (c && !evaluate_quality(*c, result.settings, fast).force_closure) breaking = angle;
+        if (trial % 2 == 0) {
+          for (double angle = kProbeTurnStep; angle <= kProbeTurnMax && !breaking; angle += kProbeTurnStep) {
+            const std::optional<std::vector<Contact>> c = turned(sign * angle);
+            if (c && !evaluate_quality(*c, result.settings, fast).force_closure) breaking = angle;
+          }
+          if (!breaking) continue;
         }
-        if (!breaking) continue;
-        const double turn = sign * (*breaking + margin);
+        const double turn = sign * (breaking ? *breaking + margin : kProbeWideMin + (kProbeTurnMax - kProbeWideMin) * wide);
         std::optional<std::vector<Contact>> contacts = turned(turn);
         if (!contacts || !contacts_out_of_reach(type, *contacts).empty()) continue;
         const Quality quality = evaluate_quality(*contacts, result.settings, fast);

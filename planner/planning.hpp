@@ -101,10 +101,11 @@ struct PlanOptions {
   int rejected_wanted = 0;
   // When the patterns' own samples leave rejected_wanted unmet (on exact cylinders, cones and spheres every
   // preform closes), probe samples: a pattern's prints with one finger's (the thumb's, F1's, F2's in turn) turned
-  // round the primitive's axis (turn_finger_print) by the least turn that breaks force closure (tried in steps of
-  // 5 degrees up to 150) and a margin of 10-25 degrees past it, so that the fingers no longer oppose but still
-  // nearly face their contacts. Up to N per type; kept only when not force closure, with the extra parameter
-  // "<finger>_displacement" [rad].
+  // round the primitive's axis (turn_finger_print), so that the fingers no longer oppose: every other probe by
+  // the least turn that breaks force closure (tried in steps of 5 degrees up to 150) and a margin of 10-25
+  // degrees past it, its fingers still nearly facing their contacts; the others by 30-150 degrees, which reach
+  // past a neighbouring finger where the least turn runs into it. Up to N per type; kept only when not force
+  // closure, with the extra parameter "<finger>_displacement" [rad].
   bool probe_rejected = true;
   HandGeometry hand;
 };

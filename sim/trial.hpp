@@ -73,8 +73,9 @@ struct TrialSettings {
   double touch_effort_fraction = 0.2;  // of each closing joint's effort limit, while closing until contact
   // Of each closing joint's effort limit: how hard a finger that has touched presses until the grip. Held with
   // the touch effort, the first finger to arrive pushed the object 3-7 mm before the others did (on the suite,
-  // seed 1: 50 of 66 trials within 5 mm of plan; with 0.1, 53; with 0.02, 55, but the benchmark pinch then
-  // closes on 9 contact points instead of 7 and its hand-only trial runs 20% slower).
+  // seed 1: 50 of 66 trials within 5 mm of plan; with 0.1, 53). Lighter reads better on the suite (0.05: 55 of
+  // 62 against 51) but squeezes worse where the grip is not rescaled: a box squeezed with known forces then gives
+  // way at 0.63 of its friction limit, and a balanced spring grip turns 4 degrees in the lift.
   double touch_hold_fraction = 0.1;
   double squeeze_rad = 0.1;         // gripping joints are springs: this far from their target they push with
                                     // their grip torque

@@ -259,15 +259,15 @@ TEST(Planning, ProbesForRejectedSamplesWhereEveryPreformCloses) {
   const ObjectModel can = make_primitive_object(test_primitive(PrimitiveKind::cylinder));
   PlanOptions options;
   options.grasps = 2;
-  options.rejected_wanted = 4;
+  options.rejected_wanted = 6;
   options.probe_rejected = false;
   const PlanResult without = plan(can, options, 5);
   EXPECT_EQ(without.rejected_not_force_closure, 0);
   options.probe_rejected = true;
   const PlanResult r = plan(can, options, 5);
   EXPECT_EQ(r.grasps.size(), 2u);
-  EXPECT_EQ(r.rejected_not_force_closure, 4);
-  EXPECT_EQ(r.probes, 4);
+  EXPECT_EQ(r.rejected_not_force_closure, 6);
+  EXPECT_EQ(r.probes, 6);
   int closing_below = 0;
   for (const RejectedSample& s : r.rejected) {
     EXPECT_FALSE(s.quality.force_closure);
@@ -275,13 +275,15 @@ TEST(Planning, ProbesForRejectedSamplesWhereEveryPreformCloses) {
     const GraspParameter& turn = s.candidate.params.back();
     EXPECT_TRUE(turn.name == "thumb_displacement" || turn.name == "F1_displacement" || turn.name == "F2_displacement")
         << turn.name;
-    // The least turn in 5-degree steps that breaks force closure, and a margin of 10-25 degrees past it: at the
-    // step below (the turn less the largest margin, rounded down) the fingers still close.
+    // Every other probe: the least turn in 5-degree steps that breaks force closure, and a margin of 10-25
+    // degrees past it; at the step below (the turn less the largest margin, rounded down) the fingers still
+    // close. The others: 30-150 degrees.
     constexpr double kDegree = std::numbers::pi / 180.0;
     const double turned = std::abs(turn.value) / kDegree;
     EXPECT_GE(turned, 15.0 - 1e-9);
     EXPECT_LE(turned, 175.0 + 1e-9);
     const double below = 5.0 * std::floor((turned - 25.0) / 5.0);
+    const bool wide = turned >= 30.0 && turned <= 150.0;
     if (below >= 5.0) {
       const PreformedGrasp pattern = make_preformed_grasp(s.candidate.type, can.virtual_primitive.primitive);
       std::vector<double> params;
@@ -296,11 +298,10 @@ TEST(Planning, ProbesForRejectedSamplesWhereEveryPreformCloses) {
       Contact like = s.candidate.contacts.front();
       const auto closer = shoot_finger_prints(can, can.virtual_primitive.primitive, prints.prints, RayTarget::origin,
                                               like, nullptr);
-      if (closer) {
-        EXPECT_TRUE(evaluate_quality(*closer, r.settings, QualityOptions{.compute_epsilon = false}).force_closure)
-            << turn.name << " turned " << below << " of " << turned << " degrees";
-        ++closing_below;
-      }
+      const bool closes =
+          closer && evaluate_quality(*closer, r.settings, QualityOptions{.compute_epsilon = false}).force_closure;
+      EXPECT_TRUE(closes || wide || !closer) << turn.name << " turned " << below << " of " << turned << " degrees";
+      closing_below += closes;
     }
     // The contacts are still on the real surface (normals point inward).
     for (const Contact& c : s.candidate.contacts) {
