@@ -289,7 +289,8 @@ PlanResult plan_grasps(const ObjectModel& object, const Taxonomy& taxonomy, cons
           }
           if (!breaking) continue;
         }
-        const double turn = sign * (breaking ? *breaking + margin : kProbeWideMin + (kProbeTurnMax - kProbeWideMin) * wide);
+        const double turn =
+            sign * (breaking ? *breaking + margin : kProbeWideMin + (kProbeTurnMax - kProbeWideMin) * wide);
         std::optional<std::vector<Contact>> contacts = turned(turn);
         if (!contacts || !contacts_out_of_reach(type, *contacts).empty()) continue;
         const Quality quality = evaluate_quality(*contacts, result.settings, fast);

@@ -50,10 +50,10 @@ struct GripPolicy {
   // object stays where the fingers were planned while they squeeze, and the lift tests what they hold.
   // table_friction is the product mu of table and object; 0 (default): no table, no such limit.
   double unbalanced_push_fraction = 0.5;
+  double table_friction = 0.0;
   // A squeeze in which some finger presses more than this multiple of the least each finger must (1) does not
   // count as one that cancels: the forces that push least are used instead.
   double max_squeeze_ratio = 100.0;
-  double table_friction = 0.0;
   int cone_edges = 8;
 };
 
