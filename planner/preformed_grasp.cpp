@@ -26,7 +26,6 @@ std::string metres(double value) {
   return out.str();
 }
 
-
 // Horizontal distance from the axis to the surface at depth d: the smallest over directions (box: the nearer
 // side face) and the largest.
 double room_min(const Primitive& p, double depth) {

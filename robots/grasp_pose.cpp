@@ -100,22 +100,18 @@ std::string out_of_reach(const RobotDescription& desc, const Eigen::Isometry3d& 
 // The arm links that stand over the table at the arm's seed posture (a pedestal below the top does not) kept
 // above it by options.arm_table_clearance_m at the grasp and at the pre-grasp, so that the approach between them
 // does not drag the wrist over the table. Returns the reason of a failure, empty when clear.
-std::string arm_below_table(const CheckContext& context, const std::vector<int>& arm_links,
+std::string arm_below_table(const CheckContext& context, const std::vector<LinkSample>& arm_samples,
                             const Eigen::VectorXd& q_seed, const GraspPose& g) {
   const GraspPoseOptions& options = *context.options;
   if (!std::isfinite(options.floor_z_W)) return "";
   const RobotModel& model = context.hand->desc->model;
-  const std::vector<LinkSample> samples = sample_links(model, arm_links, 2 * options.sample_spacing_m);
   const std::vector<Eigen::Isometry3d> X_seed = forward_kinematics(model, q_seed);
+  std::vector<double> lowest_at_seed(model.links.size(), std::numeric_limits<double>::infinity());
+  for (const LinkSample& sample : arm_samples)
+    lowest_at_seed[sample.link] = std::min(lowest_at_seed[sample.link], (X_seed[sample.link] * sample.p_L).z());
   std::vector<LinkSample> over_table;
-  for (int link : arm_links) {
-    std::vector<LinkSample> own;
-    for (const LinkSample& sample : samples)
-      if (sample.link == link) own.push_back(sample);
-    int lowest = -1;
-    if (!own.empty() && lowest_sample_z(own, X_seed, &lowest) > options.floor_z_W + options.arm_table_clearance_m)
-      over_table.insert(over_table.end(), own.begin(), own.end());
-  }
+  for (const LinkSample& sample : arm_samples)
+    if (lowest_at_seed[sample.link] > options.floor_z_W + options.arm_table_clearance_m) over_table.push_back(sample);
   for (const auto& [q, where] : {std::pair{&g.q, "the grasp"}, std::pair{&g.q_pre_grasp, "the pre-grasp"}}) {
     int link = -1;
     const double z = lowest_sample_z(over_table, forward_kinematics(model, *q), &link);
@@ -182,16 +178,16 @@ std::string solve_arm(const CheckContext& context, const Eigen::Isometry3d& X_LT
       std::vector<int> arm_links;
       for (int l = 0; l < static_cast<int>(model.links.size()); ++l)
         if (std::find(hand.links.begin(), hand.links.end(), l) == hand.links.end()) arm_links.push_back(l);
+      const std::vector<LinkSample> arm_samples = sample_links(model, arm_links, 2 * options.sample_spacing_m);
       std::string link;
-      const double d = deepest_sample(sample_links(model, arm_links, 2 * options.sample_spacing_m), X_arm,
-                                      *context.object, model, &link);
+      const double d = deepest_sample(arm_samples, X_arm, *context.object, model, &link);
       if (d > g.penetration_m) {
         g.penetration_m = d;
         g.deepest_link = link;
       }
       if (d > options.max_penetration_m)
         reason = "penetration: " + link + " " + mm(d) + " inside the object (max " + mm(options.max_penetration_m) + ")";
-      if (reason.empty()) reason = arm_below_table(context, arm_links, seed, g);
+      if (reason.empty()) reason = arm_below_table(context, arm_samples, seed, g);
     }
   }
   for (int qi : desc.arm_q_indices()) {
