@@ -64,6 +64,101 @@ void set_pre_grasp(const CheckContext& context, GraspPose& g) {
   }
 }
 
+// Touch approach (GraspPoseOptions::touch_approach_m): each finger that reaches a contact opened, alone, so
+// that its pad backs off from its grasp position along the contact normal. The direction is first order: the
+// damped least-squares joint motion, every flexion joint opened or kept and within its limits; along it, the step
+// that puts the pad touch_approach_m back. Opening only matters: a straight finger backs its pad off as well by
+// opening its proximal joint and curling its distal one in, and then closes with its distal joint opening, its
+// knuckle first onto the object. Jacobians come from forward kinematics, whose frame differs from W by the palm's
+// placement: the normal is moved there through the palm.
+void set_touch_approach(const CheckContext& context, const PoseProblem& problem, GraspPose& g) {
+  const HandChain& hand = *context.hand;
+  const RobotDescription& desc = *hand.desc;
+  const double d = context.options->touch_approach_m;
+  g.q_touch_approach = g.q;
+  if (!(d > 0.0)) return;
+  constexpr double kDamping = 1e-6;  // [m^2 / rad^2]: a millimetre per radian, below any finger's lever
+  const std::vector<Eigen::Isometry3d> X_KL = forward_kinematics(desc.model, g.q);
+  const Eigen::Matrix3d R_KW = X_KL[hand.palm].linear() * g.X_WP.linear().transpose();
+  for (const FingerTarget& t : problem.fingers) {
+    const FingerDescription& finger = desc.fingers[t.finger];
+    const Eigen::MatrixXd J = geometric_jacobian(desc.model, X_KL, finger.tip_link, finger.pad_offset).topRows(3);
+    std::vector<std::size_t> flexion;  // entries of hand.free_q
+    for (int qi : finger_free_q_indices(desc, t.finger, true))
+      for (std::size_t i = 0; i < hand.free_q.size(); ++i)
+        if (hand.free_q[i] == qi && hand.closing[i] != 0) flexion.push_back(i);
+    const Eigen::Vector3d n_K = R_KW * t.n_W;
+    Eigen::Vector3d p_K, pad_normal_K;
+    finger_pad_in_world(desc, t.finger, X_KL, p_K, pad_normal_K);
+    const Eigen::Vector3d wanted = -d * n_K;
+    // Active set, one joint at a time (the one furthest out): a joint the solution would close is kept, one it
+    // would open past its limit is held there; the others are solved again without it.
+    std::vector<double> fixed(flexion.size(), std::numeric_limits<double>::quiet_NaN());
+    Eigen::VectorXd dq = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(flexion.size()));
+    for (std::size_t pass = 0; pass <= flexion.size(); ++pass) {
+      Eigen::Vector3d rest = wanted;
+      std::vector<std::size_t> moving;
+      for (std::size_t k = 0; k < flexion.size(); ++k) {
+        if (std::isnan(fixed[k])) moving.push_back(k);
+        else rest -= J.col(hand.free_q[flexion[k]]) * fixed[k];
+      }
+      Eigen::MatrixXd A(3, static_cast<Eigen::Index>(moving.size()));
+      for (std::size_t c = 0; c < moving.size(); ++c)
+        A.col(static_cast<Eigen::Index>(c)) = J.col(hand.free_q[flexion[moving[c]]]);
+      const Eigen::MatrixXd AtA = A.transpose() * A + kDamping * Eigen::MatrixXd::Identity(A.cols(), A.cols());
+      const Eigen::VectorXd x = AtA.ldlt().solve(A.transpose() * rest);
+      double worst = 0.0;
+      std::size_t worst_k = flexion.size();
+      double worst_value = 0.0;
+      for (std::size_t c = 0; c < moving.size(); ++c) {
+        const std::size_t k = moving[c];
+        const int qi = hand.free_q[flexion[k]];
+        const double step = x[static_cast<Eigen::Index>(c)];
+        dq[static_cast<Eigen::Index>(k)] = step;
+        const double closing = hand.closing[flexion[k]] * step;
+        const double value = std::clamp(g.q[qi] + step, hand.lower[qi], hand.upper[qi]);
+        const double past_limit = std::abs(g.q[qi] + step - value);
+        if (closing > worst) worst = closing, worst_k = k, worst_value = 0.0;
+        if (past_limit > worst) worst = past_limit, worst_k = k, worst_value = value - g.q[qi];
+      }
+      if (worst_k == flexion.size()) break;
+      fixed[worst_k] = worst_value;
+      dq[static_cast<Eigen::Index>(worst_k)] = worst_value;
+    }
+    // The motion is first order: along that joint-space line, the step at which the pad lies d back along the
+    // normal (a few secant steps; the line curves, by up to half as much again over a centimetre), within limits.
+    const auto stepped = [&](double step) {
+      Eigen::VectorXd q = g.q;
+      for (std::size_t k = 0; k < flexion.size(); ++k)
+        q = set_free(hand, q, static_cast<int>(flexion[k]),
+                     g.q[hand.free_q[flexion[k]]] + step * dq[static_cast<Eigen::Index>(k)]);
+      return expand_mimic(desc.model, q);
+    };
+    const auto backed_off = [&](double step) {
+      Eigen::Vector3d p, n;
+      finger_pad_in_world(desc, t.finger, forward_kinematics(desc.model, stepped(step)), p, n);
+      return -(p - p_K).dot(n_K);
+    };
+    double longest = 2.0;  // the furthest step within the limits
+    for (std::size_t k = 0; k < flexion.size(); ++k) {
+      const int qi = hand.free_q[flexion[k]];
+      const double change = dq[static_cast<Eigen::Index>(k)];
+      if (change > 0.0) longest = std::min(longest, (hand.upper[qi] - g.q[qi]) / change);
+      if (change < 0.0) longest = std::min(longest, (hand.lower[qi] - g.q[qi]) / change);
+    }
+    double step = 1.0, previous_step = 0.0, previous_error = -d;
+    for (int iteration = 0; iteration < 4 && dq.norm() > 0.0; ++iteration) {
+      const double error = backed_off(step) - d;
+      if (std::abs(error) < 1e-5 || error == previous_error) break;
+      const double next = std::clamp(step - error * (step - previous_step) / (error - previous_error), 0.1, longest);
+      previous_step = step, previous_error = error, step = next;
+    }
+    const Eigen::VectorXd q_finger = stepped(step);
+    for (int qi : finger_free_q_indices(desc, t.finger, true)) g.q_touch_approach[qi] = q_finger[qi];
+  }
+  g.q_touch_approach = expand_mimic(desc.model, g.q_touch_approach);
+}
+
 // "out of reach: ..." when the target frame T (X_LT on the arm's tool link L) at p_W lies farther from the arm's
 // first joint than the chain can stretch (the sum of the joint offsets after it, the prismatic strokes and |X_LT|:
 // an upper bound, so a target it rejects no IK could reach); empty otherwise.
@@ -151,7 +246,7 @@ std::string solve_arm(const CheckContext& context, const Eigen::Isometry3d& X_LT
     reason = "arm IK failed: palm pose out of reach (position error " + mm(arm.position_error_m) +
              ", orientation error " + std::to_string(arm.orientation_error_rad * 180.0 / kPi).substr(0, 5) + " deg)";
   } else {
-    for (int qi : desc.arm_q_indices()) g.q[qi] = arm.q[qi];
+    for (int qi : desc.arm_q_indices()) g.q[qi] = g.q_touch_approach[qi] = arm.q[qi];
     g.q = expand_mimic(model, g.q);
     Eigen::VectorXd pre_seed = g.q_pre_grasp;
     for (int qi : desc.arm_q_indices()) pre_seed[qi] = arm.q[qi];
@@ -326,6 +421,7 @@ GraspPose solve_grasp_pose(const RobotDescription& desc, GraspType grasp_type, s
     g.q = state.q;
     std::string reason = check_hand(context, problems[seed], solved[seed], g);
     set_pre_grasp(context, g);
+    set_touch_approach(context, problems[seed], g);
     if (reason.empty() && with_arm) reason = solve_arm(context, X_LT, q_arm_seed, rng, g);
     g.feasible = reason.empty();
     g.reason = reason;

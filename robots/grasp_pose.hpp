@@ -32,9 +32,12 @@
 //     was kept out of the object at the pads' expense and the reason is "penetration: with every pad on its
 //     contact LINK is D inside the object ...". The
 //     first seed passing every check wins; otherwise the first one refined is reported, infeasible.
+//  5. The touch approach the fingers close through (q_touch_approach): each finger's pad backed off
+//     touch_approach_m along its contact's normal, its flexion joints opened only (robots/README.md).
 // Deterministic (the arm IK's restarts come from a generator seeded with options.seed).
 // Each stage is a file of its own: grasp_seeds (1), pose_least_squares (2, 3), grasp_checks (4 up to the arm),
-// link_samples (the surface samples of 3 and 4); grasp_pose.cpp runs them, the pre-grasp and the arm IK.
+// link_samples (the surface samples of 3 and 4); grasp_pose.cpp runs them, the pre-grasp, the touch approach and
+// the arm IK.
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <limits>
@@ -82,6 +85,10 @@ struct GraspPoseOptions {
   double arm_table_clearance_m = 0.005;
   double pre_grasp_distance_m = 0.10; // pre-grasp: palm backed off along the approach direction by this
   double pre_grasp_opening_rad = 0.35;  // pre-grasp: flexion joints opened by this (within limits)
+  // Touch approach: each finger's pad backed off from where it is at the grasp by this along its contact's
+  // normal. Closing through it, a pad meets the object along the normal, where planned, rather than sweeping
+  // across the surface and touching it early, millimetres off (with a joint at its limit, often).
+  double touch_approach_m = 0.01;
   bool solve_arm = true;              // run the arm IK (ignored when the description has no arm joints)
   ArmIkOptions arm_ik;                // X_LT is set by the solver (tool link to palm link)
   Eigen::VectorXd q_arm_seed;         // size nq: arm seed and posture; empty: default_arm_posture
@@ -113,6 +120,10 @@ struct GraspPose {
   Eigen::Isometry3d pre_grasp_X_WP = Eigen::Isometry3d::Identity();  // X_WP moved by -pre_grasp_distance * approach
   double pre_grasp_distance_m = 0.0;  // options.pre_grasp_distance_m, or 60% / 30% of it where the arm needs that
   Eigen::VectorXd q_pre_grasp;        // hand opened by pre_grasp_opening_rad, arm (if solved) for pre_grasp_X_WP
+  // q with each finger's flexion joints opened (never closed; within limits; spread joints kept) so that its pad
+  // lies touch_approach_m back from its grasp position along its contact's normal, as near as opening alone
+  // brings it; the arm and so the palm as at the grasp.
+  Eigen::VectorXd q_touch_approach;
   std::vector<ContactResidual> residuals;  // one per input contact, in input order (palm contacts included)
   double max_residual_m = 0.0;        // over finger contacts
   std::vector<JointMargin> margins;   // hand joints (free, in finger order), then arm joints

@@ -185,22 +185,8 @@ class TrialRunner {
   // Close until contact.
   void close() {
     phase_name_ = "close";
-    {
-      // Each finger's joints close at speeds in proportion to how far they were opened (a joint opened less
-      // because of its limit moves slower), so the finger comes back along its opening path and reaches the
-      // planned contact with every joint at its grasp value, rather than sweeping its tip past the contact.
-      std::map<int, double> opened;
-      double widest = 0.0;
-      for (int j = 0; j < static_cast<int>(robot_.joints.size()); ++j) {
-        if (!world_.simulated(j) || robot_.joints[j].mimic || sign(j) == 0) continue;
-        opened[j] = std::abs(finger_joint_[j] ? grasp_value(j) - open_value(j, grasp_value(j)) : g_.pre_grasp_opening_rad);
-        widest = std::max(widest, opened[j]);
-      }
-      for (const auto& [j, distance] : opened) {
-        const double ratio = widest > 0.0 ? std::max(distance / widest, ts_.min_close_speed_ratio) : 1.0;
-        world_.set_velocity_target(j, sign(j) * ts_.close_speed_rad_s * ratio, touch_effort(j));
-      }
-    }
+    const ClosingPlan plan = closing_plan();
+    for (const auto& [j, motion] : plan) world_.set_velocity_target(j, motion.first_velocity, touch_effort(j));
     // A closing joint stops once a link it moves touches the object: it becomes a spring pressing lightly
     // (touch_hold_fraction) where it touched, so the finger neither keeps curling (which squeezes objects out) nor
     // pushes the object across the table before the other fingers arrive.
@@ -220,6 +206,13 @@ class TrialRunner {
       command_palm(X_WP_grasp_);
       step();
       const double t = world_.time() - t0;
+      for (const auto& [j, motion] : plan) {
+        if (springs_.count(j)) continue;
+        const double previous = world_.time() - dt_ - t0;
+        for (double at : {motion.approach_end_s, motion.final_start_s})
+          if (previous < at && t >= at)
+            world_.set_velocity_target(j, t >= motion.final_start_s ? motion.final_velocity : 0.0, touch_effort(j));
+      }
       const std::vector<int> touching = world_.object_contact_bodies();
       for (auto& [j, bodies] : moved_bodies) {
         if (springs_.count(j)) continue;
@@ -475,6 +468,74 @@ class TrialRunner {
   }
 
   int sign(int j) const { return g_.closing_sign.empty() ? 0 : g_.closing_sign[j]; }
+  // How each closing joint (not a mimic) moves while the hand closes: first_velocity from the start; through a
+  // touch approach, held still from approach_end_s and final_velocity from final_start_s on [s from the start].
+  struct ClosingMotion {
+    double first_velocity = 0.0;
+    double approach_end_s = std::numeric_limits<double>::infinity();
+    double final_start_s = std::numeric_limits<double>::infinity();
+    double final_velocity = 0.0;
+  };
+  using ClosingPlan = std::map<int, ClosingMotion>;
+
+  // Each finger's joints close at speeds in proportion to how far they were opened (a joint opened less because
+  // of its limit moves slower), so the finger comes back along its opening path and reaches the planned contact
+  // with every joint at its grasp value, rather than sweeping its tip past the contact. Through a touch approach
+  // (TrialGrasp::q_touch_approach), in two legs: every joint to its approach value, all arriving together; then
+  // each finger on towards and past its grasp value, its joints in proportion, so that its pad moves along the
+  // contact normal. The pads move at one speed and reach their contacts together: a finger that backs off less
+  // (a joint at its limit) starts later. Were the legs timed by the joints, a pad that moved slower would come
+  // within touching distance of the object first, and push it before the others arrived.
+  ClosingPlan closing_plan() const {
+    ClosingPlan plan;
+    const std::size_t n_fingers = g_.fingers.size();
+    const bool via_approach = ts_.touch_approach && g_.q_touch_approach.size() == g_.q.size() &&
+                              g_.touch_approach_distance_m.size() == n_fingers;
+    const auto approached = [&](int j) {
+      const int f = finger_joint_[j] ? finger_of_joint(j) : -1;
+      return via_approach && f >= 0 && g_.touch_approach_distance_m[static_cast<std::size_t>(f)] > 0.0;
+    };
+    double widest = 0.0, widest_approach = 0.0;
+    std::vector<double> widest_final(n_fingers, 0.0);
+    for (int j = 0; j < static_cast<int>(robot_.joints.size()); ++j) {
+      if (!world_.simulated(j) || robot_.joints[j].mimic || sign(j) == 0) continue;
+      plan[j] = ClosingMotion{};
+      if (approached(j)) {
+        const double approach = g_.q_touch_approach[robot_.joints[j].q_index];
+        widest_approach = std::max(widest_approach, std::abs(approach - open_value(j, grasp_value(j))));
+        double& w = widest_final[static_cast<std::size_t>(finger_of_joint(j))];
+        w = std::max(w, std::abs(grasp_value(j) - approach));
+        continue;
+      }
+      widest = std::max(widest, std::abs(finger_joint_[j] ? grasp_value(j) - open_value(j, grasp_value(j))
+                                                         : g_.pre_grasp_opening_rad));
+    }
+    // The pads' common speed on the final leg: the fastest at which no joint passes the closing speed.
+    double pad_speed = std::numeric_limits<double>::infinity(), final_leg_s = 0.0;
+    for (std::size_t f = 0; f < n_fingers && via_approach; ++f)
+      if (g_.touch_approach_distance_m[f] > 0.0 && widest_final[f] > 0.0)
+        pad_speed = std::min(pad_speed, g_.touch_approach_distance_m[f] * ts_.close_speed_rad_s / widest_final[f]);
+    for (std::size_t f = 0; f < n_fingers && std::isfinite(pad_speed); ++f)
+      final_leg_s = std::max(final_leg_s, g_.touch_approach_distance_m[f] / pad_speed);
+    const double approach_s = widest_approach / ts_.close_speed_rad_s;
+    for (auto& [j, motion] : plan) {
+      if (!approached(j)) {
+        const double opened = std::abs(finger_joint_[j] ? grasp_value(j) - open_value(j, grasp_value(j))
+                                                        : g_.pre_grasp_opening_rad);
+        const double ratio = widest > 0.0 ? std::max(opened / widest, ts_.min_close_speed_ratio) : 1.0;
+        motion.first_velocity = sign(j) * ts_.close_speed_rad_s * ratio;
+        continue;
+      }
+      const double approach = g_.q_touch_approach[robot_.joints[j].q_index];
+      const double leg_s = g_.touch_approach_distance_m[static_cast<std::size_t>(finger_of_joint(j))] / pad_speed;
+      motion.first_velocity = approach_s > 0.0 ? (approach - open_value(j, grasp_value(j))) / approach_s : 0.0;
+      motion.approach_end_s = approach_s;
+      motion.final_start_s = approach_s + final_leg_s - leg_s;
+      motion.final_velocity = leg_s > 0.0 ? (grasp_value(j) - approach) / leg_s : 0.0;
+    }
+    return plan;
+  }
+
   double grasp_value(int j) const { return g_.q[robot_.joints[j].q_index]; }
 
   double open_value(int j, double q) const {

@@ -45,6 +45,13 @@ struct TrialGrasp {
   // closing joints opened by this angle (within their limits).
   double pre_grasp_distance_m = 0.06;
   double pre_grasp_opening_rad = 0.35;
+  // The posture (nq, as q) the fingers close through from the pre-grasp, after which each closes straight on to
+  // q and past it until it touches (robots/ GraspPose::q_touch_approach: every pad a little back from its contact
+  // along the contact normal, so that it meets the object where planned). Empty: straight from the pre-grasp.
+  Eigen::VectorXd q_touch_approach;
+  // Per finger (as `fingers`): how far its pad lies from where it is at q at the touch approach [m]; 0 for a
+  // finger that closes straight from the pre-grasp.
+  std::vector<double> touch_approach_distance_m;
   // Fixed base (arm) only: the arm joints, base to tool, and their values at home and at the pre-grasp.
   std::vector<int> arm_joints;
   Eigen::VectorXd q_arm_home, q_arm_pregrasp;
@@ -66,7 +73,8 @@ struct TrialSettings {
   double pregrasp_hold_s = 0.1;     // arm: held at the pre-grasp before the approach
   double approach_s = 0.5;
   double close_speed_rad_s = 1.5;   // of the joints opened widest; the others in proportion to their opening,
-  double min_close_speed_ratio = 0.25;  // but at least this fraction
+  double min_close_speed_ratio = 0.25;  // but at least this fraction (not through a touch approach: there each
+                                        // finger's joints keep their proportions, the pad on its line)
   double close_min_s = 0.3, close_max_s = 1.5;
   // Closing ends (after close_min_s) once every closing joint has been slower than this for close_still_s.
   double close_still_speed_rad_s = 0.02, close_still_s = 0.1;
@@ -77,6 +85,10 @@ struct TrialSettings {
   // 62 against 51) but squeezes worse where the grip is not rescaled: a box squeezed with known forces then gives
   // way at 0.63 of its friction limit, and a balanced spring grip turns 4 degrees in the lift.
   double touch_hold_fraction = 0.1;
+  // Close through the grasp's touch approach (TrialGrasp::q_touch_approach) where it has one; false: every
+  // finger straight from the pre-grasp, as it opened. Straight, a pad often swept across the surface and touched it
+  // early (the paper's cup, its spherical grasps: 5.1-5.6 mm from plan; through the approach 1.5-2.1 mm).
+  bool touch_approach = true;
   double squeeze_rad = 0.1;         // gripping joints are springs: this far from their target they push with
                                     // their grip torque
   double grip_time_constant_s = 0.02;  // how fast a gripping joint follows its spring when nothing resists

@@ -178,6 +178,42 @@ TEST(ValidateFidelity, TheFingerThatTouchesFirstDoesNotPushTheCanBeforeTheOthers
   EXPECT_GT(firmest, 6.0);
 }
 
+// Spherical grasps on the can, the samples the planner rejected included: closing through the touch approach,
+// each pad meets the can where planned; straight from the pre-grasp, some pads sweep across the side and touch it
+// early, more than 5 mm off.
+TEST(ValidateFidelity, ThroughTheTouchApproachEverySphericalGraspTouchesTheCanWherePlanned) {
+  const std::filesystem::path root = scratch("touch_approach");
+  std::filesystem::create_directories(root);
+  struct Made {
+    int trials = 0, within = 0;
+    double worst_m = 0.0;
+  };
+  auto made = [&](bool approach) {
+    const std::string name = std::string("spherical_") + (approach ? "approach" : "straight") + ".yaml";
+    std::ofstream(root / name) << "object: " << GRASPSIM_SOURCE_DIR << "/objects/examples/can.yaml\nmode: arm\n"
+                               << "types: [spherical]\ngrasps: 9\nseed: 1\n"
+                               << "test: {gravity_test: false, torque_test: false, shake_test: false, hold: 0.2, "
+                               << "touch_approach: " << (approach ? "true" : "false") << "}\n";
+    json summary;
+    Made out;
+    for (const json& r : validate_records((root / name).string(), root / (approach ? "approach" : "straight"), summary)) {
+      if (r["outcome"] == "beyond_hand_strength") continue;
+      const json& e = r["observed"]["execution"];
+      ++out.trials;
+      out.within += e["contacts_within_tolerance"].get<bool>();
+      out.worst_m = std::max(out.worst_m, e["max_planned_distance_m"].get<double>());
+    }
+    EXPECT_EQ(summary["test"]["touch_approach"], approach);
+    return out;
+  };
+  const Made approach = made(true), straight = made(false);
+  ASSERT_GE(approach.trials, 6);
+  ASSERT_EQ(approach.trials, straight.trials);  // the same grasps, closed two ways
+  EXPECT_EQ(approach.within, approach.trials);
+  EXPECT_LT(straight.within, straight.trials);
+  EXPECT_LT(approach.worst_m, straight.worst_m);
+}
+
 // Fixed pinches on the light box, simulated: the balanced one holds through every phase, the crisscrossed one
 // (not force closure) drops, the marginal one is beyond the hand's strength, never silently dropped.
 TEST(ValidateFidelity, FixedBoxPinchesHaveTheirRegressionOutcomesInPhysics) {

@@ -83,6 +83,39 @@ void expect_good_grasp(const GraspPose& g, const RobotDescription& d, std::span<
   EXPECT_LT((g.X_WP.linear() * d.palm.normal - g.approach_W).norm(), 1e-9);
 }
 
+// The touch approach: every flexion joint opened or kept (never closed), within its limits, the arm and the palm as
+// at the grasp; each finger's pad backed off from its grasp position along its contact's normal by
+// touch_approach_m, and across the normal by at most max_sideways of that (a straight finger's pad moves across
+// its link, which may meet a face at a slant). In the palm frame, which holds for a floating hand too.
+void expect_touch_approach(const GraspPose& g, const RobotDescription& d, std::span<const Contact> contacts,
+                           const Eigen::Isometry3d& X_WO, double max_sideways, const GraspPoseOptions& options = {}) {
+  ASSERT_EQ(g.q_touch_approach.size(), d.model.nq);
+  EXPECT_TRUE(within_limits(d.model, g.q_touch_approach, 1e-9));
+  for (int qi : d.arm_q_indices()) EXPECT_EQ(g.q_touch_approach[qi], g.q[qi]);
+  for (const FingerDescription& f : d.fingers)
+    for (std::size_t k = 0; k < f.joints.size(); ++k) {
+      const int qi = d.model.joints[f.joints[k]].q_index;
+      if (f.closing_sign[k] == 0) EXPECT_EQ(g.q_touch_approach[qi], g.q[qi]) << "a spread joint moved";
+      else EXPECT_LE(f.closing_sign[k] * (g.q_touch_approach[qi] - g.q[qi]), 1e-12) << f.name << " closed";
+    }
+  const auto X = forward_kinematics(d.model, g.q), X_approach = forward_kinematics(d.model, g.q_touch_approach);
+  const Eigen::Isometry3d X_PK = X[d.palm.link].inverse();
+  EXPECT_TRUE(X_PK.isApprox(X_approach[d.palm.link].inverse(), 1e-12));
+  const double length = options.touch_approach_m;
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    if (g.residuals[i].part == HandPart::palm) continue;
+    const int f = d.finger_of(g.residuals[i].part);
+    Eigen::Vector3d p, p_approach, n;
+    finger_pad_in_world(d, f, X, p, n);
+    finger_pad_in_world(d, f, X_approach, p_approach, n);
+    const Eigen::Vector3d moved_P = X_PK.linear() * (p_approach - p);
+    const Eigen::Vector3d n_P = g.X_WP.linear().transpose() * (X_WO.linear() * contacts[i].normal);
+    const double back = -moved_P.dot(n_P);
+    EXPECT_NEAR(back, length, 1e-4) << to_string(g.residuals[i].part);
+    EXPECT_LE((moved_P + back * n_P).norm(), max_sideways * length) << to_string(g.residuals[i].part);
+  }
+}
+
 TEST(GraspPose, PinchOnASixCentimetreBoxReachesEveryContact) {
   const RobotDescription& d = robot();
   const ObjectModel box = make_primitive_object(Primitive::box(Eigen::Vector3d(0.03, 0.03, 0.03)), "box");
@@ -94,6 +127,7 @@ TEST(GraspPose, PinchOnASixCentimetreBoxReachesEveryContact) {
   options.floor_z_W = table.table_top_z;
   const GraspPose g = solve_grasp_pose(d, GraspType::pinch, contacts, box, X_WO, options);
   expect_good_grasp(g, d, contacts, true);
+  expect_touch_approach(g, d, contacts, X_WO, 1.0, options);
   // Approached from above or the side, never from under the table.
   EXPECT_LT(g.approach_W.z(), 0.3);
 }
@@ -147,6 +181,7 @@ TEST(GraspPose, SphericalOnACylinderReachesEveryContact) {
   options.floor_z_W = table.table_top_z;
   const GraspPose g = solve_grasp_pose(d, GraspType::spherical, contacts, can, X_WO, options);
   expect_good_grasp(g, d, contacts, true);
+  expect_touch_approach(g, d, contacts, X_WO, 0.2, options);
   // The palm normal runs along the cylinder's axis, down onto its top.
   EXPECT_LT(g.approach_W.z(), -0.95);
 }
@@ -181,6 +216,7 @@ TEST(GraspPose, ThumbSupportedPinchOnABox) {
   options.floor_z_W = table.table_top_z;
   const GraspPose g = solve_grasp_pose(d, GraspType::thumb_supported_pinch, contacts, box, X_WO, options);
   expect_good_grasp(g, d, contacts, true);
+  expect_touch_approach(g, d, contacts, X_WO, 1.0, options);
 }
 
 // Palm-supported pinch as the planner lays it on a cylinder: the palm against the side in u (two palm contacts,
@@ -311,6 +347,7 @@ TEST(GraspPose, HandOnlyDescriptionFloatsThePalm) {
   const auto contacts = cylinder_spherical(0.035, 0.02, 0.7);
   const GraspPose g = solve_grasp_pose(hand, GraspType::spherical, contacts, can, X_WO);
   expect_good_grasp(g, hand, contacts, false);
+  expect_touch_approach(g, hand, contacts, X_WO, 0.2);
   ASSERT_EQ(g.q.size(), 8);
   // The root is the palm: FK from the palm pose puts every pad on its contact.
   const auto X = forward_kinematics(hand.model, g.q, g.X_WP);

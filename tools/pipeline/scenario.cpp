@@ -226,7 +226,8 @@ Scenario load_scenario(const std::string& path) {
   }
   if (const YAML::Node t = root["test"]) {
     TrialSettings& ts = s.trial;
-    r.allow_keys(t, {"grip_effort_fraction", "touch_effort_fraction", "touch_hold_fraction", "balanced_grip", "squeeze",
+    r.allow_keys(t, {"grip_effort_fraction", "touch_effort_fraction", "touch_hold_fraction", "touch_approach",
+                     "balanced_grip", "squeeze",
                      "lift", "hold", "gravity_test", "gravity_phase", "shake_test", "shake", "drop", "approach",
                      "home_to_pregrasp", "close_speed", "settle", "physics_failure", "torque_test", "torque_lever", "probe_phase",
                      "breakaway_test", "grip"},
@@ -235,6 +236,7 @@ Scenario load_scenario(const std::string& path) {
     if (t["touch_effort_fraction"])
       ts.touch_effort_fraction = r.positive(t["touch_effort_fraction"], "touch_effort_fraction");
     if (t["touch_hold_fraction"]) ts.touch_hold_fraction = r.positive(t["touch_hold_fraction"], "touch_hold_fraction");
+    if (t["touch_approach"]) ts.touch_approach = r.boolean(t["touch_approach"], "touch_approach");
     if (t["balanced_grip"]) ts.balanced_grip = r.boolean(t["balanced_grip"], "balanced_grip");
     if (t["squeeze"]) ts.squeeze_rad = r.positive(t["squeeze"], "squeeze");
     if (t["lift"]) ts.lift_m = r.non_negative(t["lift"], "lift");

@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "robots/ik.hpp"
 #include "robots/kinematics.hpp"
 
 namespace graspsim::pipeline {
@@ -31,6 +32,17 @@ TrialStart make_trial_start(const RobotDescription& desc, const GraspPose& pose,
   g.X_OP = X_WO.inverse() * pose.X_WP;
   g.approach_P = pose.X_WP.linear().transpose() * pose.approach_W;
   g.q = pose.q;
+  if (pose.q_touch_approach.size() == pose.q.size()) {
+    g.q_touch_approach = pose.q_touch_approach;
+    const std::vector<Eigen::Isometry3d> X_grasp = forward_kinematics(desc.model, pose.q);
+    const std::vector<Eigen::Isometry3d> X_approach = forward_kinematics(desc.model, pose.q_touch_approach);
+    for (int f = 0; f < static_cast<int>(desc.fingers.size()); ++f) {
+      Eigen::Vector3d p_grasp, p_approach, n;
+      finger_pad_in_world(desc, f, X_grasp, p_grasp, n);
+      finger_pad_in_world(desc, f, X_approach, p_approach, n);
+      g.touch_approach_distance_m.push_back((p_approach - p_grasp).norm());
+    }
+  }
   g.pre_grasp_distance_m = pose.pre_grasp_distance_m;
   g.pre_grasp_opening_rad = pre_grasp_opening_rad;
   start.world.q = pose.q;

@@ -44,7 +44,7 @@ json physics_json(const PhysicsSettings& p) {
 // pregrasp_backoff_m: the grasp pose solver's pre-grasp distance (a grasp's own may be shorter).
 json trial_settings_json(const TrialSettings& t, double pregrasp_backoff_m) {
   return {{"grip_effort_fraction", t.grip_effort_fraction}, {"touch_effort_fraction", t.touch_effort_fraction},
-          {"touch_hold_fraction", t.touch_hold_fraction},
+          {"touch_hold_fraction", t.touch_hold_fraction}, {"touch_approach", t.touch_approach},
           {"balanced_grip", t.balanced_grip}, {"squeeze_rad", t.squeeze_rad}, {"lift_m", t.lift_m}, {"hold_s", t.hold_s},
           {"gravity_test", t.gravity_test}, {"gravity_phase_s", t.gravity_phase_s}, {"shake_test", t.shake_test},
           {"shake_translation_hz", t.shake_translation_hz}, {"shake_rotation_hz", t.shake_rotation_hz},
