@@ -495,6 +495,10 @@ class TrialRunner {
       const int f = finger_joint_[j] ? finger_of_joint(j) : -1;
       return via_approach && f >= 0 && g_.touch_approach_distance_m[static_cast<std::size_t>(f)] > 0.0;
     };
+    // How far a joint closing straight from the pre-grasp was opened.
+    const auto opened = [&](int j) {
+      return std::abs(finger_joint_[j] ? grasp_value(j) - open_value(j, grasp_value(j)) : g_.pre_grasp_opening_rad);
+    };
     double widest = 0.0, widest_approach = 0.0;
     std::vector<double> widest_final(n_fingers, 0.0);
     for (int j = 0; j < static_cast<int>(robot_.joints.size()); ++j) {
@@ -507,8 +511,7 @@ class TrialRunner {
         w = std::max(w, std::abs(grasp_value(j) - approach));
         continue;
       }
-      widest = std::max(widest, std::abs(finger_joint_[j] ? grasp_value(j) - open_value(j, grasp_value(j))
-                                                         : g_.pre_grasp_opening_rad));
+      widest = std::max(widest, opened(j));
     }
     // The pads' common speed on the final leg: the fastest at which no joint passes the closing speed.
     double pad_speed = std::numeric_limits<double>::infinity(), final_leg_s = 0.0;
@@ -520,9 +523,7 @@ class TrialRunner {
     const double approach_s = widest_approach / ts_.close_speed_rad_s;
     for (auto& [j, motion] : plan) {
       if (!approached(j)) {
-        const double opened = std::abs(finger_joint_[j] ? grasp_value(j) - open_value(j, grasp_value(j))
-                                                        : g_.pre_grasp_opening_rad);
-        const double ratio = widest > 0.0 ? std::max(opened / widest, ts_.min_close_speed_ratio) : 1.0;
+        const double ratio = widest > 0.0 ? std::max(opened(j) / widest, ts_.min_close_speed_ratio) : 1.0;
         motion.first_velocity = sign(j) * ts_.close_speed_rad_s * ratio;
         continue;
       }
